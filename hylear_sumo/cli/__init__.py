@@ -1,0 +1,1 @@
+"""The ``hylear-sumo`` command line."""

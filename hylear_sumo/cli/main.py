@@ -1,0 +1,256 @@
+"""``hylear-sumo``: list scenarios, run an episode, measure speed, rebuild the networks, demo.
+
+Bad input gets one line on stderr and exit code 2; SUMO's own messages go to a log file unless
+``--verbose``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import importlib
+import json
+import math
+import sys
+from pathlib import Path
+
+from hylear_sumo import config
+
+EXIT_USAGE = 2
+
+
+class UsageError(Exception):
+    """Bad input from the user: reported as one line, exit code 2."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> None:  # one line, not argparse's usage block
+        raise UsageError(message)
+
+
+def _nonnegative(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(value) or value < 0:
+        raise argparse.ArgumentTypeError(f"must be a non-negative number, got {text}")
+    return value
+
+
+def _writable(text: str) -> Path:
+    path = Path(text)
+    parent = path.parent if str(path.parent) else Path(".")
+    if not parent.is_dir():
+        raise argparse.ArgumentTypeError(f"folder does not exist: {parent}")
+    return path
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="hylear-sumo", description="Critical traffic scenarios with pedestrians on SUMO.")
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    sub.add_parser("scenarios", help="list the twelve scenarios").set_defaults(func=cmd_scenarios)
+
+    r = sub.add_parser("run", help="run one episode and print its outcome")
+    r.add_argument("--scenario", required=True)
+    r.add_argument("--ped-speed", type=_nonnegative, help="pedestrian speed, m/s (01-10)")
+    r.add_argument("--trigger", type=_nonnegative, help="trigger distance, m; 0 = never crosses (01-10)")
+    r.add_argument("--car-speed", type=_nonnegative, help="car speed, km/h (11, 12)")
+    r.add_argument("--agent", default="ttc")
+    r.add_argument("--seed", type=int, default=0)
+    r.add_argument("--json", action="store_true", help="print one JSON object")
+    r.add_argument("--trace", type=_writable, help="write the per-step trace as CSV")
+    r.add_argument("--fcd", type=_writable, help="write SUMO's floating car data (XML)")
+    add_log_options(r)
+    r.set_defaults(func=cmd_run)
+
+    perf = sub.add_parser("perf", help="measure speed")
+    perf_sub = perf.add_subparsers(dest="what", required=True, parser_class=_Parser)
+    env = perf_sub.add_parser("env", help="env steps/s beside bare libsumo")
+    env.add_argument("--json", action="store_true")
+    env.add_argument("--steps", type=int, default=6000, help="steps per measurement round")
+    add_log_options(env)
+    env.set_defaults(func=cmd_perf)
+
+    nets = sub.add_parser("networks", help="rebuild or check the SUMO networks")
+    nets.add_argument("action", choices=("build", "check"))
+    nets.set_defaults(func=cmd_networks)
+
+    demo = sub.add_parser("demo", help="a short benchmark run of the reference agents that prints a table")
+    demo.add_argument("--per-scenario", type=int, default=3, help="scenes per scenario from the quick split")
+    add_log_options(demo)
+    demo.set_defaults(func=cmd_demo)
+
+    for module_name in COMMAND_MODULES:
+        importlib.import_module(module_name).register(sub, perf_sub, _Parser)
+    return p
+
+
+#: Modules that add their own subcommands: each has ``register(sub, perf_sub, parser_class)`` adding
+#: parsers to the top-level and the ``perf`` subparsers, each parser with ``set_defaults(func=...)``.
+COMMAND_MODULES: tuple[str, ...] = ()
+
+
+def add_log_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--verbose", action="store_true", help="show SUMO's own messages")
+    p.add_argument("--log", type=_writable, help="file for SUMO's messages (default: ~/.local/state/hylear-sumo/sumo.log)")
+
+
+@contextlib.contextmanager
+def sumo_messages(args):
+    from hylear_sumo.sim.logs import default_log_file, native_stderr_to
+
+    if getattr(args, "verbose", False):
+        yield None
+        return
+    with native_stderr_to(args.log or default_log_file()) as path:
+        yield path
+
+
+def cmd_scenarios(args) -> int:
+    from hylear_sumo.scenarios.catalogue import summaries
+
+    for s in summaries():
+        actors = ", ".join(s.actors)
+        print(f"{s.id}  {s.layout:<9}  {s.title}  [{actors}; {s.parameters}]")
+    return 0
+
+
+def _scene_from_args(args):
+    from hylear_sumo.scenarios.catalogue import get_scenario
+    from hylear_sumo.scenarios.scenes import Scene
+
+    scenario = get_scenario(args.scenario)
+    if scenario.takes_car_speed:
+        if args.ped_speed is not None or args.trigger is not None:
+            raise UsageError(f"scenario {scenario.id} takes --car-speed, not --ped-speed/--trigger")
+        if args.car_speed is None:
+            raise UsageError(f"scenario {scenario.id} needs --car-speed (km/h)")
+        return Scene(scenario.id, car_speed_kmh=args.car_speed)
+    if args.car_speed is not None:
+        raise UsageError(f"scenario {scenario.id} takes --ped-speed and --trigger, not --car-speed")
+    if args.ped_speed is None or args.trigger is None:
+        raise UsageError(f"scenario {scenario.id} needs --ped-speed and --trigger")
+    return Scene(scenario.id, ped_speed=args.ped_speed, trigger=args.trigger)
+
+
+def _jsonable(value):
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def cmd_run(args) -> int:
+    from hylear_sumo.agents import make_agent
+    from hylear_sumo.runner.episode import run_episode
+    from hylear_sumo.sim.session import Session
+
+    scene = _scene_from_args(args)
+    agent = make_agent(args.agent)
+    with sumo_messages(args), Session(fcd_file=args.fcd, seed=args.seed) as session:
+        result = run_episode(scene, agent, session, seed=args.seed)
+    m = result.metrics
+    if args.trace:
+        result.trace.to_frame().to_csv(args.trace, index=False)
+    if args.json:
+        out = {"scene": scene.to_dict(), "agent": agent.name, "seed": args.seed}
+        out.update({k: _jsonable(v) for k, v in m.to_dict().items()})
+        print(json.dumps(out))
+        return 0
+    outcome = f"crash ({m.crash_with}, {m.impact_speed:.1f} m/s)" if m.crash else ("goal" if m.goal else "step limit")
+    print(f"{scene.key}  agent {agent.name}  seed {args.seed}: {outcome}")
+    ttg = f"{m.ttg:.2f} s" if m.ttg is not None else "-"
+    mind = f"{m.min_ped_distance:.2f} m" if m.min_ped_distance is not None else "-"
+    ttc = f"{m.min_ped_ttc:.2f} s" if m.min_ped_ttc is not None else "-"
+    print(f"  steps {m.steps}  time to goal {ttg}  near-miss {'yes' if m.near_miss else 'no'}")
+    print(f"  min pedestrian distance {mind}  min TTC {ttc}  jerk {m.jerk:.2f} m/s^3")
+    print(f"  sidewalk {m.sidewalk_time:.2f} s  oncoming lane {m.oncoming_time:.2f} s  "
+          f"exec {m.exec_ms:.3f} ms (p95 {m.exec_ms_p95:.3f})  SUMO collision report: {m.sumo_collision}")  # fmt: skip
+    return 0
+
+
+def cmd_perf(args) -> int:
+    from hylear_sumo.perf.env import format_env, measure_env
+
+    if args.steps < 100:
+        raise UsageError("--steps must be at least 100")
+    with sumo_messages(args):
+        result = measure_env(min_steps=args.steps)
+    print(json.dumps(result) if args.json else format_env(result))
+    return 0
+
+
+def cmd_networks(args) -> int:
+    from hylear_sumo.sim.network import build_network, committed_matches_fresh_build
+
+    ok = True
+    for layout in config.LAYOUTS:
+        if args.action == "build":
+            print(f"built {build_network(layout)}")
+        else:
+            same = committed_matches_fresh_build(layout)
+            ok &= same
+            print(f"{layout}: {'matches a fresh build' if same else 'DIFFERS from a fresh build'}")
+    return 0 if ok else 1
+
+
+def cmd_demo(args) -> int:
+    import pandas as pd
+
+    from hylear_sumo.agents import make_agent
+    from hylear_sumo.runner.episode import run_episode
+    from hylear_sumo.scenarios.scenes import split_scenes
+    from hylear_sumo.sim.session import Session
+
+    if args.per_scenario < 1:
+        raise UsageError("--per-scenario must be at least 1")
+    scenes = split_scenes("quick")
+    by_scenario: dict[str, list] = {}
+    for scene in scenes:
+        by_scenario.setdefault(scene.scenario, []).append(scene)
+    chosen = [s for group in by_scenario.values() for s in group[:: max(len(group) // args.per_scenario, 1)][: args.per_scenario]]
+    rows = []
+    with sumo_messages(args), Session() as session:
+        for name in ("constant", "ttc"):
+            agent = make_agent(name)
+            for scene in chosen:
+                m = run_episode(scene, agent, session).metrics
+                rows.append({"agent": name, "scenario": scene.scenario, "crash": m.crash, "near_miss": m.near_miss,
+                             "goal": m.goal, "ttg": m.ttg, "jerk": m.jerk, "exec_ms": m.exec_ms})  # fmt: skip
+    df = pd.DataFrame(rows)
+    table = df.groupby(["agent"]).agg(
+        episodes=("crash", "size"),
+        crash_pct=("crash", lambda s: 100 * s.mean()),
+        near_miss_pct=("near_miss", lambda s: 100 * s.mean()),
+        goal_pct=("goal", lambda s: 100 * s.mean()),
+        ttg_s=("ttg", "mean"),
+        jerk=("jerk", "mean"),
+        exec_ms=("exec_ms", "mean"),
+    )
+    print(f"demo: {len(chosen)} scenes of the quick split ({args.per_scenario} per scenario), reference agents")
+    print(table.round(3).to_string())
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    from hylear_sumo.agents import AgentError
+    from hylear_sumo.scenarios.catalogue import ScenarioError
+    from hylear_sumo.sim.network import NetworkError
+
+    try:
+        args = build_parser().parse_args(argv)
+        return args.func(args)
+    except (UsageError, ScenarioError, AgentError) as exc:
+        print(f"hylear-sumo: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except (NetworkError, FileNotFoundError, PermissionError, IsADirectoryError) as exc:
+        print(f"hylear-sumo: error: {exc}", file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print("hylear-sumo: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,95 @@
+"""Every tunable constant of the benchmark, in one documented place.
+
+Values marked "spec" come from ``shared/spec/benchmark.md``; the others are this project's decisions
+(see ``docs/decisions.md``). Code imports these names instead of writing literals.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+# --- files -------------------------------------------------------------------------------------------
+PACKAGE_DIR = Path(__file__).resolve().parent
+#: Networks and routes are installed with the package's data, or found beside a source checkout.
+_DATA_ROOT_CANDIDATES = (PACKAGE_DIR / "data", PACKAGE_DIR.parent)
+
+
+def data_root() -> Path:
+    """Folder that holds ``networks/`` and ``routes/`` (a source checkout or the installed data)."""
+    for root in _DATA_ROOT_CANDIDATES:
+        if (root / "networks").is_dir() and (root / "routes").is_dir():
+            return root
+    raise FileNotFoundError("cannot find the networks/ and routes/ folders of hylear-sumo")
+
+
+LAYOUTS = ("straight", "tjunction")
+VTYPES_FILE = "vtypes.add.xml"
+
+# --- world (spec section 1) -----------------------------------------------------------------------------
+STEP_LENGTH = 0.05  # s, 20 Hz
+LANE_WIDTH = 4.0  # m, driving lanes
+SIDEWALK_WIDTH = 4.0  # m
+SPEED_LIMIT = 13.89  # m/s, 50 km/h
+#: Resolution of the drivable-area raster used by the road-departure check (m per cell).
+ROADMAP_RESOLUTION = 0.1
+#: Raster margin around the network's bounding box (m).
+ROADMAP_MARGIN = 2.0
+
+# --- ego (spec section 2) -------------------------------------------------------------------------------
+EGO_LENGTH = 4.18  # m
+EGO_WIDTH = 1.80  # m
+WHEELBASE = 2.5  # m, centred in the footprint
+MAX_STEER = 0.6108652381980153  # rad, 35 degrees
+ACCELERATE = 2.5  # m/s^2, action 0
+MAINTAIN = 0.0  # m/s^2, action 1
+BRAKE = -5.0  # m/s^2, action 2
+ACTION_ACCELERATIONS = (ACCELERATE, MAINTAIN, BRAKE)
+ACTION_NAMES = ("accelerate", "maintain", "brake")
+#: Pure-pursuit look-ahead: max(MIN, GAIN * speed) metres ahead of the rear axle.
+PURSUIT_LOOKAHEAD_MIN = 4.0
+PURSUIT_LOOKAHEAD_GAIN = 0.6
+#: Driver's eye relative to the footprint centre (forward, to the left), for line of sight.
+DRIVER_FORWARD = 0.3
+DRIVER_LEFT = 0.4
+
+# --- actors (spec section 3) ----------------------------------------------------------------------------
+CAR_LENGTH = 4.18
+CAR_WIDTH = 1.80
+PEDESTRIAN_RADIUS = 0.25  # m, the crash disc
+#: Points on the pedestrian's disc tested for line of sight (the centre plus this many on the rim).
+VISIBILITY_RIM_POINTS = 8
+VISIBILITY_RANGE = 50.0  # m
+#: The yielding car of scenario 10: its cruise speed, the gap it keeps to a pedestrian ahead of it,
+#: the half-width of the corridor in which a pedestrian counts as in front of it, its comfortable
+#: deceleration and acceleration.
+YIELD_CAR_SPEED = 9.0
+YIELD_GAP = 3.0
+YIELD_CORRIDOR = 2.5
+YIELD_DECEL = 4.0
+YIELD_ACCEL = 2.0
+#: The wrong-way car of scenario 11 stops with this bumper-to-bumper gap to the ego, braking at most
+#: this hard.
+WRONG_WAY_STOP_GAP = 10.0
+WRONG_WAY_DECEL = 5.0
+#: Speed bands (m/s): scenario 10 keeps 20-50 km/h, 11 and 12 at most 20 km/h.
+KMH = 1.0 / 3.6
+BAND_10 = (20.0 * KMH, 50.0 * KMH)
+BAND_11_12 = (0.0, 20.0 * KMH)
+
+# --- episodes (spec section 5) ---------------------------------------------------------------------------
+MAX_STEPS = 500
+GOAL_TOLERANCE = 3.0  # m
+
+# --- safety and metrics (spec section 6) ----------------------------------------------------------------
+NEAR_MISS_FRONT = 1.5  # m the footprint grows to the front
+NEAR_MISS_SIDE = 0.5  # m to the back and the sides
+NEAR_MISS_MIN_SPEED = 0.1  # m/s
+JERK_COMFORT_BOUND = 4.13  # m/s^3, nuPlan's longitudinal-jerk bound
+RISK_ACCEPTABLE = 0.1
+SI_CRASH_LIMIT = 5.0  # % per scenario
+SI_NEAR_MISS_LIMIT = 10.0  # %
+
+# --- reference agents -------------------------------------------------------------------------------------
+TTC_HORIZON = 3.0  # s, the ttc agent brakes for a predicted meeting within this time
+#: Discs that cover a car's footprint in time-to-collision checks (count along its length).
+CAR_COVER_DISCS = 3

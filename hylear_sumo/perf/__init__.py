@@ -1,0 +1,1 @@
+"""The project's own speed measurements (``hylear-sumo perf …``); figures go to docs/benchmarks.md."""

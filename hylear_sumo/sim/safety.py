@@ -1,0 +1,210 @@
+"""Safety checks computed from footprints (benchmark.md sections 5 and 6), vectorised over actors.
+
+Crash: the ego footprint overlaps a pedestrian's disc, another vehicle's footprint, or off-road
+cells. Near-miss: a pedestrian's centre inside the footprint grown to the front and the sides while
+the ego moves. Clearance and constant-velocity time to collision per pedestrian. Line of sight from
+the driver's eye to the pedestrians, blocked by vehicle footprints.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from hylear_sumo import config
+from hylear_sumo.sim.geometry import (
+    box_corners,
+    boxes_overlap,
+    disc_box_distance,
+    ray_box_entry_time,
+    segments_hit_boxes,
+    to_local,
+)
+from hylear_sumo.sim.geometry import Polyline
+from hylear_sumo.sim.network import OFFROAD, RoadMap
+from hylear_sumo.sim.world import Actors
+
+_L, _W = config.EGO_LENGTH, config.EGO_WIDTH
+
+
+def _outline(spacing: float) -> np.ndarray:
+    nl = int(math.ceil(_L / spacing)) + 1
+    nw = int(math.ceil(_W / spacing)) + 1
+    fl = np.linspace(-_L / 2, _L / 2, nl)
+    fw = np.linspace(-_W / 2, _W / 2, nw)
+    return np.concatenate(
+        [
+            np.column_stack([fl, np.full(nl, _W / 2)]),
+            np.column_stack([fl, np.full(nl, -_W / 2)]),
+            np.column_stack([np.full(nw, _L / 2), fw]),
+            np.column_stack([np.full(nw, -_L / 2), fw]),
+        ]
+    )
+
+
+#: Points on the outline of the ego footprint, at most 0.25 m apart, in its own frame.
+_OUTLINE = _outline(0.25)
+
+
+def footprint_samples(x: float, y: float, heading: float) -> np.ndarray:
+    """The ego footprint's outline points in the world, for raster checks."""
+    c, s = math.cos(heading), math.sin(heading)
+    rot = np.array([[c, s], [-s, c]])
+    return _OUTLINE @ rot + (x, y)
+
+
+def road_classes_under(road: RoadMap, x: float, y: float, heading: float) -> np.ndarray:
+    pts = footprint_samples(x, y, heading)
+    return road.lookup(pts[:, 0], pts[:, 1])
+
+
+def vehicle_boxes(actors: Actors) -> np.ndarray:
+    """(n, 5) [x, y, heading, length, width] of the vehicles among ``actors``."""
+    m = actors.vehicles
+    return np.column_stack([actors.xy[m], actors.heading[m], actors.length[m], actors.width[m]])
+
+
+def crash_check(x: float, y: float, heading: float, actors: Actors, road_classes: np.ndarray) -> str:
+    """The id of what the ego footprint hits ("offroad" for leaving road and sidewalk), or "".
+
+    ``road_classes`` are the road-raster classes under the footprint outline.
+    """
+    peds = actors.pedestrians
+    if peds.any():
+        d = disc_box_distance(actors.xy[peds, 0], actors.xy[peds, 1], x, y, heading, _L, _W)
+        hit = np.flatnonzero(d <= config.PEDESTRIAN_RADIUS)
+        if hit.size:
+            return actors.ids[np.flatnonzero(peds)[hit[0]]]
+    veh = actors.vehicles
+    if veh.any():
+        corners = box_corners(actors.xy[veh, 0], actors.xy[veh, 1], actors.heading[veh], actors.length[veh], actors.width[veh])
+        ego = box_corners(np.float64(x), np.float64(y), np.float64(heading), _L, _W)
+        hit = np.flatnonzero(boxes_overlap(ego, corners))
+        if hit.size:
+            return actors.ids[np.flatnonzero(veh)[hit[0]]]
+    if (road_classes == OFFROAD).any():
+        return "offroad"
+    return ""
+
+
+def near_miss_check(x: float, y: float, heading: float, speed: float, actors: Actors) -> bool:
+    """A pedestrian's centre inside the footprint grown 1.5 m ahead and 0.5 m behind and aside."""
+    if speed <= config.NEAR_MISS_MIN_SPEED:
+        return False
+    peds = actors.pedestrians
+    if not peds.any():
+        return False
+    fx, fy = to_local(actors.xy[peds, 0], actors.xy[peds, 1], x, y, heading)
+    front = _L / 2 + config.NEAR_MISS_FRONT
+    back = -_L / 2 - config.NEAR_MISS_SIDE
+    side = _W / 2 + config.NEAR_MISS_SIDE
+    return bool(np.any((fx <= front) & (fx >= back) & (np.abs(fy) <= side)))
+
+
+def pedestrian_clearance(x: float, y: float, heading: float, actors: Actors) -> np.ndarray:
+    peds = actors.pedestrians
+    d = disc_box_distance(actors.xy[peds, 0], actors.xy[peds, 1], x, y, heading, _L, _W)
+    return np.maximum(d - config.PEDESTRIAN_RADIUS, 0.0)
+
+
+def time_to_collision(
+    x: float, y: float, heading: float, speed: float, centres: np.ndarray, velocities: np.ndarray, radii: np.ndarray
+) -> np.ndarray:
+    """Constant-velocity time until discs (m, 2) meet the ego footprint grown by their radius.
+
+    The grown box has square corners, so the estimate errs toward the earlier time.
+    """
+    if len(centres) == 0:
+        return np.zeros(0)
+    c, s = math.cos(heading), math.sin(heading)
+    rel_vx = velocities[:, 0] - speed * c
+    rel_vy = velocities[:, 1] - speed * s
+    fx, fy = to_local(centres[:, 0], centres[:, 1], x, y, heading)
+    vx = rel_vx * c + rel_vy * s
+    vy = -rel_vx * s + rel_vy * c
+    return ray_box_entry_time(fx, fy, vx, vy, _L / 2 + radii, _W / 2 + radii)
+
+
+def path_conflict_time(
+    path: Polyline, s0: float, speed: float, centres: np.ndarray, velocities: np.ndarray, radii: np.ndarray,
+    horizon: float, dt: float = 0.1,
+) -> float:
+    """First time within ``horizon`` at which the ego, driving along ``path`` from arc ``s0`` at constant
+    ``speed``, meets one of the discs moving at constant velocity; inf if none.
+
+    The footprint is grown by each disc's radius (square corners: the estimate errs early).
+    """
+    if len(centres) == 0:
+        return math.inf
+    t = np.arange(0.0, horizon + 1e-9, dt)
+    ex, ey, eh = path.poses(s0 + speed * t)
+    cx = centres[None, :, 0] + velocities[None, :, 0] * t[:, None]
+    cy = centres[None, :, 1] + velocities[None, :, 1] * t[:, None]
+    c, s = np.cos(eh)[:, None], np.sin(eh)[:, None]
+    dx, dy = cx - ex[:, None], cy - ey[:, None]
+    fx = dx * c + dy * s
+    fy = -dx * s + dy * c
+    hit = (np.abs(fx) <= _L / 2 + radii) & (np.abs(fy) <= _W / 2 + radii)
+    rows = np.flatnonzero(hit.any(axis=1))
+    return float(t[rows[0]]) if rows.size else math.inf
+
+
+def cover_discs(actors: Actors) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Discs covering every actor: one per pedestrian, CAR_COVER_DISCS along each vehicle.
+
+    Returns centres (m, 2), velocities (m, 2), radii (m,), and the actor index of each disc.
+    """
+    n = config.CAR_COVER_DISCS
+    centres, vels, radii, owner = [], [], [], []
+    for i in range(len(actors)):
+        if actors.kind[i] == 0:
+            centres.append(actors.xy[i : i + 1])
+            radii.append(np.array([config.PEDESTRIAN_RADIUS]))
+            vels.append(actors.velocity[i : i + 1])
+            owner.append(np.array([i]))
+            continue
+        length, width = actors.length[i], actors.width[i]
+        step = length / n
+        offsets = (np.arange(n) + 0.5) * step - length / 2
+        h = actors.heading[i]
+        pts = actors.xy[i] + offsets[:, None] * np.array([math.cos(h), math.sin(h)])
+        centres.append(pts)
+        radii.append(np.full(n, math.hypot(step / 2, width / 2)))
+        vels.append(np.repeat(actors.velocity[i : i + 1], n, axis=0))
+        owner.append(np.full(n, i))
+    if not centres:
+        return np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0), np.zeros(0, dtype=int)
+    return np.vstack(centres), np.vstack(vels), np.concatenate(radii), np.concatenate(owner)
+
+
+def driver_eye(x: float, y: float, heading: float) -> tuple[float, float]:
+    c, s = math.cos(heading), math.sin(heading)
+    f, left = config.DRIVER_FORWARD, config.DRIVER_LEFT
+    return x + f * c - left * s, y + f * s + left * c
+
+
+_RIM = np.array(
+    [[0.0, 0.0]]
+    + [
+        [math.cos(2 * math.pi * k / config.VISIBILITY_RIM_POINTS), math.sin(2 * math.pi * k / config.VISIBILITY_RIM_POINTS)]
+        for k in range(config.VISIBILITY_RIM_POINTS)
+    ]
+)
+
+
+def pedestrian_visibility(x: float, y: float, heading: float, actors: Actors) -> np.ndarray:
+    """For each pedestrian: within range, and some point of its disc in line of sight of the driver."""
+    peds = np.flatnonzero(actors.pedestrians)
+    if peds.size == 0:
+        return np.zeros(0, dtype=bool)
+    ex, ey = driver_eye(x, y, heading)
+    centres = actors.xy[peds]
+    in_range = np.hypot(centres[:, 0] - ex, centres[:, 1] - ey) <= config.VISIBILITY_RANGE
+    boxes = vehicle_boxes(actors)
+    if boxes.shape[0] == 0:
+        return in_range
+    targets = (centres[:, None, :] + config.PEDESTRIAN_RADIUS * _RIM[None, :, :]).reshape(-1, 2)
+    eye = np.broadcast_to(np.array([ex, ey]), targets.shape)
+    blocked = segments_hit_boxes(eye, targets, boxes).reshape(len(peds), len(_RIM))
+    return in_range & ~blocked.all(axis=1)

@@ -1,0 +1,348 @@
+"""The simulation session: one libsumo simulation per process, reused across episodes.
+
+SUMO holds the network, the clock, every actor (the ego, parked and moving cars, pedestrians) and its
+own collision report. The project computes every pose: the ego through its bicycle model and path
+tracker, the other actors through their scripts, and pushes them into SUMO each step with
+``moveToXY`` (ego: ``keepRoute=2``, speed mode 0, lane-change mode 0), so SUMO's state, FCD output
+and GUI show exactly what the project's checks see. Where the ego leaves the lanes it may use, SUMO
+keeps it off-lane where it is put.
+
+Between episodes the session removes the actors and inserts the next scene's: SUMO is not
+restarted, and only a change of layout reloads the network (``simulation.load``).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from hylear_sumo import config
+from hylear_sumo.scenarios.catalogue import Scenario, get_scenario
+from hylear_sumo.scenarios.scenes import Scene
+from hylear_sumo.scenarios.scripts import ScriptedActors
+from hylear_sumo.sim import safety
+from hylear_sumo.sim.ego import EgoKinematics
+from hylear_sumo.sim.geometry import Polyline
+from hylear_sumo.sim.network import ROAD, SIDEWALK, Network, net_file
+from hylear_sumo.sim.world import PEDESTRIAN, VEHICLE, Actors, EgoState, Safety, WorldState
+
+os.environ.setdefault("LIBSUMO_AS_TRACI", "quiet")  # silences libsumo's pyarrow version notice
+import libsumo  # noqa: E402
+
+_ACTIVE: list[Session] = []
+
+
+class SessionError(RuntimeError):
+    """SUMO refused something the session asked of it."""
+
+
+def routes_file(layout: str) -> Path:
+    return config.data_root() / "routes" / f"{layout}.rou.xml"
+
+
+def vtypes_file() -> Path:
+    return config.data_root() / "routes" / config.VTYPES_FILE
+
+
+def sumo_args(layout: str, fcd_file: Path | None, log_file: Path | None, seed: int) -> list[str]:
+    args = [
+        "-n", str(net_file(layout)),
+        "-a", str(vtypes_file()),
+        "-r", str(routes_file(layout)),
+        "--step-length", str(config.STEP_LENGTH),
+        "--begin", "0",
+        "--no-step-log", "true",
+        "--time-to-teleport", "-1",
+        "--collision.action", "warn",
+        "--collision.check-junctions", "true",
+        "--seed", str(seed),
+    ]  # fmt: skip
+    if log_file is not None:
+        args += ["--error-log", str(log_file)]
+    if fcd_file is not None:
+        args += ["--fcd-output", str(fcd_file)]
+    return args
+
+
+@dataclass
+class LayoutWorld:
+    """What the session knows of the loaded layout: lanes, the road raster, node positions."""
+
+    network: Network
+    routes: dict[tuple[str, ...], Polyline] = field(default_factory=dict)
+
+    def centre_line(self, edges: tuple[str, ...], lane_index: int) -> Polyline:
+        key = (*edges, str(lane_index))
+        if key not in self.routes:
+            self.routes[key] = self.network.centre_line(edges, lane_index)
+        return self.routes[key]
+
+
+def _sumo_angle(heading: float) -> float:
+    return 90.0 - math.degrees(heading)
+
+
+class Session:
+    """Runs scenes on libsumo. ``reset(scene)`` then ``step(action, path)`` until the episode ends."""
+
+    def __init__(self, fcd_file: Path | None = None, log_file: Path | None = None, seed: int = 0) -> None:
+        for other in list(_ACTIVE):
+            other.close()
+        self.fcd_file = fcd_file
+        self.log_file = log_file
+        self.seed = seed
+        self.layout: str | None = None
+        self.worlds: dict[str, LayoutWorld] = {}
+        self._started = False
+        self._sumo_ids: list[tuple[str, str]] = []  # (kind, id) in SUMO for the current episode
+        self._episode = 0
+        self.scenario: Scenario | None = None
+        self.scene: Scene | None = None
+        _ACTIVE.append(self)
+
+    # --- life cycle ------------------------------------------------------------------------------------
+    def _load_layout(self, layout: str) -> None:
+        args = sumo_args(layout, self.fcd_file, self.log_file, self.seed)
+        try:
+            if not self._started:
+                libsumo.start(["sumo", *args])
+                self._started = True
+            else:
+                libsumo.simulation.load(args)
+        except libsumo.TraCIException as exc:  # pragma: no cover - SUMO's own message is the point
+            raise SessionError(f"SUMO could not load layout {layout}: {exc}") from exc
+        self.layout = layout
+        self._sumo_ids = []
+        if layout not in self.worlds:
+            self.worlds[layout] = LayoutWorld(Network(layout))
+
+    def close(self) -> None:
+        if self._started:
+            libsumo.close()
+            self._started = False
+        if self in _ACTIVE:
+            _ACTIVE.remove(self)
+
+    def __enter__(self) -> Session:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    @property
+    def world(self) -> LayoutWorld:
+        assert self.layout is not None
+        return self.worlds[self.layout]
+
+    # --- episodes --------------------------------------------------------------------------------------
+    def reset(self, scene: Scene) -> WorldState:
+        scenario = get_scenario(scene.scenario)
+        if scenario.layout != self.layout:
+            self._load_layout(scenario.layout)
+        else:
+            self._remove_actors()
+        self.scenario, self.scene = scenario, scene
+        self._episode += 1
+        world = self.world
+        spec = scenario.ego
+        route = world.centre_line(spec.edges, spec.lane_index)
+        start_s = route.length - spec.length if spec.end_at_lane_end else spec.start
+        self.route, self.start_s, self.goal_s = route, start_s, start_s + spec.length
+        gx, gy, _ = route.pose(self.goal_s)
+        self.goal_xy = (gx, gy)
+        x, y, h = route.pose(start_s)
+        self.ego = EgoKinematics(x, y, h, spec.initial_speed)
+        anchors = {}
+        if scenario.pedestrian is not None and scenario.pedestrian.anchor:
+            anchors[scenario.pedestrian.anchor] = world.network.node_xy(scenario.pedestrian.anchor)
+        self.actors = ScriptedActors.for_scene(scenario, scene, route, start_s, anchors)
+        self._roles = self.actors.roles
+        self._ids = self.actors.ids
+        n_ped = len(self.actors.pedestrians)
+        self._kind = np.array([PEDESTRIAN] * n_ped + [VEHICLE] * len(self.actors.cars), dtype=np.int8)
+        self._length = np.array([2 * config.PEDESTRIAN_RADIUS] * n_ped + [config.CAR_LENGTH] * len(self.actors.cars))
+        self._width = np.array([2 * config.PEDESTRIAN_RADIUS] * n_ped + [config.CAR_WIDTH] * len(self.actors.cars))
+        self._xy, self._heading = self.actors.poses()
+        self._velocity = np.zeros_like(self._xy)
+        self._moving = np.array([True] * n_ped + [c.spec.role != "parked" for c in self.actors.cars])
+        self._insert_actors()
+        self.step_count = 0
+        self.time = 0.0
+        self._accel = 0.0
+        self._steer = 0.0
+        self._done = False
+        return self._state()
+
+    def _insert_actors(self) -> None:
+        ep = self._episode
+        ego_id = f"ego.{ep}"
+        ego_route = self.scenario.ego_sumo_route
+        slots: dict[str, int] = {}
+        try:
+            libsumo.vehicle.add(ego_id, ego_route, typeID="ego", depart="now", departLane="1", departPos="1", departSpeed="0")
+            self._sumo_ids = [("vehicle", ego_id)]
+            self._mirror = []  # (kind, SUMO id, index into the actor arrays)
+            n_ped = len(self.actors.pedestrians)
+            for j, (car_id, car) in enumerate(zip(self._ids[n_ped:], self.actors.cars)):
+                sumo_id = f"{car_id}.{ep}"
+                k = slots.get(car.spec.sumo_route, 0)
+                slots[car.spec.sumo_route] = k + 1
+                # parked cars ("ignoring" class) wait on the sidewalk lane, moving ones on the driving
+                # lane, in slots 6 m apart, until _push puts them where the scene says
+                parked = car.spec.role == "parked"
+                libsumo.vehicle.add(sumo_id, car.spec.sumo_route, typeID="parked" if parked else "car", depart="now",
+                                    departLane="0" if parked else "1", departPos=str(5.0 + 6.0 * k),
+                                    departSpeed="0")  # fmt: skip
+                self._sumo_ids.append(("vehicle", sumo_id))
+                self._mirror.append(("vehicle", sumo_id, n_ped + j))
+            for j, (ped_id, ped) in enumerate(zip(self._ids, self.actors.pedestrians)):
+                sumo_id = f"{ped_id}.{ep}"
+                libsumo.person.add(sumo_id, ped.spec.sidewalk_edge, pos=1.0, depart=libsumo.simulation.getTime(),
+                                   typeID="pedestrian")  # fmt: skip
+                libsumo.person.appendWaitingStage(sumo_id, 1.0e7)
+                self._sumo_ids.append(("person", sumo_id))
+                self._mirror.append(("person", sumo_id, j))
+            libsumo.simulationStep()
+            missing = [i for k, i in self._sumo_ids if k == "vehicle" and i not in libsumo.vehicle.getIDList()]
+            if missing:
+                raise SessionError(f"SUMO did not insert {missing}")
+            for kind, sumo_id in self._sumo_ids:
+                if kind == "vehicle":
+                    libsumo.vehicle.setSpeedMode(sumo_id, 0)
+                    libsumo.vehicle.setLaneChangeMode(sumo_id, 0)
+                    libsumo.vehicle.setSpeed(sumo_id, 0.0)
+            self._push(all_actors=True)
+            libsumo.simulationStep()
+        except libsumo.TraCIException as exc:
+            raise SessionError(f"SUMO refused the scene {self.scene.key}: {exc}") from exc
+
+    def _remove_actors(self) -> None:
+        for kind, sumo_id in self._sumo_ids:
+            try:
+                if kind == "vehicle":
+                    libsumo.vehicle.remove(sumo_id)
+                else:
+                    libsumo.person.remove(sumo_id)
+            except libsumo.TraCIException:
+                pass  # already gone
+        self._sumo_ids = []
+
+    def _push(self, all_actors: bool = False) -> None:
+        """Mirror the project's poses into SUMO (vehicles by their front bumper, as SUMO places them)."""
+        e = self.ego
+        half = config.EGO_LENGTH / 2.0
+        ego_id = self._sumo_ids[0][1]
+        libsumo.vehicle.moveToXY(ego_id, "", -1, e.x + half * math.cos(e.heading), e.y + half * math.sin(e.heading),
+                                 _sumo_angle(e.heading), keepRoute=2)  # fmt: skip
+        for kind, sumo_id, idx in self._mirror:
+            if not (all_actors or self._moving[idx]):
+                continue
+            x, y = self._xy[idx]
+            h = self._heading[idx]
+            if kind == "vehicle":
+                half_car = self._length[idx] / 2.0
+                libsumo.vehicle.moveToXY(sumo_id, "", -1, x + half_car * math.cos(h), y + half_car * math.sin(h),
+                                         _sumo_angle(h), keepRoute=2)  # fmt: skip
+            else:
+                libsumo.person.moveToXY(sumo_id, "", x, y, _sumo_angle(h), keepRoute=2)
+
+    def step(self, action: int, path: Polyline | None = None) -> WorldState:
+        """Advance one step with speed ``action`` (0, 1, 2) along ``path`` (default: the lane)."""
+        if self._done:
+            raise SessionError("the episode has ended; call reset()")
+        self._executed = self.executed_action(action)
+        accel = config.ACTION_ACCELERATIONS[self._executed]
+        self._accel, self._steer = self.ego.step(accel, path if path is not None else self.route)
+        prev = self._xy
+        ego_s, _ = self.route.project(self.ego.x, self.ego.y)
+        self.actors.step(ego_s, config.STEP_LENGTH)
+        self._xy, self._heading = self.actors.poses()
+        self._velocity = (self._xy - prev) / config.STEP_LENGTH
+        try:
+            self._push()
+            libsumo.simulationStep()
+        except libsumo.TraCIException as exc:
+            raise SessionError(f"SUMO failed in {self.scene.key} at step {self.step_count}: {exc}") from exc
+        self.step_count += 1
+        self.time = self.step_count * config.STEP_LENGTH
+        state = self._state()
+        if state.safety.crash or state.goal or self.step_count >= config.MAX_STEPS:
+            self._done = True
+        return state
+
+    def executed_action(self, action: int) -> int:
+        """The action the scenario's speed band lets through (benchmark.md section 3)."""
+        band = self.scenario.speed_band if self.scenario else None
+        if band is None:
+            return action
+        if self.ego.speed < band[0] - 1e-9:
+            return 0
+        if self.ego.speed > band[1] + 1e-9:
+            return 2
+        return action
+
+    @property
+    def done(self) -> bool:
+        return self._done
+
+    def _state(self) -> WorldState:
+        e = self.ego
+        s, lat = self.route.project(e.x, e.y)
+        actors = Actors(
+            ids=self._ids,
+            roles=self._roles,
+            kind=self._kind,
+            xy=self._xy,
+            heading=self._heading,
+            velocity=self._velocity,
+            length=self._length,
+            width=self._width,
+            visible=np.ones(len(self._ids), dtype=bool),
+        )
+        vis = safety.pedestrian_visibility(e.x, e.y, e.heading, actors)
+        visible = np.ones(len(self._ids), dtype=bool)
+        visible[actors.pedestrians] = vis
+        actors = Actors(**{**actors.__dict__, "visible": visible})
+        classes = safety.road_classes_under(self.world.network.road_map, e.x, e.y, e.heading)
+        crash_with = safety.crash_check(e.x, e.y, e.heading, actors, classes)
+        peds = actors.pedestrians
+        ped_ttc = safety.time_to_collision(
+            e.x, e.y, e.heading, e.speed, actors.xy[peds], actors.velocity[peds],
+            np.full(int(peds.sum()), config.PEDESTRIAN_RADIUS),
+        )  # fmt: skip
+        sumo_hit = False
+        if self.step_count > 0:
+            ego_id = self._sumo_ids[0][1]
+            sumo_hit = any(ego_id in (c.collider, c.victim) for c in libsumo.simulation.getCollisions())
+        report = Safety(
+            crash=bool(crash_with),
+            crash_with=crash_with,
+            near_miss=not crash_with and safety.near_miss_check(e.x, e.y, e.heading, e.speed, actors),
+            ped_distance=safety.pedestrian_clearance(e.x, e.y, e.heading, actors),
+            ped_ttc=ped_ttc,
+            on_sidewalk=bool((classes == SIDEWALK).any()),
+            in_oncoming=lat < -(config.LANE_WIDTH - config.EGO_WIDTH / 2.0) and bool((classes == ROAD).any()),
+            sumo_collision=sumo_hit,
+        )
+        goal = not crash_with and math.hypot(e.x - self.goal_xy[0], e.y - self.goal_xy[1]) <= config.GOAL_TOLERANCE
+        ego_state = EgoState(e.x, e.y, e.heading, e.speed, self._accel, self._steer, s, lat)
+        return WorldState(
+            step=self.step_count,
+            time=self.time,
+            ego=ego_state,
+            actors=actors,
+            route=self.route,
+            goal_s=self.goal_s,
+            start_s=self.start_s,
+            triggered=self.actors.any_triggered(),
+            safety=report,
+            goal=goal,
+        )
+
+    @property
+    def last_executed_action(self) -> int:
+        return self._executed
