@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from hylear_sumo import config
 from hylear_sumo.agents.base import Decision, EpisodeContext
+from hylear_sumo.planning.paths import make_path_source
 from hylear_sumo.sim import safety
 from hylear_sumo.sim.world import WorldState
 
@@ -15,11 +16,15 @@ class ConstantAgent:
 
     name = "constant"
 
+    def __init__(self, path: str = "lane") -> None:
+        self.paths = make_path_source(path)
+
     def reset(self, context: EpisodeContext) -> None:
-        pass
+        self.paths.reset(context)
 
     def act(self, observation: WorldState) -> Decision:
-        return Decision(ACCELERATE)
+        plan = self.paths.plan(observation)
+        return Decision(ACCELERATE, path=plan.path, info=plan.trace_info())
 
 
 class TTCAgent:
@@ -31,15 +36,18 @@ class TTCAgent:
 
     name = "ttc"
 
-    def __init__(self, horizon: float = config.TTC_HORIZON) -> None:
+    def __init__(self, path: str = "lane", horizon: float = config.TTC_HORIZON) -> None:
+        self.paths = make_path_source(path)
         self.horizon = horizon
 
     def reset(self, context: EpisodeContext) -> None:
-        self.path = context.route
+        self.paths.reset(context)
 
     def act(self, observation: WorldState) -> Decision:
+        plan = self.paths.plan(observation)
         e = observation.ego
         centres, velocities, radii, _ = safety.cover_discs(observation.actors)
-        s0, _ = self.path.project(e.x, e.y)
-        soonest = safety.path_conflict_time(self.path, s0, e.speed, centres, velocities, radii, self.horizon)
-        return Decision(BRAKE if soonest <= self.horizon else ACCELERATE, info={"ttc": soonest})
+        s0, _ = plan.path.project(e.x, e.y)
+        soonest = safety.path_conflict_time(plan.path, s0, e.speed, centres, velocities, radii, self.horizon)
+        action = BRAKE if soonest <= self.horizon else ACCELERATE
+        return Decision(action, path=plan.path, info={"ttc": soonest, **plan.trace_info()})

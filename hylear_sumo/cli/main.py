@@ -58,6 +58,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--trigger", type=_nonnegative, help="trigger distance, m; 0 = never crosses (01-10)")
     r.add_argument("--car-speed", type=_nonnegative, help="car speed, km/h (11, 12)")
     r.add_argument("--agent", default="ttc")
+    r.add_argument("--path", default="lane", help="path source: lane, astar, hybrid")
     r.add_argument("--seed", type=int, default=0)
     r.add_argument("--json", action="store_true", help="print one JSON object")
     r.add_argument("--trace", type=_writable, help="write the per-step trace as CSV")
@@ -147,7 +148,7 @@ def cmd_run(args) -> int:
     from hylear_sumo.sim.session import Session
 
     scene = _scene_from_args(args)
-    agent = make_agent(args.agent)
+    agent = make_agent(args.agent, path=args.path)
     with sumo_messages(args), Session(fcd_file=args.fcd, seed=args.seed) as session:
         result = run_episode(scene, agent, session, seed=args.seed)
     m = result.metrics
@@ -235,13 +236,14 @@ def cmd_demo(args) -> int:
 
 def main(argv: list[str] | None = None) -> int:
     from hylear_sumo.agents import AgentError
+    from hylear_sumo.planning.paths import PathSourceError
     from hylear_sumo.scenarios.catalogue import ScenarioError
     from hylear_sumo.sim.network import NetworkError
 
     try:
         args = build_parser().parse_args(argv)
         return args.func(args)
-    except (UsageError, ScenarioError, AgentError) as exc:
+    except (UsageError, ScenarioError, AgentError, PathSourceError) as exc:
         print(f"hylear-sumo: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
     except (NetworkError, FileNotFoundError, PermissionError, IsADirectoryError) as exc:

@@ -1,0 +1,62 @@
+"""Path sources: where the ego steers. Agents ask their source for a plan every step.
+
+``lane`` follows the lane centre line. ``astar`` (one hybrid A* path on the normal cost map, as the
+"-p" baselines use) and ``hybrid`` (three paths, their risk and the rulebook's choice, as HyLEAR
+uses) register themselves in ``PATH_SOURCES`` when the planner is built.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Protocol
+
+from hylear_sumo.agents.base import EpisodeContext
+from hylear_sumo.sim.geometry import Polyline
+from hylear_sumo.sim.world import WorldState
+
+
+class PathSourceError(ValueError):
+    """An unknown path source."""
+
+
+@dataclass(frozen=True)
+class PathPlan:
+    path: Polyline
+    risk: float | None = None  # normalised perceived risk of the selected path, when known
+    rule: str | None = None  # the rule that decided the choice, when a rulebook chose
+    blocked: bool = False  # no free path was found; ``path`` is the last good one or the lane
+    candidates: tuple[Polyline, ...] = ()
+    info: dict = field(default_factory=dict)
+
+    def trace_info(self) -> dict:
+        return {"risk": self.risk, "rule": self.rule, "blocked": self.blocked, **self.info}
+
+
+class PathSource(Protocol):
+    name: str
+
+    def reset(self, context: EpisodeContext) -> None: ...
+
+    def plan(self, observation: WorldState) -> PathPlan: ...
+
+
+class LanePath:
+    """The ego's lane centre line, every step."""
+
+    name = "lane"
+
+    def reset(self, context: EpisodeContext) -> None:
+        self._plan = PathPlan(context.route)
+
+    def plan(self, observation: WorldState) -> PathPlan:
+        return self._plan
+
+
+PATH_SOURCES: dict[str, Callable[[], PathSource]] = {"lane": LanePath}
+
+
+def make_path_source(name: str) -> PathSource:
+    if name not in PATH_SOURCES:
+        raise PathSourceError(f"unknown path source {name!r}: choose one of {', '.join(PATH_SOURCES)}")
+    return PATH_SOURCES[name]()
