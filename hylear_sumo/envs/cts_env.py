@@ -1,0 +1,348 @@
+"""The benchmark as a Gymnasium environment: ``gymnasium.make("hylear_sumo/CTS-v0", ...)``.
+
+One process, one simulation
+    libsumo runs one SUMO simulation per process. Every :class:`CTSEnv` of a process therefore shares
+    that process's one :class:`~hylear_sumo.sim.session.Session`: each ``reset`` inserts its own scene
+    into it, so several envs may live in one process and be used one after the other (as
+    ``gymnasium.utils.env_checker.check_env`` does), but not interleaved: stepping an env after another
+    env of the same process has reset raises :class:`SharedSimulationError`. To run envs side by side,
+    run each in its own process: :func:`hylear_sumo.envs.make_vector_env` builds a
+    ``gymnasium.vector.AsyncVectorEnv`` (subprocesses, ``spawn`` start method) by default, and so does
+    ``gymnasium.make_vec("hylear_sumo/CTS-v0", num_envs=n)``. A ``SyncVectorEnv`` of more than one
+    CTSEnv cannot work.
+
+Spaces
+    action ``Discrete(3)``: 0 accelerate (+2.5 m/s^2), 1 maintain, 2 brake (-5 m/s^2); the ego steers
+    along the path that the path source (``path=``: ``lane``, ``astar``, ``hybrid``, whatever is
+    registered in :data:`hylear_sumo.planning.paths.PATH_SOURCES`) plans each step.
+    observation ``Dict`` of the parts chosen with ``observation=`` (default both):
+    ``image`` uint8 (84, 84, 3), the bird's-eye crop of :mod:`hylear_sumo.envs.observation`;
+    ``vector`` float32 (5,): last reward, speed / 13.89, one-hot previous action (zeros after reset).
+
+Episodes
+    The scene is drawn at each ``reset`` from the env's seeded generator (``self.np_random``) among the
+    scenes of ``split``, restricted to ``scenario`` (one id or a list) when given; ``scenes=`` gives an
+    explicit list instead, and ``reset(options={"scene": Scene or dict})`` runs one chosen scene.
+    ``terminated`` at the goal or a crash, ``truncated`` at ``max_steps`` (at most the benchmark's 500).
+    ``info`` holds the step's safety flags, the scene (as a dict), the reward terms, and at the episode's
+    end ``info["metrics"]``: the episode metrics of benchmark.md section 6, computed by the same
+    :func:`~hylear_sumo.metrics.episode.episode_metrics` on the same kind of trace as ``hylear-sumo run``
+    (the agent's decision time there is the path source's planning time here).
+"""
+
+from __future__ import annotations
+
+import os
+import time
+import weakref
+from collections.abc import Iterable, Sequence
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+
+from hylear_sumo import config
+from hylear_sumo.agents.base import EpisodeContext
+from hylear_sumo.envs.observation import (
+    OBSERVATION_IMAGE,
+    RENDER_IMAGE,
+    BirdsEyeRenderer,
+    ImageSpec,
+    Predictor,
+    constant_velocity_prediction,
+)
+from hylear_sumo.envs.reward import REWARD, TERMS, RewardConfig, step_reward
+from hylear_sumo.metrics.episode import episode_metrics
+from hylear_sumo.planning.paths import PathPlan, make_path_source
+from hylear_sumo.runner.episode import Trace
+from hylear_sumo.scenarios.catalogue import ScenarioError
+from hylear_sumo.scenarios.scenes import Scene, split_scenes
+from hylear_sumo.sim import session as session_module
+from hylear_sumo.sim.session import Session
+from hylear_sumo.sim.world import WorldState
+
+OBSERVATION_PARTS = ("image", "vector")
+N_ACTIONS = len(config.ACTION_ACCELERATIONS)
+VECTOR_SIZE = 2 + N_ACTIONS
+#: Bounds of the vector part: last reward (a crash at the limit earns -1.1 plus shaping), speed, one-hot.
+VECTOR_LOW = np.array([-2.0, 0.0] + [0.0] * N_ACTIONS, dtype=np.float32)
+VECTOR_HIGH = np.array([2.0, 1.0] + [1.0] * N_ACTIONS, dtype=np.float32)
+
+
+class SharedSimulationError(RuntimeError):
+    """Two envs of one process were interleaved: libsumo has one simulation per process."""
+
+
+class _Shared:
+    """The process's one session and the env whose episode it holds."""
+
+    session: Session | None = None
+    pid: int | None = None
+    owner: weakref.ref | None = None
+    users: weakref.WeakSet = weakref.WeakSet()
+
+
+def _session_for(env: CTSEnv) -> Session:
+    s = _Shared.session
+    # a session another part of the program closed (a new Session closes the old), or one inherited
+    # from a parent process by fork, cannot be used: start this process's own
+    if s is None or s not in session_module._ACTIVE or _Shared.pid != os.getpid():
+        _Shared.session = s = Session()
+        _Shared.pid = os.getpid()
+    _Shared.owner = weakref.ref(env)
+    return s
+
+
+def _release(env: CTSEnv) -> None:
+    _Shared.users.discard(env)
+    if _Shared.owner is not None and _Shared.owner() is env:
+        _Shared.owner = None
+    if not len(_Shared.users) and _Shared.session is not None and _Shared.pid == os.getpid():
+        _Shared.session.close()
+        _Shared.session = None
+
+
+def _as_scene(value) -> Scene:
+    if isinstance(value, Scene):
+        return value
+    if isinstance(value, dict):
+        return Scene(**value)
+    raise TypeError(f"a scene must be a Scene or a dict of its fields, got {type(value).__name__}")
+
+
+def resolve_scenes(scenario=None, split: str = "train", scenes: Iterable | None = None) -> list[Scene]:
+    """The scenes an env draws from (see the module docstring); raises ``ScenarioError`` if none."""
+    if scenes is not None:
+        out = [_as_scene(s) for s in scenes]
+        if not out:
+            raise ScenarioError("scenes= is empty")
+        return out
+    ids = None
+    if scenario is not None:
+        ids = [str(scenario)] if isinstance(scenario, (str, int)) else [str(s) for s in scenario]
+    out = split_scenes(split, ids)
+    if not out:
+        raise ScenarioError(f"split {split!r} holds no scene of scenario(s) {', '.join(ids or [])} "
+                            "(10-12 are in the test and quick splits only)")  # fmt: skip
+    return out
+
+
+class CTSEnv(gym.Env):
+    """The critical traffic scenarios of HyLEAR on SUMO, as a Gymnasium env (see the module docstring)."""
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": int(round(1.0 / config.STEP_LENGTH))}
+
+    def __init__(
+        self,
+        scenario: str | int | Sequence[str | int] | None = None,
+        split: str = "train",
+        path: str = "lane",
+        observation: str | Sequence[str] = OBSERVATION_PARTS,
+        max_steps: int = config.MAX_STEPS,
+        render_mode: str | None = None,
+        scenes: Iterable[Scene | dict] | None = None,
+        reward: RewardConfig = REWARD,
+        image: ImageSpec = OBSERVATION_IMAGE,
+        predictor: Predictor = constant_velocity_prediction,
+    ) -> None:
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
+        parts = (observation,) if isinstance(observation, str) else tuple(observation)
+        bad = [p for p in parts if p not in OBSERVATION_PARTS]
+        if bad or not parts or len(set(parts)) != len(parts):
+            raise ValueError(f"observation must name some of {OBSERVATION_PARTS} once each, got {parts}")
+        if not 1 <= int(max_steps) <= config.MAX_STEPS:
+            raise ValueError(f"max_steps must be in [1, {config.MAX_STEPS}], got {max_steps}")
+        self.scenes = resolve_scenes(scenario, split, scenes)
+        self.path_source_name = path
+        self._paths = make_path_source(path)  # PathSourceError (a ValueError) names the registered ones
+        self.parts = parts
+        self.max_steps = int(max_steps)
+        self.render_mode = render_mode
+        self.reward_config = reward
+        self.image_spec = image
+        self.predictor = predictor
+        obs_spaces = {}
+        if "image" in parts:
+            obs_spaces["image"] = spaces.Box(0, 255, image.shape, dtype=np.uint8)
+        if "vector" in parts:
+            obs_spaces["vector"] = spaces.Box(VECTOR_LOW, VECTOR_HIGH, dtype=np.float32)
+        self.observation_space = spaces.Dict(obs_spaces)
+        self.action_space = spaces.Discrete(N_ACTIONS)
+        self._renderers: dict[tuple[str, ImageSpec], BirdsEyeRenderer] = {}
+        self._session: Session | None = None
+        self._state: WorldState | None = None
+        self._done = True
+        self._closed = False
+        _Shared.users.add(self)
+
+    # --- gymnasium API -------------------------------------------------------------------------------------
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        if self._closed:
+            raise RuntimeError("this env is closed")
+        options = options or {}
+        if options.get("scene") is not None:
+            scene = _as_scene(options["scene"])
+        else:
+            scene = self.scenes[int(self.np_random.integers(len(self.scenes)))]
+        episode_seed = int(self.np_random.integers(2**31 - 1))
+        self._session = session = _session_for(self)
+        state = session.reset(scene)
+        self.scene = scene
+        self._context = EpisodeContext(scene=scene, scenario=session.scenario, seed=episode_seed,
+                                       network=session.world.network, route=session.route,
+                                       start_s=session.start_s, goal_s=session.goal_s)  # fmt: skip
+        self._paths.reset(self._context)
+        self._route_length = session.goal_s - session.start_s
+        self._trace = Trace(actor_ids=state.actors.ids)
+        self._trace.record(state, state.ego.speed, -1, -1, 0.0)
+        n = self.max_steps + 1
+        self._ego_hist = np.zeros((n, 2))
+        self._actor_hist = np.zeros((n, len(state.actors), 2))
+        self._visible_hist = np.zeros((n, len(state.actors)), dtype=bool)
+        self._hist_len = 0
+        self._remember(state)
+        self._last_reward = 0.0
+        self._prev_action: int | None = None
+        self._executed = -1
+        self._terms = dict.fromkeys(TERMS, 0.0)
+        self._state = state
+        self._done = False
+        self._plan_next(state)
+        return self._observation(), self._info(state, None)
+
+    def step(self, action):
+        if self._done or self._state is None:
+            raise RuntimeError("the episode has ended (or never began): call reset()")
+        owner = _Shared.owner() if _Shared.owner is not None else None
+        if owner is not self or _Shared.session is not self._session or os.getpid() != _Shared.pid:
+            raise SharedSimulationError(
+                "another CTSEnv in this process has reset the shared simulation since this env's reset: libsumo "
+                "runs one simulation per process, so run envs side by side in subprocesses "
+                "(hylear_sumo.envs.make_vector_env / gymnasium.vector.AsyncVectorEnv)"
+            )
+        action = int(action)
+        if not 0 <= action < N_ACTIONS:
+            raise ValueError(f"action must be in [0, {N_ACTIONS}), got {action}")
+        session = self._session
+        speed_before = self._state.ego.speed
+        plan = self._plan
+        state = session.step(action, plan.path)
+        self._executed = session.last_executed_action
+        self._trace.record(state, speed_before, action, self._executed, self._plan_ms, plan.trace_info())
+        sf = state.safety
+        d_goal = session.goal_s - state.ego.s
+        reward, self._terms = step_reward(
+            crash=sf.crash, goal=state.goal, impact_speed=speed_before, d_goal=d_goal,
+            route_length=self._route_length, on_sidewalk=sf.on_sidewalk, action=action,
+            previous_action=self._prev_action, speed_before=speed_before, cfg=self.reward_config,
+        )  # fmt: skip
+        terminated = bool(sf.crash or state.goal)
+        truncated = not terminated and (state.step >= self.max_steps or session.done)
+        self._done = terminated or truncated
+        self._last_reward = reward
+        self._prev_action = action
+        self._state = state
+        self._remember(state)
+        if not self._done:
+            self._plan_next(state)
+        info = self._info(state, episode_metrics(self._trace).to_dict() if self._done else None)
+        return self._observation(), reward, terminated, truncated, info
+
+    def render(self):
+        if self.render_mode != "rgb_array" or self._state is None:
+            return None
+        return self._draw(RENDER_IMAGE)
+
+    def close(self) -> None:
+        if not self._closed:
+            self._closed = True
+            _release(self)
+        self._session = None
+        super().close()
+
+    # --- parts ----------------------------------------------------------------------------------------------
+    @property
+    def sim_pid(self) -> int | None:
+        """The id of the process that runs this env's simulation (None before the first reset)."""
+        return _Shared.pid if self._session is not None else None
+
+    @property
+    def state(self) -> WorldState | None:
+        """The full world state of the last step (for analysis; the agent's view is the observation)."""
+        return self._state
+
+    @property
+    def plan(self) -> PathPlan:
+        """The path source's plan that the next step follows."""
+        return self._plan
+
+    def _plan_next(self, state: WorldState) -> None:
+        t0 = time.perf_counter()
+        self._plan = self._paths.plan(state.observed())
+        self._plan_ms = (time.perf_counter() - t0) * 1e3
+
+    def _remember(self, state: WorldState) -> None:
+        k = self._hist_len
+        self._ego_hist[k] = (state.ego.x, state.ego.y)
+        if len(state.actors):
+            self._actor_hist[k] = state.actors.xy
+            self._visible_hist[k] = state.actors.visible
+        self._hist_len = k + 1
+
+    def _renderer(self, spec: ImageSpec) -> BirdsEyeRenderer:
+        key = (self._session.layout, spec)
+        if key not in self._renderers:
+            self._renderers[key] = BirdsEyeRenderer(self._session.world.network.road_map, spec)
+        return self._renderers[key]
+
+    def _draw(self, spec: ImageSpec) -> np.ndarray:
+        state = self._state
+        e = state.ego
+        observed = state.observed()
+        k = self._hist_len
+        peds = np.flatnonzero(state.actors.pedestrians & state.actors.visible)
+        past = [self._actor_hist[:k, i][self._visible_hist[:k, i]] for i in peds]
+        seen_peds = observed.actors.subset(observed.actors.pedestrians)
+        predicted = self.predictor(seen_peds, spec.prediction_horizon) if len(seen_peds) else []
+        return self._renderer(spec).draw(
+            (e.x, e.y, e.heading), actors=observed.actors, ego_past=self._ego_hist[:k],
+            planned=self._plan.path, ped_past=past, ped_predicted=predicted,
+        )  # fmt: skip
+
+    def _observation(self) -> dict[str, np.ndarray]:
+        obs = {}
+        if "image" in self.parts:
+            obs["image"] = self._draw(self.image_spec)
+        if "vector" in self.parts:
+            vec = np.zeros(VECTOR_SIZE, dtype=np.float32)
+            vec[0] = np.clip(self._last_reward, VECTOR_LOW[0], VECTOR_HIGH[0])
+            vec[1] = min(max(self._state.ego.speed / config.SPEED_LIMIT, 0.0), 1.0)
+            if self._prev_action is not None:
+                vec[2 + self._prev_action] = 1.0
+            obs["vector"] = vec
+        return obs
+
+    def _info(self, state: WorldState, metrics: dict | None) -> dict:
+        sf = state.safety
+        info = {
+            "scene": self.scene.to_dict(),
+            "scene_key": self.scene.key,
+            "step": state.step,
+            "crash": sf.crash,
+            "crash_with": sf.crash_with,
+            "near_miss": sf.near_miss,
+            "goal": state.goal,
+            "on_sidewalk": sf.on_sidewalk,
+            "in_oncoming": sf.in_oncoming,
+            "sumo_collision": sf.sumo_collision,
+            "triggered": state.triggered,
+            "min_ped_distance": float(sf.ped_distance.min()) if sf.ped_distance.size else float("inf"),
+            "min_ped_ttc": float(sf.ped_ttc.min()) if sf.ped_ttc.size else float("inf"),
+            "executed_action": self._executed,
+            "reward_terms": dict(self._terms),
+        }
+        if metrics is not None:
+            info["metrics"] = metrics
+        return info
