@@ -216,9 +216,10 @@ class CTSEnv(gym.Env):
         if self._done or self._state is None:
             raise RuntimeError("the episode has ended (or never began): call reset()")
         owner = _Shared.owner() if _Shared.owner is not None else None
-        if owner is not self or _Shared.session is not self._session or os.getpid() != _Shared.pid:
+        taken = self._session not in session_module._ACTIVE  # a Session made elsewhere took libsumo over
+        if owner is not self or _Shared.session is not self._session or os.getpid() != _Shared.pid or taken:
             raise SharedSimulationError(
-                "another CTSEnv in this process has reset the shared simulation since this env's reset: libsumo "
+                "another CTSEnv (or Session) in this process has used the simulation since this env's reset: libsumo "
                 "runs one simulation per process, so run envs side by side in subprocesses "
                 "(hylear_sumo.envs.make_vector_env / gymnasium.vector.AsyncVectorEnv)"
             )
