@@ -188,17 +188,14 @@ class BirdsEyeRenderer:
         img[row, col] = colour
 
     def _draw_path(self, img: np.ndarray, ego, pts: np.ndarray, colour) -> None:
-        """A polyline through ``pts``, densified so that consecutive samples fall on touching pixels."""
-        if len(pts) == 0:
-            return
+        """A polyline through ``pts``, resampled by arc length so that no pixel is skipped."""
         if len(pts) > 1:
-            seg = np.diff(pts, axis=0)
-            n = np.maximum(np.ceil(np.hypot(seg[:, 0], seg[:, 1]) / (self.spec.resolution * self.spec.path_spacing)), 1)
-            n = n.astype(np.intp)
-            starts = np.repeat(pts[:-1], n, axis=0)
-            steps = np.repeat(seg / n[:, None], n, axis=0)
-            k = np.arange(int(n.sum())) - np.repeat(np.cumsum(n) - n, n)
-            pts = np.vstack([starts + steps * k[:, None], pts[-1:]])
+            seg = np.hypot(np.diff(pts[:, 0]), np.diff(pts[:, 1]))
+            cum = np.empty(len(pts))
+            cum[0] = 0.0
+            np.cumsum(seg, out=cum[1:])
+            s = np.append(np.arange(0.0, cum[-1], self.spec.resolution * self.spec.path_spacing), cum[-1])
+            pts = np.column_stack([np.interp(s, cum, pts[:, 0]), np.interp(s, cum, pts[:, 1])])
         self._draw_points(img, ego, pts, colour)
 
     def _window(self, f: float, l_: float, radius: float):

@@ -1,4 +1,8 @@
-"""``hylear-sumo perf env``: env steps per second beside bare libsumo, in one run, and reset costs."""
+"""``hylear-sumo perf env``: env steps per second beside bare libsumo, in one run, and reset costs.
+
+Also the Gymnasium env (``hylear_sumo/CTS-v0`` with the image and vector observation, the lane path,
+the same scene and always-accelerate actions): steps per second through ``reset``/``step``.
+"""
 
 from __future__ import annotations
 
@@ -46,6 +50,7 @@ def measure_env(min_steps: int = 6000, repeats: int = 3) -> dict:
                 libsumo.simulation.load(args)
             load_ms.append((time.perf_counter() - t0) / 5 * 1e3)
             session.layout = None  # the reload dropped the actors: make the next reset re-insert them
+    gym_rates, image_ms = measure_gym(min_steps, repeats)
     env, bare = max(env_rates), max(bare_rates)
     return {
         "scene": PERF_SCENE.key,
@@ -56,9 +61,41 @@ def measure_env(min_steps: int = 6000, repeats: int = 3) -> dict:
         "reset_ms": round(min(reset_ms), 3),
         "reload_ms": round(min(load_ms), 3),
         "reset_ms_median": round(statistics.median(reset_ms), 3),
+        "gym_steps_per_s": round(max(gym_rates), 1),
+        "gym_observation": "image+vector",
+        "gym_image_ms": round(min(image_ms), 4),
+        "ratio_env_over_gym": round(env / max(gym_rates), 2),
         "python": platform.python_version(),
         "machine": platform.machine(),
     }
+
+
+def measure_gym(min_steps: int, repeats: int) -> tuple[list[float], list[float]]:
+    """Steps/s of the Gymnasium env (image + vector observation) and ms per observation image."""
+    from hylear_sumo.envs import CTSEnv
+
+    rates, image_ms = [], []
+    env = CTSEnv(scenes=[PERF_SCENE], observation=("image", "vector"))
+    try:
+        env.reset(seed=0)
+        for _ in range(repeats):
+            steps = 0
+            t0 = time.perf_counter()
+            while steps < min_steps:
+                env.reset()
+                done = False
+                while not done:
+                    _, _, terminated, truncated, _ = env.step(0)
+                    done = terminated or truncated
+                    steps += 1
+            rates.append(steps / (time.perf_counter() - t0))
+            t0 = time.perf_counter()
+            for _ in range(200):
+                env._draw(env.image_spec)
+            image_ms.append((time.perf_counter() - t0) / 200 * 1e3)
+    finally:
+        env.close()
+    return rates, image_ms
 
 
 def format_env(r: dict) -> str:
@@ -70,5 +107,7 @@ def format_env(r: dict) -> str:
             f"  ratio bare / env:                      {r['ratio_bare_over_env']:>10.2f}",
             f"  reset without restart (re-insert):     {r['reset_ms']:>10.3f} ms",
             f"  reset by simulation.load (reload):     {r['reload_ms']:>10.3f} ms",
+            f"  gym steps/s (CTS-v0, {r['gym_observation']}):  {r['gym_steps_per_s']:>10.0f}",
+            f"  gym observation image:                 {r['gym_image_ms']:>10.3f} ms",
         ]
     )
