@@ -4,4 +4,5 @@
     <route id="ego_main" edges="WX XJ"/>
     <route id="ego_away" edges="JX XW"/>
     <route id="ego_left" edges="WX XJ JC CN"/>
+    <route id="pedestrians_tjunction" edges="WX XJ"/>
 </routes>

@@ -37,7 +37,6 @@ class PedestrianSpec:
     stops: bool  # stops at ``cross_to``; else walks on
     walk_before: Literal[-1, 0, 1] = 0  # before the trigger: -1 toward the ego, +1 with it, 0 stands
     anchor: str | None = None  # node id whose projection onto the route is "ahead = 0"
-    sidewalk_edge: str = ""  # SUMO edge where the person is inserted (it is then moved by the script)
 
 
 CarRole = Literal["parked", "oncoming", "yielding", "wrong_way"]
@@ -78,12 +77,12 @@ _TJ_LEFT = ("WX", "XJ", "JC", "CN")
 _EGO_START = 20.0  # straight layout: the ego starts 20 m from the road's west end
 
 
-def _far_crossing(**kw) -> PedestrianSpec:
-    return PedestrianSpec(ahead=70.0, lat=-6.5, cross_to=3.0, stops=True, sidewalk_edge="XW", **kw)
+def _far_crossing() -> PedestrianSpec:
+    return PedestrianSpec(ahead=70.0, lat=-6.5, cross_to=3.0, stops=True)
 
 
-def _near_crossing(**kw) -> PedestrianSpec:
-    return PedestrianSpec(ahead=70.0, lat=4.0, cross_to=-8.0, stops=True, sidewalk_edge="WX", **kw)
+def _near_crossing() -> PedestrianSpec:
+    return PedestrianSpec(ahead=70.0, lat=4.0, cross_to=-8.0, stops=True)
 
 
 def _parked(ahead: float, lat: float, facing_ego: bool) -> CarSpec:
@@ -103,7 +102,7 @@ SCENARIOS: dict[str, Scenario] = {
                  _far_crossing()),
         Scenario("03", "crossing from the far side behind a parked car", "far side, behind a parked car",
                  "straight", _straight_ego, "ego_straight",
-                 PedestrianSpec(ahead=67.0, lat=-5.0, cross_to=3.0, stops=True, sidewalk_edge="XW"),
+                 PedestrianSpec(ahead=67.0, lat=-5.0, cross_to=3.0, stops=True),
                  cars=(_parked(64.0, -5.0, True),)),
         Scenario("04", "crossing from the near side", "near side", "straight", _straight_ego,
                  "ego_straight", _near_crossing()),
@@ -112,24 +111,21 @@ SCENARIOS: dict[str, Scenario] = {
         Scenario("06", "crossing from the far sidewalk after walking toward the car",
                  "far sidewalk, walking toward the car", "tjunction",
                  EgoRoute(_TJ_AWAY, length=118.0), "ego_away",
-                 PedestrianSpec(ahead=70.0, lat=-8.0, cross_to=3.0, stops=True, walk_before=-1,
-                                sidewalk_edge="XJ")),
+                 PedestrianSpec(ahead=70.0, lat=-8.0, cross_to=3.0, stops=True, walk_before=-1)),
         Scenario("07", "crossing from the near side behind a car parked half on the sidewalk",
                  "near side, behind a parked car", "straight", _straight_ego, "ego_straight",
-                 PedestrianSpec(ahead=67.0, lat=3.0, cross_to=-8.0, stops=True, sidewalk_edge="WX"),
+                 PedestrianSpec(ahead=67.0, lat=3.0, cross_to=-8.0, stops=True),
                  cars=(_parked(64.0, 3.0, False),)),
         Scenario("08", "crossing from the near side behind a car parked on the sidewalk",
                  "near side, behind a parked car", "straight", _straight_ego, "ego_straight",
-                 PedestrianSpec(ahead=67.0, lat=4.3, cross_to=-8.0, stops=True, sidewalk_edge="WX"),
+                 PedestrianSpec(ahead=67.0, lat=4.3, cross_to=-8.0, stops=True),
                  cars=(_parked(64.0, 4.3, False),)),
         Scenario("09", "crossing after a left turn", "after a left turn", "tjunction",
                  EgoRoute(_TJ_LEFT, length=190.0, start=32.5), "ego_left",
-                 PedestrianSpec(ahead=0.0, lat=2.5, cross_to=-1000.0, stops=False, anchor="C",
-                                sidewalk_edge="JC")),
+                 PedestrianSpec(ahead=0.0, lat=2.5, cross_to=-1000.0, stops=False, anchor="C")),
         Scenario("10", "crossing with oncoming traffic", "with oncoming traffic", "straight",
                  _straight_ego, "ego_straight",
-                 PedestrianSpec(ahead=40.0, lat=2.5, cross_to=-1000.0, stops=False, walk_before=1,
-                                sidewalk_edge="WX"),
+                 PedestrianSpec(ahead=40.0, lat=2.5, cross_to=-1000.0, stops=False, walk_before=1),
                  cars=(CarSpec("yielding", 140.0, -4.0, True, "oncoming_straight", config.YIELD_CAR_SPEED),),
                  speed_band=config.BAND_10),
         Scenario("11", "wrong-way driver with a blocked escape lane", "wrong-way driver", "straight",

@@ -14,6 +14,7 @@ import numpy as np
 
 from hylear_sumo import config
 from hylear_sumo.sim.geometry import (
+    Polyline,
     box_corners,
     boxes_overlap,
     disc_box_distance,
@@ -21,7 +22,6 @@ from hylear_sumo.sim.geometry import (
     segments_hit_boxes,
     to_local,
 )
-from hylear_sumo.sim.geometry import Polyline
 from hylear_sumo.sim.network import OFFROAD, RoadMap
 from hylear_sumo.sim.world import Actors
 
@@ -78,7 +78,9 @@ def crash_check(x: float, y: float, heading: float, actors: Actors, road_classes
             return actors.ids[np.flatnonzero(peds)[hit[0]]]
     veh = actors.vehicles
     if veh.any():
-        corners = box_corners(actors.xy[veh, 0], actors.xy[veh, 1], actors.heading[veh], actors.length[veh], actors.width[veh])
+        corners = box_corners(
+            actors.xy[veh, 0], actors.xy[veh, 1], actors.heading[veh], actors.length[veh], actors.width[veh]
+        )
         ego = box_corners(np.float64(x), np.float64(y), np.float64(heading), _L, _W)
         hit = np.flatnonzero(boxes_overlap(ego, corners))
         if hit.size:
@@ -184,13 +186,9 @@ def driver_eye(x: float, y: float, heading: float) -> tuple[float, float]:
     return x + f * c - left * s, y + f * s + left * c
 
 
-_RIM = np.array(
-    [[0.0, 0.0]]
-    + [
-        [math.cos(2 * math.pi * k / config.VISIBILITY_RIM_POINTS), math.sin(2 * math.pi * k / config.VISIBILITY_RIM_POINTS)]
-        for k in range(config.VISIBILITY_RIM_POINTS)
-    ]
-)
+_RIM_ANGLES = 2 * np.pi * np.arange(config.VISIBILITY_RIM_POINTS) / config.VISIBILITY_RIM_POINTS
+#: The disc's centre and points on its rim, as unit offsets.
+_RIM = np.vstack([[0.0, 0.0], np.column_stack([np.cos(_RIM_ANGLES), np.sin(_RIM_ANGLES)])])
 
 
 def pedestrian_visibility(x: float, y: float, heading: float, actors: Actors) -> np.ndarray:

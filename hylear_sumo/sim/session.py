@@ -90,7 +90,7 @@ class Session:
     """Runs scenes on libsumo. ``reset(scene)`` then ``step(action, path)`` until the episode ends."""
 
     def __init__(self, fcd_file: Path | None = None, log_file: Path | None = None, seed: int = 0) -> None:
-        for other in list(_ACTIVE):
+        for other in list(_ACTIVE):  # libsumo runs one simulation per process
             other.close()
         self.fcd_file = fcd_file
         self.log_file = log_file
@@ -98,7 +98,7 @@ class Session:
         self.layout: str | None = None
         self.worlds: dict[str, LayoutWorld] = {}
         self._started = False
-        self._sumo_ids: list[tuple[str, str]] = []  # (kind, id) in SUMO for the current episode
+        self._sumo_ids: list[str] = []  # SUMO vehicle ids of the current episode, the ego first
         self._episode = 0
         self.scenario: Scenario | None = None
         self.scene: Scene | None = None
@@ -121,9 +121,12 @@ class Session:
             self.worlds[layout] = LayoutWorld(Network(layout))
 
     def close(self) -> None:
+        """Closes SUMO; a later ``reset`` starts it again (another Session may have taken over)."""
         if self._started:
             libsumo.close()
             self._started = False
+        self.layout = None
+        self._sumo_ids = []
         if self in _ACTIVE:
             _ACTIVE.remove(self)
 
@@ -141,6 +144,10 @@ class Session:
     # --- episodes --------------------------------------------------------------------------------------
     def reset(self, scene: Scene) -> WorldState:
         scenario = get_scenario(scene.scenario)
+        if self not in _ACTIVE:  # another Session took libsumo over: take it back
+            for other in list(_ACTIVE):
+                other.close()
+            _ACTIVE.append(self)
         if scenario.layout != self.layout:
             self._load_layout(scenario.layout)
         else:
@@ -183,9 +190,11 @@ class Session:
         ego_route = self.scenario.ego_sumo_route
         slots: dict[str, int] = {}
         try:
-            libsumo.vehicle.add(ego_id, ego_route, typeID="ego", depart="now", departLane="1", departPos="1", departSpeed="0")
-            self._sumo_ids = [("vehicle", ego_id)]
-            self._mirror = []  # (kind, SUMO id, index into the actor arrays)
+            libsumo.vehicle.add(
+                ego_id, ego_route, typeID="ego", depart="now", departLane="1", departPos="1", departSpeed="0"
+            )
+            self._sumo_ids = [ego_id]
+            self._mirror: list[tuple[str, int]] = []  # (SUMO id, index into the actor arrays)
             n_ped = len(self.actors.pedestrians)
             for j, (car_id, car) in enumerate(zip(self._ids[n_ped:], self.actors.cars)):
                 sumo_id = f"{car_id}.{ep}"
@@ -197,36 +206,33 @@ class Session:
                 libsumo.vehicle.add(sumo_id, car.spec.sumo_route, typeID="parked" if parked else "car", depart="now",
                                     departLane="0" if parked else "1", departPos=str(5.0 + 6.0 * k),
                                     departSpeed="0")  # fmt: skip
-                self._sumo_ids.append(("vehicle", sumo_id))
-                self._mirror.append(("vehicle", sumo_id, n_ped + j))
-            for j, (ped_id, ped) in enumerate(zip(self._ids, self.actors.pedestrians)):
+                self._sumo_ids.append(sumo_id)
+                self._mirror.append((sumo_id, n_ped + j))
+            for j, ped_id in enumerate(self._ids[:n_ped]):
+                # pedestrians are mirrored as small vehicles of type "pedestrian" (docs/decisions.md:
+                # person.moveToXY crashes SUMO 1.28 between crossings and walking areas)
                 sumo_id = f"{ped_id}.{ep}"
-                libsumo.person.add(sumo_id, ped.spec.sidewalk_edge, pos=1.0, depart=libsumo.simulation.getTime(),
-                                   typeID="pedestrian")  # fmt: skip
-                libsumo.person.appendWaitingStage(sumo_id, 1.0e7)
-                self._sumo_ids.append(("person", sumo_id))
-                self._mirror.append(("person", sumo_id, j))
+                libsumo.vehicle.add(sumo_id, f"pedestrians_{self.layout}", typeID="pedestrian", depart="now",
+                                    departLane="1", departPos=str(60.0 + 6.0 * j), departSpeed="0")  # fmt: skip
+                self._sumo_ids.append(sumo_id)
+                self._mirror.append((sumo_id, j))
             libsumo.simulationStep()
-            missing = [i for k, i in self._sumo_ids if k == "vehicle" and i not in libsumo.vehicle.getIDList()]
+            missing = [i for i in self._sumo_ids if i not in libsumo.vehicle.getIDList()]
             if missing:
                 raise SessionError(f"SUMO did not insert {missing}")
-            for kind, sumo_id in self._sumo_ids:
-                if kind == "vehicle":
-                    libsumo.vehicle.setSpeedMode(sumo_id, 0)
-                    libsumo.vehicle.setLaneChangeMode(sumo_id, 0)
-                    libsumo.vehicle.setSpeed(sumo_id, 0.0)
+            for sumo_id in self._sumo_ids:
+                libsumo.vehicle.setSpeedMode(sumo_id, 0)
+                libsumo.vehicle.setLaneChangeMode(sumo_id, 0)
+                libsumo.vehicle.setSpeed(sumo_id, 0.0)
             self._push(all_actors=True)
             libsumo.simulationStep()
         except libsumo.TraCIException as exc:
             raise SessionError(f"SUMO refused the scene {self.scene.key}: {exc}") from exc
 
     def _remove_actors(self) -> None:
-        for kind, sumo_id in self._sumo_ids:
+        for sumo_id in self._sumo_ids:
             try:
-                if kind == "vehicle":
-                    libsumo.vehicle.remove(sumo_id)
-                else:
-                    libsumo.person.remove(sumo_id)
+                libsumo.vehicle.remove(sumo_id)
             except libsumo.TraCIException:
                 pass  # already gone
         self._sumo_ids = []
@@ -235,20 +241,17 @@ class Session:
         """Mirror the project's poses into SUMO (vehicles by their front bumper, as SUMO places them)."""
         e = self.ego
         half = config.EGO_LENGTH / 2.0
-        ego_id = self._sumo_ids[0][1]
+        ego_id = self._sumo_ids[0]
         libsumo.vehicle.moveToXY(ego_id, "", -1, e.x + half * math.cos(e.heading), e.y + half * math.sin(e.heading),
                                  _sumo_angle(e.heading), keepRoute=2)  # fmt: skip
-        for kind, sumo_id, idx in self._mirror:
+        for sumo_id, idx in self._mirror:
             if not (all_actors or self._moving[idx]):
                 continue
             x, y = self._xy[idx]
             h = self._heading[idx]
-            if kind == "vehicle":
-                half_car = self._length[idx] / 2.0
-                libsumo.vehicle.moveToXY(sumo_id, "", -1, x + half_car * math.cos(h), y + half_car * math.sin(h),
-                                         _sumo_angle(h), keepRoute=2)  # fmt: skip
-            else:
-                libsumo.person.moveToXY(sumo_id, "", x, y, _sumo_angle(h), keepRoute=2)
+            half = self._length[idx] / 2.0
+            libsumo.vehicle.moveToXY(sumo_id, "", -1, x + half * math.cos(h), y + half * math.sin(h),
+                                     _sumo_angle(h), keepRoute=2)  # fmt: skip
 
     def step(self, action: int, path: Polyline | None = None) -> WorldState:
         """Advance one step with speed ``action`` (0, 1, 2) along ``path`` (default: the lane)."""
@@ -316,7 +319,7 @@ class Session:
         )  # fmt: skip
         sumo_hit = False
         if self.step_count > 0:
-            ego_id = self._sumo_ids[0][1]
+            ego_id = self._sumo_ids[0]
             sumo_hit = any(ego_id in (c.collider, c.victim) for c in libsumo.simulation.getCollisions())
         report = Safety(
             crash=bool(crash_with),
