@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from hylear_sumo import config
 from hylear_sumo.agents.base import Decision, EpisodeContext
-from hylear_sumo.planning.paths import make_path_source
+from hylear_sumo.planning.paths import make_path_source, must_hold
 from hylear_sumo.sim import safety
 from hylear_sumo.sim.world import WorldState
 
@@ -49,5 +49,5 @@ class TTCAgent:
         centres, velocities, radii, _ = safety.cover_discs(observation.actors)
         s0, _ = plan.path.project(e.x, e.y)
         soonest = safety.path_conflict_time(plan.path, s0, e.speed, centres, velocities, radii, self.horizon)
-        action = BRAKE if soonest <= self.horizon else ACCELERATE
+        action = BRAKE if soonest <= self.horizon or must_hold(plan, e.s, e.speed) else ACCELERATE
         return Decision(action, path=plan.path, info={"ttc": soonest, **plan.trace_info()})

@@ -33,6 +33,18 @@ class PathPlan:
         return {"risk": self.risk, "rule": self.rule, "blocked": self.blocked, **self.info}
 
 
+def must_hold(plan: PathPlan, ego_s: float, speed: float) -> bool:
+    """True when a blocked plan asks the ego to hold at ``info["stop_s"]`` (route arc) and braking
+    now is needed to stop there (the planner's hold point, from where it can still pull out)."""
+    stop_s = plan.info.get("stop_s") if plan.blocked else None
+    if stop_s is None:
+        return False
+    from hylear_sumo import config
+
+    braking = speed * speed / (2.0 * -config.BRAKE) + speed * config.STEP_LENGTH
+    return stop_s - ego_s <= braking + 0.2
+
+
 class PathSource(Protocol):
     name: str
 
@@ -53,7 +65,19 @@ class LanePath:
         return self._plan
 
 
-PATH_SOURCES: dict[str, Callable[[], PathSource]] = {"lane": LanePath}
+def _astar() -> PathSource:
+    from hylear_sumo.planning.planner import AStarPath
+
+    return AStarPath()
+
+
+def _hybrid() -> PathSource:
+    from hylear_sumo.planning.planner import HybridPath
+
+    return HybridPath()
+
+
+PATH_SOURCES: dict[str, Callable[[], PathSource]] = {"lane": LanePath, "astar": _astar, "hybrid": _hybrid}
 
 
 def make_path_source(name: str) -> PathSource:
