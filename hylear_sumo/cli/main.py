@@ -90,7 +90,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 #: Modules that add their own subcommands: each has ``register(sub, perf_sub, parser_class)`` adding
 #: parsers to the top-level and the ``perf`` subparsers, each parser with ``set_defaults(func=...)``.
-COMMAND_MODULES: tuple[str, ...] = ("hylear_sumo.cli.planning",)
+COMMAND_MODULES: tuple[str, ...] = ("hylear_sumo.cli.bench", "hylear_sumo.cli.planning")
 
 
 def add_log_options(p: argparse.ArgumentParser) -> None:
@@ -197,41 +197,12 @@ def cmd_networks(args) -> int:
 
 
 def cmd_demo(args) -> int:
-    import pandas as pd
-
-    from hylear_sumo.agents import make_agent
-    from hylear_sumo.runner.episode import run_episode
-    from hylear_sumo.scenarios.scenes import split_scenes
-    from hylear_sumo.sim.session import Session
+    """A short batch of the reference agents on 2 workers (``hylear-sumo bench``), then Table 1."""
+    from hylear_sumo.cli.bench import run_demo
 
     if args.per_scenario < 1:
         raise UsageError("--per-scenario must be at least 1")
-    scenes = split_scenes("quick")
-    by_scenario: dict[str, list] = {}
-    for scene in scenes:
-        by_scenario.setdefault(scene.scenario, []).append(scene)
-    chosen = [s for group in by_scenario.values() for s in group[:: max(len(group) // args.per_scenario, 1)][: args.per_scenario]]
-    rows = []
-    with sumo_messages(args), Session() as session:
-        for name in ("constant", "ttc"):
-            agent = make_agent(name)
-            for scene in chosen:
-                m = run_episode(scene, agent, session).metrics
-                rows.append({"agent": name, "scenario": scene.scenario, "crash": m.crash, "near_miss": m.near_miss,
-                             "goal": m.goal, "ttg": m.ttg, "jerk": m.jerk, "exec_ms": m.exec_ms})  # fmt: skip
-    df = pd.DataFrame(rows)
-    table = df.groupby(["agent"]).agg(
-        episodes=("crash", "size"),
-        crash_pct=("crash", lambda s: 100 * s.mean()),
-        near_miss_pct=("near_miss", lambda s: 100 * s.mean()),
-        goal_pct=("goal", lambda s: 100 * s.mean()),
-        ttg_s=("ttg", "mean"),
-        jerk=("jerk", "mean"),
-        exec_ms=("exec_ms", "mean"),
-    )
-    print(f"demo: {len(chosen)} scenes of the quick split ({args.per_scenario} per scenario), reference agents")
-    print(table.round(3).to_string())
-    return 0
+    return run_demo(args.per_scenario, workers=2, log_file=args.log, verbose=args.verbose)
 
 
 def main(argv: list[str] | None = None) -> int:

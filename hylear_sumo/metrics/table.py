@@ -1,0 +1,263 @@
+"""Table 1 of the paper from a results store (benchmark.md section 6), and the per-scenario table.
+
+Per scenario and method, over the episodes that finished (status ``ok``; ``error`` episodes are
+counted in their own column and left out of every rate):
+
+* crash % = crashes / episodes; near-miss % = near-misses (counted only in episodes without a crash)
+  / all episodes; goal % = goals / episodes; each with a 95 % Wilson interval;
+* TTG = mean time to goal over the episodes that reached it; ``ttg_all`` = the all-episode mean of
+  the episode's end time, the original benchmark's figure, kept beside it (benchmark.md, TTG);
+* comfort = mean of the episodes' comfort where it is known (it needs the perceived risk of a
+  planned path), else empty; jerk = mean absolute longitudinal jerk;
+* exec ms = mean agent decision time per step (step-weighted over the episodes), exec p95 = mean of
+  the episodes' 95th percentiles.
+
+Table 1, per method: each column is the mean over the scenarios of the per-scenario values
+(scenarios without a value, e.g. TTG where no episode reached the goal, are left out of that mean),
+``SI`` = the number of scenarios with crash % < ``SI_CRASH_LIMIT`` and near-miss % <
+``SI_NEAR_MISS_LIMIT``, ``scenarios`` the number of scenarios present, ``scenes`` the number of
+distinct (scene, seed) pairs, training time from the method's checkpoint metadata.
+
+Confidence interval of a table-level rate: the rate is the equal-weight mean of the per-scenario
+rates, p̄ = (1/S) Σ p_s, so the interval is a Wilson interval centred on that estimate with Kish's
+effective sample size n_eff = S² / Σ_s (1/n_s), the sample size at which a single binomial
+proportion has the variance of p̄ under a common rate. With equal episode counts per scenario this
+is exactly the Wilson interval of the pooled counts (n_eff = Σ n_s); with unequal counts (the quick
+and test splits give 11 and 12 far fewer scenes) it stays centred on the reported mean, which a
+pooled-count interval would not.
+
+A table whose methods ran on different sets of (scene, seed) pairs is refused (:class:`TableError`).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Iterable
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from hylear_sumo import config
+
+Z95 = 1.959963984540054  # two-sided 95 % normal quantile
+FORMATS = ("md", "csv", "latex", "json")
+
+
+class TableError(ValueError):
+    """The store cannot give a fair table (mixed scene sets, nothing stored, unknown method)."""
+
+
+# --- intervals -----------------------------------------------------------------------------------------
+def wilson(p: float, n: float, z: float = Z95) -> tuple[float, float]:
+    """Wilson score interval of a proportion ``p`` observed on ``n`` trials (``n`` may be fractional)."""
+    if n <= 0 or not math.isfinite(p):
+        return (math.nan, math.nan)
+    z2 = z * z
+    centre = (p + z2 / (2 * n)) / (1 + z2 / n)
+    half = z * math.sqrt(p * (1 - p) / n + z2 / (4 * n * n)) / (1 + z2 / n)
+    return (max(0.0, centre - half), min(1.0, centre + half))
+
+
+def wilson_counts(k: int, n: int, z: float = Z95) -> tuple[float, float]:
+    return wilson(k / n, n, z) if n > 0 else (math.nan, math.nan)
+
+
+def effective_n(counts: Iterable[int]) -> float:
+    """Kish's effective sample size of an equal-weight mean of proportions: S² / Σ 1/n_s."""
+    counts = [n for n in counts if n > 0]
+    return len(counts) ** 2 / sum(1.0 / n for n in counts) if counts else 0.0
+
+
+# --- loading -------------------------------------------------------------------------------------------
+def load_episodes(store: str | Path, split: str | None = None, methods: list[str] | None = None) -> pd.DataFrame:
+    """Episode rows of a store, optionally only the scenes of ``split`` and the given methods.
+
+    ``methods`` entries match a method label (``ttc``, ``ttc:path=hybrid``) or a bare method name.
+    """
+    from hylear_sumo.runner.store import Store
+
+    with Store(store, readonly=True) as s:
+        df = s.episodes()
+    if split is not None:
+        from hylear_sumo.scenarios.scenes import split_scenes
+
+        keys = {scene.key for scene in split_scenes(split)}
+        df = df[df["scene_key"].isin(keys)]
+    if methods:
+        known = set(df["method_label"]) | set(df["method"])
+        missing = [m for m in methods if m not in known]
+        if missing:
+            raise TableError(f"no episodes of method(s) {', '.join(missing)} in {store}")
+        df = df[df["method_label"].isin(methods) | df["method"].isin(methods)]
+    if df.empty:
+        raise TableError(f"no episodes in {store}" + (f" for the {split} split" if split else ""))
+    return df.reset_index(drop=True)
+
+
+def check_scene_sets(df: pd.DataFrame) -> None:
+    """Refuse methods that ran on different (scene, seed) sets (error episodes count as run)."""
+    groups = df.groupby("method_label", sort=True)
+    sets = {label: set(zip(g["scene_key"], g["seed"], strict=True)) for label, g in groups}
+    if len(sets) < 2:
+        return
+    union = set().union(*sets.values())
+    short = {label: union - s for label, s in sets.items() if union - s}
+    if short:
+        worst = max(short, key=lambda k: len(short[k]))
+        example = sorted(short[worst])[0]
+        sizes = ", ".join(f"{label} {len(s)}" for label, s in sets.items())
+        raise TableError(
+            f"methods ran on different scene sets ({sizes} scenes); e.g. {worst} lacks {example[0]} seed {example[1]}"
+            " - finish the runs or pick a split/methods they share"
+        )
+
+
+# --- aggregation -----------------------------------------------------------------------------------------
+def _mean(values) -> float | None:
+    arr = pd.to_numeric(pd.Series(values), errors="coerce").dropna().to_numpy(dtype=float)
+    arr = arr[np.isfinite(arr)]
+    return float(arr.mean()) if arr.size else None
+
+
+def _scenario_row(label: str, scenario: str, g: pd.DataFrame) -> dict:
+    ok = g[g["status"] == "ok"]
+    n = len(ok)
+    crashes = int(ok["crash"].fillna(False).astype(bool).sum())
+    near = int((ok["near_miss"].fillna(False).astype(bool) & ~ok["crash"].fillna(False).astype(bool)).sum())
+    goals = int(ok["goal"].fillna(False).astype(bool).sum())
+    row = {"method": label, "scenario": scenario, "episodes": n, "errors": int((g["status"] == "error").sum())}
+    for name, k in (("crash", crashes), ("near_miss", near), ("goal", goals)):
+        lo, hi = wilson_counts(k, n)
+        row[name] = k
+        row[f"{name}_pct"] = 100.0 * k / n if n else math.nan
+        row[f"{name}_lo"] = 100.0 * lo
+        row[f"{name}_hi"] = 100.0 * hi
+    reached = ok[ok["goal"].fillna(False).astype(bool)]
+    row["ttg"] = _mean(reached["ttg"])
+    row["ttg_all"] = _mean(ok["duration"])
+    row["jerk"] = _mean(ok["jerk"])
+    row["comfort"] = _mean(ok["comfort"])
+    steps = ok["steps"].to_numpy(dtype=float)
+    exec_ms = ok["exec_ms"].to_numpy(dtype=float)
+    row["exec_ms"] = float((exec_ms * steps).sum() / steps.sum()) if n and steps.sum() > 0 else None
+    row["exec_ms_p95"] = _mean(ok["exec_ms_p95"])
+    row["min_ped_distance"] = _mean(ok["min_ped_distance"])
+    row["impact_speed"] = _mean(ok["impact_speed"])
+    return row
+
+
+def per_scenario(df: pd.DataFrame) -> pd.DataFrame:
+    """One row per (method, scenario)."""
+    rows = [_scenario_row(label, scenario, g) for (label, scenario), g in df.groupby(["method_label", "scenario"])]
+    return pd.DataFrame(rows)
+
+
+def safety_index(scen: pd.DataFrame) -> int:
+    ok = (scen["crash_pct"] < config.SI_CRASH_LIMIT) & (scen["near_miss_pct"] < config.SI_NEAR_MISS_LIMIT)
+    return int((ok & (scen["episodes"] > 0)).sum())
+
+
+def table1(df: pd.DataFrame, check: bool = True) -> pd.DataFrame:
+    """Table 1: one row per method (see the module docstring for every column)."""
+    if check:
+        check_scene_sets(df)
+    scen_all = per_scenario(df)
+    rows = []
+    for label, scen in scen_all.groupby("method", sort=False):
+        g = df[df["method_label"] == label]
+        scen = scen[scen["episodes"] > 0]
+        n_eff = effective_n(scen["episodes"])
+        row = {"method": label, "SI": safety_index(scen), "scenarios": len(scen),
+               "scenes": len(set(zip(g["scene_key"], g["seed"], strict=True))), "episodes": int(scen["episodes"].sum()),
+               "errors": int((g["status"] == "error").sum())}  # fmt: skip
+        for name in ("crash", "near_miss", "goal"):
+            pct = float(scen[f"{name}_pct"].mean()) if len(scen) else math.nan
+            lo, hi = wilson(pct / 100.0, n_eff)
+            row[f"{name}_pct"], row[f"{name}_lo"], row[f"{name}_hi"] = pct, 100.0 * lo, 100.0 * hi
+        for name in ("ttg", "ttg_all", "jerk", "comfort", "exec_ms", "exec_ms_p95"):
+            row[name] = _mean(scen[name])
+        row["training_time_s"] = _mean(g["training_time_s"]) if "training_time_s" in g else None
+        versions = sorted(set(g["method_version"].dropna()))
+        row["method_version"] = ",".join(versions)
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+# --- formatting ----------------------------------------------------------------------------------------
+def _num(value, digits: int = 2) -> str:
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return "-"
+    return f"{value:.{digits}f}"
+
+
+def _rate(row, name: str) -> str:
+    return f"{_num(row[f'{name}_pct'], 1)} [{_num(row[f'{name}_lo'], 1)}, {_num(row[f'{name}_hi'], 1)}]"
+
+
+def _hours(seconds) -> str:
+    return "-" if seconds is None or not math.isfinite(seconds) else f"{seconds / 3600:.2f} h"
+
+
+def _display_table1(t: pd.DataFrame) -> tuple[list[str], list[list[str]]]:
+    head = ["method", "SI", "crash % [95% CI]", "near-miss % [95% CI]", "goal %", "TTG s", "TTG all s",
+            "comfort", "training", "exec ms", "scenes"]  # fmt: skip
+    body = [[r["method"], f"{r['SI']}/{r['scenarios']}", _rate(r, "crash"), _rate(r, "near_miss"),
+             _num(r["goal_pct"], 1), _num(r["ttg"]), _num(r["ttg_all"]), _num(r["comfort"]),
+             _hours(r["training_time_s"]), _num(r["exec_ms"], 3),
+             str(r["scenes"]) + (f" ({r['errors']} err)" if r["errors"] else "")]
+            for _, r in t.iterrows()]  # fmt: skip
+    return head, body
+
+
+def _display_per_scenario(s: pd.DataFrame) -> tuple[list[str], list[list[str]]]:
+    head = ["method", "scenario", "episodes", "crash % [95% CI]", "near-miss % [95% CI]", "goal %", "TTG s",
+            "TTG all s", "jerk", "comfort", "exec ms", "errors"]  # fmt: skip
+    body = [[r["method"], r["scenario"], str(r["episodes"]), _rate(r, "crash"), _rate(r, "near_miss"),
+             _num(r["goal_pct"], 1), _num(r["ttg"]), _num(r["ttg_all"]), _num(r["jerk"]), _num(r["comfort"]),
+             _num(r["exec_ms"], 3), str(r["errors"])]
+            for _, r in s.iterrows()]  # fmt: skip
+    return head, body
+
+
+def _markdown(head, body) -> str:
+    widths = [max(len(h), *(len(r[i]) for r in body)) if body else len(h) for i, h in enumerate(head)]
+    line = lambda cells: "| " + " | ".join(c.ljust(w) for c, w in zip(cells, widths, strict=True)) + " |"  # noqa: E731
+    return "\n".join([line(head), "|" + "|".join("-" * (w + 2) for w in widths) + "|", *map(line, body)])
+
+
+def _latex(head, body) -> str:
+    esc = lambda t: t.replace("%", r"\%").replace("_", r"\_").replace("&", r"\&")  # noqa: E731
+    lines = [r"\begin{tabular}{l" + "r" * (len(head) - 1) + "}", r"\toprule", " & ".join(map(esc, head)) + r" \\",
+             r"\midrule", *(" & ".join(map(esc, r)) + r" \\" for r in body),
+             r"\bottomrule", r"\end{tabular}"]  # fmt: skip
+    return "\n".join(lines)
+
+
+def _json_ready(df: pd.DataFrame) -> list[dict]:
+    out = []
+    for rec in df.to_dict(orient="records"):
+        clean = {}
+        for k, v in rec.items():
+            if isinstance(v, (np.integer,)):
+                v = int(v)
+            elif isinstance(v, (np.floating, float)):
+                v = float(v) if math.isfinite(v) else None
+            clean[k] = v
+        out.append(clean)
+    return out
+
+
+def render(df: pd.DataFrame, fmt: str = "md", per_scenario_table: bool = False) -> str:
+    """Text of Table 1 (or the per-scenario table) from episode rows, in ``fmt``."""
+    if fmt not in FORMATS:
+        raise TableError(f"unknown format {fmt!r}: choose one of {', '.join(FORMATS)}")
+    check_scene_sets(df)
+    data = per_scenario(df) if per_scenario_table else table1(df, check=False)
+    if fmt == "json":
+        return json.dumps(_json_ready(data), indent=2)
+    if fmt == "csv":
+        return data.to_csv(index=False, float_format="%.6g").rstrip("\n")
+    head, body = _display_per_scenario(data) if per_scenario_table else _display_table1(data)
+    return _markdown(head, body) if fmt == "md" else _latex(head, body)

@@ -1,0 +1,284 @@
+"""Executors: run episode tasks on worker processes and hand each result back to the driver.
+
+Both executors keep one task in flight per worker and yield ``(task, result)`` pairs as episodes
+finish, in finishing order; the driver writes the store. A worker that dies mid-episode (a segfault
+inside SUMO, the OOM killer) or overruns the per-episode timeout is killed if need be, its episode
+becomes an ``error`` result, and a fresh worker takes its place; the batch goes on.
+
+* :class:`LocalExecutor`: ``spawn``-started processes on this machine, talking over pipes.
+* :class:`RayExecutor`: one Ray actor per worker (``num_cpus=1`` each) on a local or remote Ray
+  cluster (``pip install 'hylear-sumo[ray]'``; docs/cluster.md).
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import os
+import signal
+import socket
+import time
+from collections import deque
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+from multiprocessing.connection import wait
+
+#: How long a worker gets to exit after being told to stop, before it is killed.
+STOP_GRACE_S = 5.0
+
+
+@dataclass(frozen=True)
+class WorkerInit:
+    """What every worker needs before its first episode."""
+
+    log_file: str | None
+    verbose: bool
+    plugins: tuple[str, ...]
+
+
+def _failure(task: dict, message: str, started: float) -> dict:
+    return {"status": "error", "error": message, "metrics": None, "trace": None, "meta": None,
+            "host": socket.gethostname(), "pid": None, "wall_s": time.monotonic() - started}  # fmt: skip
+
+
+def _death_text(exitcode: int | None) -> str:
+    if exitcode is not None and exitcode < 0:
+        try:
+            name = signal.Signals(-exitcode).name
+        except ValueError:
+            name = f"signal {-exitcode}"
+        return f"WorkerDied: the worker process was killed by {name} during the episode"
+    return f"WorkerDied: the worker process exited with code {exitcode} during the episode"
+
+
+# --- local processes ---------------------------------------------------------------------------------
+def _worker_main(conn, init: WorkerInit) -> None:  # pragma: no cover - runs in the child
+    from hylear_sumo.runner.worker import execute, init_worker
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the driver's to handle
+    init_worker(init.log_file, init.verbose, list(init.plugins))
+    while True:
+        try:
+            task = conn.recv()
+        except (EOFError, OSError):  # the driver is gone
+            return
+        if task is None:
+            return
+        try:
+            conn.send(("started", None))  # the episode's clock starts now, not at the worker's start-up
+            result = execute(task)
+            conn.send(("result", result))
+        except (BrokenPipeError, OSError):
+            return
+
+
+class _Slot:
+    def __init__(self, ctx, init: WorkerInit) -> None:
+        self.conn, child = ctx.Pipe(duplex=True)
+        self.proc = ctx.Process(target=_worker_main, args=(child, init), daemon=True)
+        self.proc.start()
+        child.close()
+        self.task: dict | None = None
+        self.started = 0.0
+
+    def give(self, task: dict) -> None:
+        self.task = task
+        self.started = time.monotonic()
+        self.conn.send(task)
+
+    def kill(self) -> None:
+        if self.proc.is_alive():
+            self.proc.kill()
+        self.proc.join(STOP_GRACE_S)
+        self.conn.close()
+
+    def stop(self) -> None:
+        try:
+            self.conn.send(None)
+        except (BrokenPipeError, OSError):
+            pass
+        self.proc.join(STOP_GRACE_S)
+        if self.proc.is_alive():
+            self.proc.kill()
+            self.proc.join(STOP_GRACE_S)
+        self.conn.close()
+
+
+class LocalExecutor:
+    """Worker processes on this machine (``spawn``: no SUMO state is inherited)."""
+
+    name = "local"
+
+    def __init__(self, workers: int, init: WorkerInit, timeout_s: float | None = None) -> None:
+        self.workers = max(1, workers)
+        self.init = init
+        self.timeout_s = timeout_s or None
+        self.ctx = mp.get_context("spawn")
+        self.replaced = 0
+
+    def run(self, tasks: Iterable[dict]) -> Iterator[tuple[dict, dict]]:
+        pending = deque(tasks)
+        slots = [_Slot(self.ctx, self.init) for _ in range(min(self.workers, len(pending)))]
+        try:
+            for slot in slots:
+                slot.give(pending.popleft())
+            while any(s.task is not None for s in slots):
+                busy = [s for s in slots if s.task is not None]
+                timeout = None
+                if self.timeout_s:
+                    now = time.monotonic()
+                    timeout = max(0.0, min(s.started + self.timeout_s - now for s in busy))
+                wait([s.conn for s in busy] + [s.proc.sentinel for s in busy], timeout)
+                for i, slot in enumerate(slots):
+                    if slot.task is None:
+                        continue
+                    task, result = slot.task, None
+                    while result is None and slot.conn.poll():
+                        try:
+                            kind, payload = slot.conn.recv()
+                        except (EOFError, OSError):
+                            break
+                        if kind == "started":
+                            slot.started = time.monotonic()
+                        else:
+                            result = payload
+                    if result is None and not slot.proc.is_alive():
+                        slot.proc.join()
+                        result = _failure(task, _death_text(slot.proc.exitcode), slot.started)
+                        slot = slots[i] = self._replace(slot)
+                    elif result is None and self.timeout_s and time.monotonic() - slot.started > self.timeout_s:
+                        result = _failure(task, f"Timeout: no result after {self.timeout_s:g} s; worker killed",
+                                          slot.started)  # fmt: skip
+                        slot = slots[i] = self._replace(slot)
+                    if result is None:
+                        continue
+                    slot.task = None
+                    if pending:
+                        slot.give(pending.popleft())
+                    yield task, result
+        finally:
+            for slot in slots:
+                if slot.task is None:
+                    slot.stop()
+                else:
+                    slot.kill()
+
+    def _replace(self, slot: _Slot) -> _Slot:
+        slot.kill()
+        self.replaced += 1
+        return _Slot(self.ctx, self.init)
+
+
+# --- Ray ---------------------------------------------------------------------------------------------
+class _EpisodeActor:  # pragma: no cover - runs inside Ray workers
+    def __init__(self, init: WorkerInit) -> None:
+        from hylear_sumo.runner.worker import init_worker
+
+        init_worker(init.log_file, init.verbose, list(init.plugins))
+
+    def execute(self, task: dict) -> dict:
+        from hylear_sumo.runner.worker import execute
+
+        return execute(task)
+
+    def node(self) -> str:
+        return socket.gethostname()
+
+
+class RayExecutor:
+    """One Ray actor per worker, each owning a SUMO session; the driver keeps the store.
+
+    Connects to ``address`` (``auto``, ``ray://head:10001`` …) or to ``$RAY_ADDRESS``; with neither it
+    starts a local Ray instance. ``workers`` defaults to the cluster's CPU count. A Ray instance
+    that was already initialised in this process (a test, a notebook) is used as it is.
+    """
+
+    name = "ray"
+
+    def __init__(self, workers: int | None, init: WorkerInit, timeout_s: float | None = None,
+                 address: str | None = None, num_cpus: int | None = None) -> None:  # fmt: skip
+        try:
+            import ray
+        except ImportError as exc:
+            raise RuntimeError("the Ray executor needs Ray: pip install 'hylear-sumo[ray]'") from exc
+        self.ray = ray
+        self.address = address
+        self.num_cpus = num_cpus
+        self.init = init
+        self.timeout_s = timeout_s or None
+        self.workers = workers
+        self.replaced = 0
+        self._owns_ray = False
+
+    def _connect(self) -> None:
+        ray = self.ray
+        if ray.is_initialized():
+            return
+        env = {"env_vars": {k: v for k, v in os.environ.items() if k.startswith("HYLEAR_SUMO")}}
+        address = self.address or os.environ.get("RAY_ADDRESS") or None
+        kwargs = {"address": address, "runtime_env": env, "include_dashboard": False, "log_to_driver": False}
+        if address is None and self.num_cpus:
+            kwargs["num_cpus"] = self.num_cpus
+        ray.init(**kwargs)
+        self._owns_ray = True
+
+    def run(self, tasks: Iterable[dict]) -> Iterator[tuple[dict, dict]]:
+        ray = self.ray
+        self._connect()
+        pending = deque(tasks)
+        n = self.workers or max(1, int(ray.cluster_resources().get("CPU", 1)))
+        actor_cls = ray.remote(num_cpus=1, max_restarts=0, max_task_retries=0)(_EpisodeActor)
+        actors = [actor_cls.remote(self.init) for _ in range(min(n, len(pending)))]
+        inflight: dict = {}  # ObjectRef -> (actor index, task, started)
+
+        def give(i: int) -> None:
+            task = pending.popleft()
+            inflight[actors[i].execute.remote(task)] = (i, task, time.monotonic())
+
+        try:
+            for i in range(len(actors)):
+                give(i)
+            while inflight:
+                timeout = None
+                if self.timeout_s:
+                    timeout = max(0.0, min(s + self.timeout_s for _, _, s in inflight.values()) - time.monotonic())
+                ready, _ = ray.wait(list(inflight), num_returns=1, timeout=timeout)
+                finished = []
+                for ref in ready:
+                    i, task, started = inflight.pop(ref)
+                    try:
+                        result = ray.get(ref)
+                    except ray.exceptions.RayActorError as exc:
+                        result = _failure(task, f"WorkerDied: the Ray actor died during the episode ({exc})", started)
+                        actors[i] = self._replace(actors[i], actor_cls)
+                    except ray.exceptions.RayError as exc:
+                        result = _failure(task, f"RayError: {exc}", started)
+                    finished.append((i, task, result))
+                if self.timeout_s:
+                    now = time.monotonic()
+                    for ref, (i, task, started) in list(inflight.items()):
+                        if now - started > self.timeout_s:
+                            del inflight[ref]
+                            msg = f"Timeout: no result after {self.timeout_s:g} s; worker killed"
+                            finished.append((i, task, _failure(task, msg, started)))
+                            actors[i] = self._replace(actors[i], actor_cls)
+                for i, task, result in finished:
+                    if pending:
+                        give(i)
+                    yield task, result
+        finally:
+            for actor in actors:
+                try:
+                    ray.kill(actor)
+                except Exception:  # noqa: BLE001 - already gone
+                    pass
+            if self._owns_ray:
+                ray.shutdown()
+                self._owns_ray = False
+
+    def _replace(self, actor, actor_cls):
+        try:
+            self.ray.kill(actor)
+        except Exception:  # noqa: BLE001
+            pass
+        self.replaced += 1
+        return actor_cls.remote(self.init)

@@ -1,0 +1,1 @@
+"""Figures: episode replays drawn from above."""
