@@ -58,7 +58,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--trigger", type=_nonnegative, help="trigger distance, m; 0 = never crosses (01-10)")
     r.add_argument("--car-speed", type=_nonnegative, help="car speed, km/h (11, 12)")
     r.add_argument("--agent", default="ttc")
-    r.add_argument("--path", default="lane", help="path source: lane, astar, hybrid")
+    r.add_argument("--path", default=None, help="path source: lane, astar, hybrid (default: the agent's own)")
     r.add_argument("--seed", type=int, default=0)
     r.add_argument("--json", action="store_true", help="print one JSON object")
     r.add_argument("--trace", type=_writable, help="write the per-step trace as CSV")

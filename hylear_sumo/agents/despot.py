@@ -1,0 +1,242 @@
+"""IS-DESPOT-p and IS-DESPOT: the POMDP speed planner on a path source's path (methods.md section 2).
+
+Each environment step the agent asks its path source for the path, updates its particle belief over
+every visible pedestrian's intention with the real elapsed time (0.05 s), and — every ``period``
+environment steps (default 1: every step) — builds the model for this decision (the ego on the path,
+the nearest visible pedestrians, the vehicles as known-velocity obstacles), samples K scenarios from
+the belief (with importance sampling when on) and searches the DESPOT for the speed action. Between
+decisions it holds the last action.
+
+Fast path: with no pedestrian in the model and no vehicle in the way of full acceleration over the
+horizon, the upper-bound policy (accelerate; maintain at the limit) is optimal, and the search is
+skipped.
+
+Options (keyword arguments, strings accepted as from the command line):
+``K`` scenarios, ``D`` depth (model steps of 0.25 s), ``lambda`` regularisation, ``budget_ms`` time
+budget per decision, ``is`` importance sampling on/off, ``trials`` trial cap (0 = none: budget only;
+a cap makes the decisions deterministic and machine-independent), ``discount``, ``alpha`` proposal
+mass on critical hypotheses, ``period`` environment steps between decisions.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from hylear_sumo import config
+from hylear_sumo.agents.base import Decision, EpisodeContext
+from hylear_sumo.planning.paths import PATH_SOURCES, make_path_source
+from hylear_sumo.pomdp.belief import BeliefTracker
+from hylear_sumo.pomdp.despot import Despot, DespotParams, PedestrianPrior, sample_scenarios
+from hylear_sumo.pomdp.model import ACCELERATE, MAINTAIN, ModelParams, SpeedModel, rows_for
+from hylear_sumo.sim.world import WorldState
+
+VERSION = "1"
+
+#: option name -> (parser, default, description)
+_TRUE = {"1", "true", "yes", "on"}
+_FALSE = {"0", "false", "no", "off"}
+
+
+def _bool(text) -> bool:
+    if isinstance(text, bool):
+        return text
+    t = str(text).strip().lower()
+    if t in _TRUE:
+        return True
+    if t in _FALSE:
+        return False
+    raise ValueError(f"expected on/off, got {text!r}")
+
+
+def _int_min(lo):
+    def parse(text) -> int:
+        if isinstance(text, bool):
+            raise ValueError(f"expected an integer, got {text!r}")
+        try:
+            f = float(text)
+        except (TypeError, ValueError):
+            raise ValueError(f"expected an integer, got {text!r}") from None
+        if not math.isfinite(f) or f != int(f):
+            raise ValueError(f"expected an integer, got {text!r}")
+        if int(f) < lo:
+            raise ValueError(f"must be at least {lo}, got {text}")
+        return int(f)
+
+    return parse
+
+
+def _float_in(lo, hi, lo_open=False):
+    def parse(text) -> float:
+        try:
+            f = float(text)
+        except (TypeError, ValueError):
+            raise ValueError(f"expected a number, got {text!r}") from None
+        if not math.isfinite(f) or f < lo or f > hi or (lo_open and f == lo):
+            bracket = "(" if lo_open else "["
+            raise ValueError(f"must be in {bracket}{lo}, {hi}], got {text}")
+        return f
+
+    return parse
+
+
+OPTIONS: dict[str, tuple] = {
+    "K": (_int_min(1), 100, "scenarios"),
+    "D": (_int_min(1), 20, "depth in model steps of 0.25 s"),
+    "lambda": (_float_in(0.0, 10.0), 0.001, "regularisation per action node"),
+    "budget_ms": (_float_in(0.0, 60000.0, lo_open=True), 15.0, "time budget per decision, ms"),
+    "is": (_bool, True, "importance sampling on/off"),
+    "trials": (_int_min(0), 0, "trial cap per decision (0: none, the budget decides)"),
+    "discount": (_float_in(0.0, 1.0, lo_open=True), 0.98, "discount per model step"),
+    "alpha": (_float_in(0.0, 0.99), 0.5, "proposal mass on critical hypotheses"),
+    "period": (_int_min(1), 1, "environment steps between decisions"),
+}
+_ALIASES = {"k": "K", "d": "D", "lam": "lambda", "importance": "is", "max_trials": "trials", "budget": "budget_ms",
+            "gamma": "discount"}  # fmt: skip
+
+
+def parse_options(agent: str, options: dict) -> dict:
+    """Validated options with defaults; raises ``AgentError`` with a one-line message."""
+    from hylear_sumo.agents import AgentError
+
+    out = {name: spec[1] for name, spec in OPTIONS.items()}
+    for key, raw in options.items():
+        name = _ALIASES.get(key, key)
+        if name not in OPTIONS:
+            raise AgentError(f"{agent}: unknown option {key!r}: choose from {', '.join(OPTIONS)}")
+        try:
+            out[name] = OPTIONS[name][0](raw)
+        except ValueError as exc:
+            raise AgentError(f"{agent}: option {key}: {exc}") from None
+    return out
+
+
+class DespotAgent:
+    """IS-DESPOT speed on the path of a path source; see the module docstring."""
+
+    def __init__(self, name: str, path: str, options: dict) -> None:
+        from hylear_sumo.agents import AgentError
+
+        self.name = name
+        self.path_name = path
+        if path not in PATH_SOURCES:
+            raise AgentError(
+                f"{name} needs the path source {path!r}, which is not available "
+                f"(have: {', '.join(PATH_SOURCES)}); pass path='lane' to run on the lane centre line"
+            )
+        self.paths = make_path_source(path)
+        self.options = parse_options(name, options)
+        o = self.options
+        self.model_params = ModelParams(depth=o["D"], discount=o["discount"])
+        self.search_params = DespotParams(
+            scenarios=o["K"], depth=o["D"], lam=o["lambda"], budget_ms=o["budget_ms"],
+            max_trials=o["trials"] or None, importance=o["is"], alpha=o["alpha"],
+        )  # fmt: skip
+        self.despot = Despot(self.search_params)
+        self.tracker = BeliefTracker()
+        self.context: EpisodeContext | None = None
+
+    def describe(self) -> dict:
+        return {"version": VERSION, "options": {"path": self.path_name, **self.options}}
+
+    def reset(self, context: EpisodeContext) -> None:
+        self.context = context
+        self.paths.reset(context)
+        self.tracker.reset()
+        self._last_action = ACCELERATE
+        self._last_decision_step = -(10**9)
+        self.stats = {"decisions": 0, "searches": 0}
+
+    # --- the model of this decision -------------------------------------------------------------------
+    def _pedestrians(self, obs: WorldState, path, s0: float, seen: list[str]) -> list[PedestrianPrior]:
+        e = obs.ego
+        a = obs.actors
+        index = {aid: i for i, aid in enumerate(a.ids)}
+        c, sn = math.cos(e.heading), math.sin(e.heading)
+        cands = []
+        for pid in seen:  # visible pedestrians (a handful)
+            i = index[pid]
+            dx, dy = a.xy[i, 0] - e.x, a.xy[i, 1] - e.y
+            if dx * c + dy * sn < -config.EGO_LENGTH:  # behind the ego
+                continue
+            cands.append((math.hypot(dx, dy), pid, i))
+        cands.sort()
+        out = []
+        horizon = self.model_params.depth * self.model_params.dt
+        hw = config.EGO_WIDTH / 2 + config.PEDESTRIAN_RADIUS + self.model_params.ped_margin + 0.3
+        for _, pid, i in cands[: self.model_params.max_peds]:
+            b = self.tracker.beliefs[pid]
+            x, y = float(a.xy[i, 0]), float(a.xy[i, 1])
+            sp, lat = path.project(x, y)
+            _, _, hp = path.pose(sp)
+            dirs = b.directions()
+            speeds = b.h.speed
+            v_lat = speeds * (np.cos(dirs) * math.sin(hp) - np.sin(dirs) * math.cos(hp))  # positive: to the right
+            inside = abs(lat) <= hw
+            with np.errstate(divide="ignore", invalid="ignore"):
+                t_in = np.where(lat * v_lat < 0, (abs(lat) - hw) / np.abs(v_lat), np.inf)
+            critical = (sp > s0 - config.EGO_LENGTH) & (inside | (t_in <= horizon))
+            out.append(PedestrianPrior(x, y, dirs, speeds, b.weights, np.broadcast_to(critical, speeds.shape)))
+        return out
+
+    def _vehicles(self, obs: WorldState, plan, path, s0: float) -> np.ndarray:
+        """Vehicles as known-velocity boxes; a blocked plan's hold point (``info["stop_s"]``, route arc of
+        the ego's centre) becomes a thin static wall across the path just ahead of it."""
+        a = obs.actors
+        m = a.vehicles
+        boxes = np.column_stack([a.xy[m], a.heading[m], a.velocity[m], a.length[m], a.width[m]])
+        stop_s = plan.info.get("stop_s") if plan.blocked else None
+        if stop_s is not None:
+            x, y, _ = self.context.route.pose(float(stop_s))
+            sp, _ = path.project(x, y)
+            ahead = sp + config.EGO_LENGTH / 2 + self.model_params.veh_margin + 0.15
+            wx, wy, wh = path.pose(ahead)
+            boxes = np.vstack([boxes, [wx, wy, wh, 0.0, 0.0, 0.2, config.LANE_WIDTH]])
+        return boxes
+
+    def act(self, observation: WorldState) -> Decision:
+        plan = self.paths.plan(observation)
+        path = plan.path
+        ctx = self.context
+        seen = self.tracker.update(observation, ctx.route)
+        info = dict(plan.trace_info())
+        if observation.step - self._last_decision_step < self.options["period"]:
+            return Decision(self._last_action, path=path, info=info)
+        self._last_decision_step = observation.step
+        e = observation.ego
+        s0, _ = path.project(e.x, e.y)
+        peds = self._pedestrians(observation, path, s0, seen)
+        rng = np.random.default_rng([ctx.seed, observation.step, 0x15DE5])
+        model = SpeedModel(
+            self.model_params, path, s0, d_goal=ctx.goal_s - e.s, route_length=ctx.goal_s - ctx.start_s,
+            vehicles=self._vehicles(observation, plan, path, s0), n_scenarios=self.search_params.scenarios, rng=rng,
+        )  # fmt: skip
+        self.stats["decisions"] += 1
+        if not peds and model.clear_ahead(e.speed):
+            action = MAINTAIN if e.speed >= config.SPEED_LIMIT - 1e-6 else ACCELERATE
+            info["despot"] = "clear"
+        else:
+            rows = rows_for(self.search_params.scenarios, s0, e.speed, self._last_action)
+            w = sample_scenarios(peds, model, rng, self.search_params.importance, self.search_params.alpha)
+            result = self.despot.search(model, rows, w)
+            action = result.action
+            self.stats["searches"] += 1
+            info.update(despot_trials=result.trials, despot_nodes=result.nodes,
+                        despot_lower=[round(x, 5) for x in result.action_lower])  # fmt: skip
+        probs = [float(self.tracker.beliefs[pid].p_crossing()) for pid in seen]
+        info["p_cross"] = max(probs) if probs else None
+        self._last_action = int(action)
+        return Decision(int(action), path=path, info=info)
+
+
+def _factory(name: str, default_path: str):
+    def make(path: str | None = None, **options) -> DespotAgent:
+        return DespotAgent(name, path or default_path, options)
+
+    make.__doc__ = f"{name} on the {default_path!r} path source by default"
+    return make
+
+
+make_is_despot_p = _factory("is-despot-p", "astar")
+make_is_despot = _factory("is-despot", "hybrid")
