@@ -90,7 +90,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 #: Modules that add their own subcommands: each has ``register(sub, perf_sub, parser_class)`` adding
 #: parsers to the top-level and the ``perf`` subparsers, each parser with ``set_defaults(func=...)``.
-COMMAND_MODULES: tuple[str, ...] = ("hylear_sumo.cli.bench", "hylear_sumo.cli.planning")
+COMMAND_MODULES: tuple[str, ...] = ("hylear_sumo.cli.bench", "hylear_sumo.cli.planning", "hylear_sumo.cli.despot")
 
 
 def add_log_options(p: argparse.ArgumentParser) -> None:
