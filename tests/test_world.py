@@ -170,3 +170,24 @@ def test_ego_on_the_sidewalk_is_not_a_crash_but_off_road_is(session):
     assert safety.crash_check(30.0, -6.0, 0.0, empty, on_sidewalk) == ""
     beyond = safety.road_classes_under(road, 30.0, -7.5, 0.0)
     assert safety.crash_check(30.0, -7.5, 0.0, empty, beyond) == "offroad"
+
+
+def test_fused_pedestrian_checks_agree_with_the_separate_definitions():
+    from hylear_sumo.sim import safety
+    from hylear_sumo.sim.world import PEDESTRIAN, Actors
+
+    rng = np.random.default_rng(3)
+    for _ in range(200):
+        n = int(rng.integers(1, 4))
+        xy = rng.uniform(-6, 6, size=(n, 2))
+        vel = rng.normal(0, 1.5, size=(n, 2))
+        x, y, h, v = *rng.uniform(-1, 1, 2), rng.uniform(-np.pi, np.pi), rng.uniform(0, 14)
+        actors = Actors(tuple(f"p{i}" for i in range(n)), ("pedestrian",) * n, np.full(n, PEDESTRIAN, np.int8),
+                        xy, np.zeros(n), vel, np.full(n, 0.5), np.full(n, 0.5), np.ones(n, bool))  # fmt: skip
+        fused = safety.pedestrian_checks(x, y, h, v, xy, vel)
+        np.testing.assert_allclose(fused.clearance, safety.pedestrian_clearance(x, y, h, actors))
+        ttc = safety.time_to_collision(x, y, h, v, xy, vel, np.full(n, config.PEDESTRIAN_RADIUS))
+        np.testing.assert_allclose(fused.ttc, ttc)
+        assert fused.near_miss == safety.near_miss_check(x, y, h, v, actors)
+        ok_road = np.full(4, 1, dtype=np.uint8)
+        assert (safety.crash_check(x, y, h, actors, ok_road) != "") == bool(fused.hit.any())

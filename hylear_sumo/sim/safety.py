@@ -9,6 +9,7 @@ the driver's eye to the pedestrians, blocked by vehicle footprints.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -65,15 +66,20 @@ def vehicle_boxes(actors: Actors) -> np.ndarray:
     return np.column_stack([actors.xy[m], actors.heading[m], actors.length[m], actors.width[m]])
 
 
-def crash_check(x: float, y: float, heading: float, actors: Actors, road_classes: np.ndarray) -> str:
+def crash_check(
+    x: float, y: float, heading: float, actors: Actors, road_classes: np.ndarray, ped_hit: np.ndarray | None = None
+) -> str:
     """The id of what the ego footprint hits ("offroad" for leaving road and sidewalk), or "".
 
-    ``road_classes`` are the road-raster classes under the footprint outline.
+    ``road_classes`` are the road-raster classes under the footprint outline; ``ped_hit`` the
+    pedestrian overlaps when :func:`pedestrian_checks` already has them.
     """
     peds = actors.pedestrians
     if peds.any():
-        d = disc_box_distance(actors.xy[peds, 0], actors.xy[peds, 1], x, y, heading, _L, _W)
-        hit = np.flatnonzero(d <= config.PEDESTRIAN_RADIUS)
+        if ped_hit is None:
+            d = disc_box_distance(actors.xy[peds, 0], actors.xy[peds, 1], x, y, heading, _L, _W)
+            ped_hit = d <= config.PEDESTRIAN_RADIUS
+        hit = np.flatnonzero(ped_hit)
         if hit.size:
             return actors.ids[np.flatnonzero(peds)[hit[0]]]
     veh = actors.vehicles
@@ -108,6 +114,36 @@ def pedestrian_clearance(x: float, y: float, heading: float, actors: Actors) -> 
     peds = actors.pedestrians
     d = disc_box_distance(actors.xy[peds, 0], actors.xy[peds, 1], x, y, heading, _L, _W)
     return np.maximum(d - config.PEDESTRIAN_RADIUS, 0.0)
+
+
+@dataclass(frozen=True)
+class PedestrianChecks:
+    clearance: np.ndarray  # m between the footprint and each disc
+    hit: np.ndarray  # bool, the disc overlaps the footprint
+    near_miss: bool
+    ttc: np.ndarray  # s, constant-velocity time to collision (inf if none)
+
+
+def pedestrian_checks(
+    x: float, y: float, heading: float, speed: float, xy: np.ndarray, vel: np.ndarray
+) -> PedestrianChecks:
+    """Crash, near-miss, clearance and TTC for every pedestrian at once, from one change of frame.
+
+    The same definitions as :func:`crash_check`, :func:`near_miss_check`, :func:`pedestrian_clearance`
+    and :func:`time_to_collision`, fused because the session runs them every step.
+    """
+    r = config.PEDESTRIAN_RADIUS
+    c, s = math.cos(heading), math.sin(heading)
+    dx, dy = xy[:, 0] - x, xy[:, 1] - y
+    fx, fy = dx * c + dy * s, -dx * s + dy * c
+    dist = np.hypot(np.maximum(np.abs(fx) - _L / 2, 0.0), np.maximum(np.abs(fy) - _W / 2, 0.0))
+    near = speed > config.NEAR_MISS_MIN_SPEED and bool(
+        np.any((fx <= _L / 2 + config.NEAR_MISS_FRONT) & (fx >= -_L / 2 - config.NEAR_MISS_SIDE)
+               & (np.abs(fy) <= _W / 2 + config.NEAR_MISS_SIDE))
+    )  # fmt: skip
+    rvx, rvy = vel[:, 0] - speed * c, vel[:, 1] - speed * s
+    ttc = ray_box_entry_time(fx, fy, rvx * c + rvy * s, -rvx * s + rvy * c, _L / 2 + r, _W / 2 + r)
+    return PedestrianChecks(np.maximum(dist - r, 0.0), dist <= r, near, ttc)
 
 
 def time_to_collision(

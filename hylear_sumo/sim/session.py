@@ -295,6 +295,8 @@ class Session:
     def _state(self) -> WorldState:
         e = self.ego
         s, lat = self.route.project(e.x, e.y)
+        peds = self._kind == PEDESTRIAN
+        visible = np.ones(len(self._ids), dtype=bool)
         actors = Actors(
             ids=self._ids,
             roles=self._roles,
@@ -304,19 +306,13 @@ class Session:
             velocity=self._velocity,
             length=self._length,
             width=self._width,
-            visible=np.ones(len(self._ids), dtype=bool),
+            visible=visible,
         )
-        vis = safety.pedestrian_visibility(e.x, e.y, e.heading, actors)
-        visible = np.ones(len(self._ids), dtype=bool)
-        visible[actors.pedestrians] = vis
-        actors = Actors(**{**actors.__dict__, "visible": visible})
+        if peds.any():
+            visible[peds] = safety.pedestrian_visibility(e.x, e.y, e.heading, actors)
+        ped = safety.pedestrian_checks(e.x, e.y, e.heading, e.speed, self._xy[peds], self._velocity[peds])
         classes = safety.road_classes_under(self.world.network.road_map, e.x, e.y, e.heading)
-        crash_with = safety.crash_check(e.x, e.y, e.heading, actors, classes)
-        peds = actors.pedestrians
-        ped_ttc = safety.time_to_collision(
-            e.x, e.y, e.heading, e.speed, actors.xy[peds], actors.velocity[peds],
-            np.full(int(peds.sum()), config.PEDESTRIAN_RADIUS),
-        )  # fmt: skip
+        crash_with = safety.crash_check(e.x, e.y, e.heading, actors, classes, ped_hit=ped.hit)
         sumo_hit = False
         if self.step_count > 0:
             ego_id = self._sumo_ids[0]
@@ -324,9 +320,9 @@ class Session:
         report = Safety(
             crash=bool(crash_with),
             crash_with=crash_with,
-            near_miss=not crash_with and safety.near_miss_check(e.x, e.y, e.heading, e.speed, actors),
-            ped_distance=safety.pedestrian_clearance(e.x, e.y, e.heading, actors),
-            ped_ttc=ped_ttc,
+            near_miss=not crash_with and ped.near_miss,
+            ped_distance=ped.clearance,
+            ped_ttc=ped.ttc,
             on_sidewalk=bool((classes == SIDEWALK).any()),
             in_oncoming=lat < -(config.LANE_WIDTH - config.EGO_WIDTH / 2.0) and bool((classes == ROAD).any()),
             sumo_collision=sumo_hit,
