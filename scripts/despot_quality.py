@@ -65,6 +65,9 @@ def summary(paths: list[str]) -> str:
     import pandas as pd
 
     df = pd.concat([pd.read_json(p, lines=True) for p in paths]).drop_duplicates(["method", "scene"])
+    # only the scenes that every method ran, so that the rows compare like with like
+    common = set.intersection(*(set(g["scene"]) for _, g in df.groupby("method")))
+    df = df[df["scene"].isin(common)]
     per = df.groupby(["method", "scenario"]).agg(
         n=("crash", "size"), crash=("crash", "mean"), near_miss=("near_miss", "mean"), goal=("goal", "mean"),
         ttg=("ttg", "mean"), jerk=("jerk", "mean"), exec_ms=("exec_ms", "mean"), exec_p95=("exec_ms_p95", "mean"),
@@ -83,7 +86,7 @@ def summary(paths: list[str]) -> str:
     fmt = lambda x: "-" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.2f}"  # noqa: E731
     lines = ["| method | " + " | ".join(table.columns) + " |", "|---" * (len(table.columns) + 1) + "|"]
     for method, r in table.iterrows():
-        lines.append(f"| {method} | " + " | ".join(str(v) if isinstance(v, (int,)) else fmt(v) for v in r.tolist()) + " |")
+        lines.append(f"| {method} | " + " | ".join(str(int(v)) if k in ("SI", "scenarios", "scenes") else fmt(v) for k, v in r.items()) + " |")
     pcs = per.reset_index()[["method", "scenario", "n", "crash", "near_miss", "goal", "ttg", "exec_ms"]]
     return "\n".join(lines) + "\n\nper scenario:\n" + pcs.round(2).to_string(index=False)
 
