@@ -95,7 +95,9 @@ COMMAND_MODULES: tuple[str, ...] = ("hylear_sumo.cli.bench", "hylear_sumo.cli.pl
 
 def add_log_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--verbose", action="store_true", help="show SUMO's own messages")
-    p.add_argument("--log", type=_writable, help="file for SUMO's messages (default: ~/.local/state/hylear-sumo/sumo.log)")
+    p.add_argument(
+        "--log", type=_writable, help="file for SUMO's messages (default: ~/.local/state/hylear-sumo/sumo.log)"
+    )
 
 
 @contextlib.contextmanager

@@ -1,0 +1,1 @@
+"""Episode metrics and Table 1."""

@@ -1,0 +1,1 @@
+"""Episodes, batches of them, executors and the results store."""

@@ -1,0 +1,1 @@
+"""The scenario catalogue, scenes and splits, and the actors' scripts."""
