@@ -12,7 +12,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from hylear_sumo.cli.main import UsageError, add_log_options
+from hylear_sumo.cli.main import UsageError, add_log_options, nonnegative_number
 
 DEFAULT_STORE = Path("results") / "cts.sqlite"
 
@@ -24,16 +24,6 @@ def _positive_int(text: str) -> int:
         raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
     if value < 1:
         raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
-    return value
-
-
-def _timeout(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"must be >= 0 (0 = no limit), got {text}")
     return value
 
 
@@ -51,7 +41,7 @@ def register(sub, perf_sub, parser_class) -> None:
     b.add_argument("--seed", type=int, default=0)
     b.add_argument("--store", type=Path, default=DEFAULT_STORE, help=f"SQLite results store (default {DEFAULT_STORE})")
     b.add_argument("--traces", action="store_true", help="keep per-step traces (Parquet beside the store)")
-    b.add_argument("--timeout", type=_timeout, default=DEFAULT_TIMEOUT_S,
+    b.add_argument("--timeout", type=nonnegative_number, default=DEFAULT_TIMEOUT_S,
                    help=f"per-episode wall-clock limit in s, 0 = none (default {DEFAULT_TIMEOUT_S:g})")  # fmt: skip
     b.add_argument("--retry-errors", action="store_true", help="run again the episodes stored as errors")
     b.add_argument("--executor", choices=("local", "ray"), default="local")

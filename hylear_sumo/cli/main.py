@@ -28,7 +28,7 @@ class _Parser(argparse.ArgumentParser):
         raise UsageError(message)
 
 
-def _nonnegative(text: str) -> float:
+def nonnegative_number(text: str) -> float:
     try:
         value = float(text)
     except ValueError:
@@ -54,9 +54,9 @@ def build_parser() -> argparse.ArgumentParser:
 
     r = sub.add_parser("run", help="run one episode and print its outcome")
     r.add_argument("--scenario", required=True)
-    r.add_argument("--ped-speed", type=_nonnegative, help="pedestrian speed, m/s (01-10)")
-    r.add_argument("--trigger", type=_nonnegative, help="trigger distance, m; 0 = never crosses (01-10)")
-    r.add_argument("--car-speed", type=_nonnegative, help="car speed, km/h (11, 12)")
+    r.add_argument("--ped-speed", type=nonnegative_number, help="pedestrian speed, m/s (01-10)")
+    r.add_argument("--trigger", type=nonnegative_number, help="trigger distance, m; 0 = never crosses (01-10)")
+    r.add_argument("--car-speed", type=nonnegative_number, help="car speed, km/h (11, 12)")
     r.add_argument("--agent", default="ttc")
     r.add_argument("--path", default=None, help="path source: lane, astar, hybrid (default: the agent's own)")
     r.add_argument("--seed", type=int, default=0)
