@@ -41,7 +41,15 @@ def test_run_json_trace_and_fcd(tmp_path):
     df = pd.read_csv(trace)
     assert len(df) == result["steps"] + 1 and {"x", "y", "speed", "ped0_x", "ped0_visible"} <= set(df.columns)
     assert "ego.1" in fcd.read_text()
-    assert (tmp_path / "state" / "hylear-sumo" / "sumo.log").read_text().count("Warning") > 0
+
+
+def test_sumo_warnings_go_to_the_log_not_the_terminal(tmp_path):
+    args = ("run", "--scenario", "11", "--car-speed", "15", "--agent", "constant")
+    quiet = _cli(*args, tmp_path=tmp_path)
+    assert quiet.returncode == 0 and quiet.stderr == ""
+    assert "collision with vehicle 'wrong_way0" in (tmp_path / "state" / "hylear-sumo" / "sumo.log").read_text()
+    loud = _cli(*args, "--verbose", tmp_path=tmp_path)
+    assert "collision with vehicle 'wrong_way0" in loud.stderr
 
 
 def test_car_speed_scenario_runs():

@@ -216,6 +216,8 @@ class Session:
                                     departLane="1", departPos=str(60.0 + 6.0 * j), departSpeed="0")  # fmt: skip
                 self._sumo_ids.append(sumo_id)
                 self._mirror.append((sumo_id, j))
+            # insert, then place: a vehicle placed off its lanes before its insertion crashes SUMO 1.28's
+            # FCD output
             libsumo.simulationStep()
             missing = [i for i in self._sumo_ids if i not in libsumo.vehicle.getIDList()]
             if missing:
