@@ -178,3 +178,61 @@ def test_options_are_validated_and_described():
         assert "\n" not in str(exc.value)
     with pytest.raises(AgentError):
         make_agent("is-despot", path="no-such-source")
+
+
+def test_crossing_direction_on_the_cross_road_of_09(session):
+    """09: the pedestrian stands on the cross road's kerb past the left turn. Its crossing directions
+    come from the road at the pedestrian (the cross road), not from the ego's heading on the main road:
+    crossing to the left of the route is the scripted walk, toward the route's left kerb."""
+    from hylear_sumo.agents.despot import curve_speeds
+
+    state = session.reset(Scene("09", ped_speed=1.5, trigger=20.0))
+    route = session.route
+    a = state.actors
+    i = int(np.flatnonzero(a.pedestrians)[0])
+    x, y = float(a.xy[i, 0]), float(a.xy[i, 1])
+    s, lat = route.project(x, y)
+    _, _, road = route.pose(s)
+    assert abs(math.remainder(road - state.ego.heading, math.tau)) > 1.2  # the cross road, not the ego's road
+    tracker = BeliefTracker()
+    hyps = tracker.hyps
+    b = PedestrianBelief(hyps, tracker.params)
+    walk = road + math.pi / 2  # crossing to the route's left: across the ego's final lane
+    v = 1.5 * np.array([math.cos(walk), math.sin(walk)])
+    for _ in range(20):  # 1 s
+        b.update(v, road_heading=road, dt=0.05)
+    assert b.p_crossing() > 0.8 and b.intention_probs()[0] > 0.8
+    best = int(np.argmax(b.weights))
+    d = b.directions()[best]
+    assert abs(math.remainder(d - walk, math.tau)) < 1e-9
+    # the model's prediction of that particle passes the route's centre line near the pedestrian
+    px, py = x + np.cos(d) * 1.5 * np.arange(0, 5, 0.25), y + np.sin(d) * 1.5 * np.arange(0, 5, 0.25)
+    lats = np.array([route.project(u, w)[1] for u, w in zip(px, py)])
+    assert lats.max() > 0 > lats.min()
+    # the turn governor: a careful speed through the left turn, the limit on the straight before it
+    cs, cv = curve_speeds(route, ModelParams())
+    turn = cv.argmin()
+    assert cv[turn] < 6.5 and cs[turn] < s
+    assert cv[cs < cs[turn] - 60.0].min() == pytest.approx(13.89, abs=0.01)
+
+
+def test_the_model_knows_the_speed_band_and_the_turn_governor():
+    """Scenario 10's band: braking in the model stops at 20 km/h, as the environment forces; above
+    the governor's cap the model brakes whatever the action."""
+    from hylear_sumo import config
+
+    path = Polyline(np.array([[0.0, 0.0], [300.0, 0.0]]))
+    band = config.BAND_10
+    model = SpeedModel(ModelParams(action_failure=0.0), path, 0.0, d_goal=200.0, route_length=200.0, n_scenarios=1,
+                       speed_band=band, curve_speed=lambda s: np.where(s > 50.0, 7.0, 13.89))  # fmt: skip
+    rows = rows_for(1, 0.0, 8.0, 1)
+    for d in range(8):
+        rows = model.step(rows, np.array([2]), d).rows
+    assert rows.v[0] == pytest.approx(band[0])
+    values = model.profile_values(rows_for(1, 0.0, 8.0, 1), 0, (20,))
+    assert np.isfinite(values).all()
+    rows = rows_for(1, 60.0, 10.0, 1)
+    out = model.step(rows, np.array([0]), 0).rows  # accelerate above the cap: the governor brakes
+    assert out.v[0] == pytest.approx(10.0 - 5.0 * 0.25)
+    rows = rows_for(1, 60.0, 7.0, 1)
+    assert model.step(rows, np.array([0]), 0).rows.v[0] == pytest.approx(7.0)  # at the cap: held

@@ -7,6 +7,13 @@ the nearest visible pedestrians, the vehicles as known-velocity obstacles), samp
 the belief (with importance sampling when on) and searches the DESPOT for the speed action. Between
 decisions it holds the last action.
 
+Turn governor: a careful driver slows for a tight turn (where a pedestrian may be crossing just
+beyond it). From the route's curvature the agent derives, once per episode, the turn speed
+sqrt(lat_acc / |κ|) and, backward from every turn, the speed from which ``curve_decel`` reaches it;
+above that cap (+ ``curve_tolerance``) it brakes, at the cap it does not accelerate. The model knows
+the governor and the scenario's speed band (below the band the environment forces accelerate, above
+it brake), so the search plans with what will actually be executed.
+
 Fast path: with no pedestrian in the model and no vehicle in the way of full acceleration over the
 horizon, the upper-bound policy (accelerate; maintain at the limit) is optimal, and the search is
 skipped.
@@ -29,10 +36,12 @@ from hylear_sumo.agents.base import Decision, EpisodeContext
 from hylear_sumo.planning.paths import PATH_SOURCES, make_path_source
 from hylear_sumo.pomdp.belief import BeliefTracker
 from hylear_sumo.pomdp.despot import Despot, DespotParams, PedestrianPrior, sample_scenarios
-from hylear_sumo.pomdp.model import ACCELERATE, MAINTAIN, ModelParams, SpeedModel, rows_for
+from hylear_sumo.pomdp.model import ACCELERATE, BRAKE, MAINTAIN, ModelParams, SpeedModel, rows_for
 from hylear_sumo.sim.world import WorldState
 
-VERSION = "1"
+VERSION = "2"  # 2: turn governor, the speed band in the model
+
+GOAL_MARGIN = 1.0  # m: a path must pass the goal this much inside the goal tolerance
 
 #: option name -> (parser, default, description)
 _TRUE = {"1", "true", "yes", "on"}
@@ -91,6 +100,7 @@ OPTIONS: dict[str, tuple] = {
     "discount": (_float_in(0.0, 1.0, lo_open=True), 0.98, "discount per model step"),
     "alpha": (_float_in(0.0, 0.99), 0.5, "proposal mass on critical hypotheses"),
     "period": (_int_min(1), 1, "environment steps between decisions"),
+    "lat_acc": (_float_in(0.0, 100.0, lo_open=True), 3.0, "lateral acceleration allowed in turns, m/s²"),
 }
 _ALIASES = {"k": "K", "d": "D", "lam": "lambda", "importance": "is", "max_trials": "trials", "budget": "budget_ms",
             "gamma": "discount"}  # fmt: skip
@@ -128,7 +138,7 @@ class DespotAgent:
         self.paths = make_path_source(path)
         self.options = parse_options(name, options)
         o = self.options
-        self.model_params = ModelParams(depth=o["D"], discount=o["discount"])
+        self.model_params = ModelParams(depth=o["D"], discount=o["discount"], lat_acc=o["lat_acc"])
         self.search_params = DespotParams(
             scenarios=o["K"], depth=o["D"], lam=o["lambda"], budget_ms=o["budget_ms"],
             max_trials=o["trials"] or None, importance=o["is"], alpha=o["alpha"],
@@ -147,6 +157,19 @@ class DespotAgent:
         self._last_action = ACCELERATE
         self._last_decision_step = -(10**9)
         self.stats = {"decisions": 0, "searches": 0}
+        self._curve_s, self._curve_v = curve_speeds(context.route, self.model_params)
+
+    def curve_cap(self, route_s):
+        """The turn governor's speed at route arc lengths ``route_s``."""
+        return np.interp(route_s, self._curve_s, self._curve_v)
+
+    def _govern(self, action: int, speed: float, route_s: float) -> int:
+        cap = float(self.curve_cap(route_s))
+        if speed > cap + self.model_params.curve_tolerance:
+            return BRAKE
+        if action == ACCELERATE and speed >= cap:
+            return MAINTAIN
+        return action
 
     # --- the model of this decision -------------------------------------------------------------------
     def _pedestrians(self, obs: WorldState, path, s0: float, seen: list[str]) -> list[PedestrianPrior]:
@@ -195,12 +218,30 @@ class DespotAgent:
             boxes = np.vstack([boxes, [wx, wy, wh, 0.0, 0.0, 0.2, config.LANE_WIDTH]])
         return boxes
 
+    def _reaches_goal(self, path, ego_s: float) -> bool:
+        """Whether ``path`` passes the route's goal within the goal tolerance (less a margin for the
+        tracker), or the goal is still beyond its reach; a path that goes past the goal off the lane (a
+        swerve onto the sidewalk around a crossing pedestrian right at the goal) never reaches it."""
+        ctx = self.context
+        if ctx.goal_s - ego_s > config.SPEED_LIMIT * self.model_params.depth * self.model_params.dt:
+            return True
+        gx, gy, _ = ctx.route.pose(ctx.goal_s)
+        sp, lat = path.project(gx, gy)
+        if sp >= path.length - 1e-6:
+            return True  # the path ends before the goal
+        return abs(lat) <= config.GOAL_TOLERANCE - GOAL_MARGIN
+
     def act(self, observation: WorldState) -> Decision:
         plan = self.paths.plan(observation)
         path = plan.path
         ctx = self.context
+        fallback = path is not ctx.route and not self._reaches_goal(path, observation.ego.s)
+        if fallback:
+            path = ctx.route
         seen = self.tracker.update(observation, ctx.route)
         info = dict(plan.trace_info())
+        if fallback:
+            info["path_fallback"] = "misses the goal"
         if observation.step - self._last_decision_step < self.options["period"]:
             return Decision(self._last_action, path=path, info=info)
         self._last_decision_step = observation.step
@@ -208,9 +249,11 @@ class DespotAgent:
         s0, _ = path.project(e.x, e.y)
         peds = self._pedestrians(observation, path, s0, seen)
         rng = np.random.default_rng([ctx.seed, observation.step, 0x15DE5])
+        offset = e.s - s0  # path arc -> route arc, near the ego
         model = SpeedModel(
             self.model_params, path, s0, d_goal=ctx.goal_s - e.s, route_length=ctx.goal_s - ctx.start_s,
             vehicles=self._vehicles(observation, plan, path, s0), n_scenarios=self.search_params.scenarios, rng=rng,
+            speed_band=ctx.scenario.speed_band, curve_speed=lambda s: self.curve_cap(s + offset),
         )  # fmt: skip
         self.stats["decisions"] += 1
         if not peds and model.clear_ahead(e.speed):
@@ -224,10 +267,31 @@ class DespotAgent:
             self.stats["searches"] += 1
             info.update(despot_trials=result.trials, despot_nodes=result.nodes,
                         despot_lower=[round(x, 5) for x in result.action_lower])  # fmt: skip
+        governed = self._govern(int(action), e.speed, e.s)
+        if governed != action:
+            info["governor"] = int(action)
+            action = governed
         probs = [float(self.tracker.beliefs[pid].p_crossing()) for pid in seen]
         info["p_cross"] = max(probs) if probs else None
         self._last_action = int(action)
         return Decision(int(action), path=path, info=info)
+
+
+def curve_speeds(route, params: ModelParams, ds: float = 0.5, window: float = 2.0):
+    """(s, v) along ``route``: the turn speed sqrt(lat_acc / |κ|) (κ from the heading change over
+    ± ``window`` m), lowered backward from every turn so that ``curve_decel`` reaches it."""
+    s = np.arange(0.0, route.length + ds, ds)
+    _, _, h = route.poses(np.minimum(s, route.length))
+    h = np.unwrap(h)
+    w = max(1, round(window / ds))
+    hp = np.concatenate([np.full(w, h[0]), h, np.full(w, h[-1])])
+    kappa = np.abs(hp[2 * w :] - hp[: -2 * w]) / (2 * w * ds)
+    with np.errstate(divide="ignore"):
+        v = np.minimum(np.sqrt(params.lat_acc / np.maximum(kappa, 1e-9)), config.SPEED_LIMIT)
+    two_b_ds = 2.0 * params.curve_decel * ds
+    for i in range(len(v) - 2, -1, -1):  # once per episode, over the route's samples
+        v[i] = min(v[i], math.sqrt(v[i + 1] ** 2 + two_b_ds))
+    return s, v
 
 
 def _factory(name: str, default_path: str):

@@ -19,7 +19,6 @@ action is the one with the best lower bound. The bounds and the default policy a
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass, field
 from typing import Protocol

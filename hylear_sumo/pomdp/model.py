@@ -22,7 +22,6 @@ a scenario is a determinised future, as DESPOT requires.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -61,6 +60,9 @@ class ModelParams:
     ped_margin_front: float = 1.0  # m added to the ego's front (the near-miss box grows 1.5 m there)
     veh_margin: float = 0.2  # m added between the ego's footprint and a vehicle's
     max_peds: int = 3  # nearest visible pedestrians in the model
+    lat_acc: float = 3.0  # m/s², the lateral acceleration a careful driver allows in a turn
+    curve_decel: float = 2.5  # m/s², the deceleration planned toward a turn's speed
+    curve_tolerance: float = 0.3  # m/s above the curve speed at which the governor brakes
 
     @property
     def env_steps(self) -> int:
@@ -118,7 +120,11 @@ class SpeedModel:
         vehicles: np.ndarray | None = None,  # (m, 7) x, y, heading, vx, vy, length, width
         n_scenarios: int = 1,
         rng: np.random.Generator | None = None,
+        speed_band: tuple[float, float] | None = None,
+        curve_speed=None,
     ) -> None:
+        """``speed_band`` (lo, hi): the scenario's forced band; ``curve_speed``: a function from path
+        arc length to the governor's turn speed (None: no turn governor)."""
         self.p = params
         self.path = path
         self.s0 = float(s0)
@@ -139,6 +145,14 @@ class SpeedModel:
         self._gx, self._gy = gx, gy
         self._gc, self._gs = np.cos(gh), np.sin(gh)
         self._gmax = len(grid) - 1
+        lo, hi = speed_band if speed_band is not None else (0.0, config.SPEED_LIMIT)
+        self.v_lo, self.v_hi = float(lo), float(min(hi, config.SPEED_LIMIT))
+        self._gcap = None
+        if curve_speed is not None or self.v_hi < config.SPEED_LIMIT:
+            cap = np.full(len(grid), self.v_hi)
+            if curve_speed is not None:
+                cap = np.minimum(cap, np.asarray(curve_speed(grid), dtype=float))
+            self._gcap = np.maximum(cap, self.v_lo)
         # vehicles at every half step: (n_half, m)
         veh = np.zeros((0, 7)) if vehicles is None else np.asarray(vehicles, dtype=float).reshape(-1, 7)
         t = np.arange(self.n_half) * (params.dt / 2.0)
@@ -209,14 +223,33 @@ class SpeedModel:
 
     # --- dynamics ------------------------------------------------------------------------------------
     @staticmethod
-    def advance(v, acc, t):
-        """Distance and speed after ``t`` s at ``acc`` from ``v``, the speed clamped to [0, limit]."""
-        vmax = config.SPEED_LIMIT
+    def advance(v, acc, t, vmin=0.0, vmax=config.SPEED_LIMIT):
+        """Distance and speed after ``t`` s at ``acc`` from ``v``: accelerating stops at ``vmax``,
+        braking at ``vmin`` (a speed already beyond the bound the action moves toward is held)."""
         with np.errstate(divide="ignore", invalid="ignore"):
-            tc = np.where(acc > 0, (vmax - v) / acc, np.where(acc < 0, v / -acc, np.inf))
+            tc = np.where(acc > 0, (vmax - v) / acc, np.where(acc < 0, (v - vmin) / -acc, np.inf))
         t1 = np.maximum(np.minimum(t, tc), 0.0)
-        v_end = np.minimum(np.maximum(v + acc * t, 0.0), vmax)
+        v_end = v + acc * t1
         return v * t1 + 0.5 * acc * t1 * t1 + v_end * (t - t1), v_end
+
+    def speed_cap(self, s):
+        """The governor's speed at arc ``s`` (the turn speed, the scenario's upper band, the limit)."""
+        if self._gcap is None:
+            return np.full(np.shape(s), self.v_hi)
+        i = ((s - self._s_lo) * (1.0 / self._res) + 0.5).astype(np.intp)
+        np.clip(i, 0, self._gmax, out=i)
+        return self._gcap[i]
+
+    def executed(self, v, s, acc):
+        """The accelerations the ego executes for ``acc`` at speed ``v`` and arc ``s``, and the speed
+        bounds (vmin, vmax) of the step: below the scenario's band it accelerates, above the
+        governor's cap it brakes (benchmark.md section 3's speed band; the agent's turn governor)."""
+        cap = self.speed_cap(s)
+        acc = np.where(v > cap + self.p.curve_tolerance, config.BRAKE, acc)
+        acc = np.where(v < self.v_lo - 1e-9, config.ACCELERATE, acc)
+        vmin = np.minimum(v, self.v_lo)
+        vmax = np.maximum(np.minimum(cap, config.SPEED_LIMIT), np.where(acc > 0, 0.0, v))
+        return acc, vmin, vmax
 
     def step_costs(self, s_end, v, actions, prev):
         """The small per-step costs of the environment's reward, for one model step."""
@@ -235,8 +268,9 @@ class SpeedModel:
         actions = np.asarray(actions, dtype=np.intp)
         acc = _ACC[actions]
         acc = np.where(self.fail_u[depth, rows.idx] < p.action_failure, 0.0, acc)
+        acc, vmin, vmax = self.executed(rows.v, rows.s, acc)
         tt = np.array([p.dt / 2.0, p.dt])
-        dist, vel = self.advance(rows.v[:, None], acc[:, None], tt[None, :])  # (n, 2): middle and end
+        dist, vel = self.advance(rows.v[:, None], acc[:, None], tt[None, :], vmin[:, None], vmax[:, None])
         s2 = rows.s[:, None] + dist
         hit = self.collides(s2, rows.idx[:, None], np.array([2 * depth + 1, 2 * depth + 2]))
         hit_half = hit[:, 0]
@@ -372,7 +406,6 @@ class SpeedModel:
         costs (0.00005 each) are left out. The ego's part is computed once per distinct (s, v)."""
         p = self.p
         m = p.depth - depth
-        n = len(rows)
         n_prof = len(brake_steps) + 1
         if m <= 0:
             return np.repeat(self.optimistic_value(rows.s, rows.v)[:, None], n_prof, axis=1)
@@ -383,11 +416,18 @@ class SpeedModel:
         t = np.arange(1, m + 1) * dt  # ends of the model steps (m,)
         b = np.array(brake_steps, dtype=float)[:, None] * dt  # (B, 1) braking time
         v0 = uv[:, None, None]
-        d_b, v_b = self.advance(v0, config.BRAKE, np.minimum(t[None, :], b)[None])  # (u, B, m)
+        vmin = np.minimum(v0, self.v_lo)  # braking ends at the scenario's lower band
+        d_b, v_b = self.advance(v0, config.BRAKE, np.minimum(t[None, :], b)[None], vmin)  # (u, B, m)
         d_a, v_a = self.advance(v_b, config.ACCELERATE, np.maximum(t[None, :] - b, 0.0)[None])
         u = len(us)
         dist = np.concatenate([d_b + d_a, np.broadcast_to(v0 * t, (u, 1, m))], axis=1)  # (u, P, m)
         vel = np.concatenate([v_a, np.broadcast_to(v0, (u, 1, m))], axis=1)
+        if self._gcap is not None:
+            # the governor: speeds above the cap where the profile gets to are cut to it (one
+            # fixed-point pass), and the distances integrated again from the cut speeds
+            vel = np.minimum(vel, self.speed_cap(us[:, None, None] + dist))
+            v_prev = np.concatenate([np.broadcast_to(v0, (u, n_prof, 1)), vel[:, :, :-1]], axis=2)
+            dist = np.cumsum(0.5 * (v_prev + vel) * dt, axis=2)
         s = us[:, None, None] + dist
         j = 2 * depth + 2 + 2 * np.arange(m)  # half-step index of each step's end
         ex, ey, c, sn = self.ego_pose(s)
@@ -401,7 +441,8 @@ class SpeedModel:
         acts[-1] = MAINTAIN
         frac = np.maximum(remaining, 0.0) * (1.0 / self.route_length)
         cost = -R_SLOW * p.env_steps * frac**R_SLOW_EXP
-        useless = ((acts == BRAKE) & (v_start <= 1e-6)) | ((acts == ACCELERATE) & (v_start >= config.SPEED_LIMIT - 1e-6))
+        at_limit = v_start >= config.SPEED_LIMIT - 1e-6
+        useless = ((acts == BRAKE) & (v_start <= 1e-6)) | ((acts == ACCELERATE) & at_limit)
         cost = (cost - R_USELESS * p.env_steps * useless) * (self.gamma**steps)
         cum_cost = np.cumsum(cost, axis=2)  # cost of running through step q, discounted
         leaf_u = self.optimistic_value(s[:, :, -1], vel[:, :, -1]) * self.gamma**m
