@@ -12,7 +12,7 @@ from hylear_sumo import config
 from hylear_sumo.agents import make_agent
 from hylear_sumo.agents.base import EpisodeContext
 from hylear_sumo.planning import risk as riskmod
-from hylear_sumo.planning.planner import HybridPlanner
+from hylear_sumo.planning.planner import YIELD, HybridPlanner
 from hylear_sumo.planning.prediction import PedestrianTracker
 from hylear_sumo.planning.rulebook import DEFAULT_RULES, PathInfo, Rule, Rulebook
 from hylear_sumo.runner.episode import run_episode
@@ -20,7 +20,6 @@ from hylear_sumo.scenarios.scenes import Scene
 from hylear_sumo.sim.geometry import Polyline, box_corners, boxes_overlap
 from hylear_sumo.sim.session import Session
 from hylear_sumo.sim.world import Actors
-
 
 # --- risk field --------------------------------------------------------------------------------------------
 STRAIGHT = Polyline(np.array([[0.0, 0.0], [300.0, 0.0]]))
@@ -86,11 +85,13 @@ def _info(name, risk, sidewalk=0.0, outside=0.0, length=50.0, blocked=False):
 
 def test_rulebook_lexicographic_selection_and_explanations():
     book = Rulebook()
-    sel = book.select([_info("normal", 0.05, 0, 10, 50), _info("relaxed", 0.02, 12, 12, 49), _info("predicted", 0.05, 0, 0, 52)])
+    sel = book.select([_info("normal", 0.05, 0, 10, 50), _info("relaxed", 0.02, 12, 12, 49),
+                       _info("predicted", 0.05, 0, 0, 52)])  # fmt: skip
     assert sel.index == 2 and sel.rule.startswith("R3")  # R1 ties normal/predicted, R3 decides
     sel = book.select([_info("normal", 0.5, 0, 10), _info("relaxed", 0.3, 12, 12), _info("predicted", 0.6)])
     assert sel.index == 1 and sel.rule.startswith("R2")  # none acceptable: risk decides, sidewalk may win
-    sel = book.select([_info("normal", 0, blocked=True), _info("relaxed", 0.02, 8, 8), _info("predicted", 0, blocked=True)])
+    sel = book.select([_info("normal", 0, blocked=True), _info("relaxed", 0.02, 8, 8),
+                       _info("predicted", 0, blocked=True)])  # fmt: skip
     assert sel.index == 1 and sel.rule.startswith("R2") and "blocked" in sel.explanation
     assert book.select([_info("a", 0, blocked=True)]).index == -1
     # a user rule: avoid paths longer than 51 m, inserted first
@@ -109,7 +110,8 @@ def session():
 
 def _context(session, scene):
     state = session.reset(scene)
-    ctx = EpisodeContext(scene, session.scenario, 0, session.world.network, session.route, session.start_s, session.goal_s)
+    ctx = EpisodeContext(scene, session.scenario, 0, session.world.network, session.route, session.start_s,
+                         session.goal_s)  # fmt: skip
     return ctx, state.observed()
 
 
@@ -126,6 +128,15 @@ def _moved(obs, actor_id, xy=None, drop=False):
 def _ego_ahead(obs, s):
     x, y, h = obs.route.pose(s)
     return replace(obs, ego=replace(obs.ego, x=x, y=y, heading=h, s=s, lat=0.0, speed=3.0))
+
+
+def _driving(obs, actor_id, speed):
+    """``actor_id`` driving at ``speed`` along its heading (the first observation has no velocities yet)."""
+    a = obs.actors
+    i = a.ids.index(actor_id)
+    v = a.velocity.copy()
+    v[i] = (speed * math.cos(a.heading[i]), speed * math.sin(a.heading[i]))
+    return replace(obs, actors=replace(a, velocity=v))
 
 
 def _assert_clear(path: Polyline, obs, s0=0.0, s1=60.0):
@@ -222,10 +233,52 @@ def test_ttc_on_the_hybrid_path_escapes_11_over_the_sidewalk(session):
     assert steps and all("candidates" in i and len(i["candidates"]) == 3 for i in steps)
 
 
-@pytest.mark.xfail(reason="scenario 12 closed loop with ttc is not solved yet: see docs/planner.md", strict=False)
-def test_ttc_on_the_hybrid_path_reaches_the_goal_in_12(session):
-    r = run_episode(Scene("12", car_speed_kmh=15.0), make_agent("ttc", path="hybrid"), session)
+def test_12_yields_to_the_oncoming_car_behind_the_parked_car_instead_of_the_sidewalk(session):
+    ctx, obs = _context(session, Scene("12", car_speed_kmh=15.0))
+    obs = _driving(_ego_ahead(obs, ctx.start_s + 25.0), "oncoming1", 15.0 * config.KMH)
+    res = _plan(ctx, obs)  # the oncoming car closes the overtake in space-time; the sidewalk path is free
+    assert res.chosen == -1 and res.rule == YIELD
+    parked = obs.actors.xy[obs.actors.ids.index("parked0")]
+    s_parked, _ = obs.route.project(*parked)
+    rear = s_parked - config.CAR_LENGTH / 2.0  # the parked car's rear on the route
+    assert rear - res.stop_s >= 8.0  # holds with room to pull out (8 m needed from standstill)
+    # once the oncoming car has passed, the same place pulls out through the oncoming lane
+    held = replace(_ego_ahead(obs, res.stop_s), ego=replace(_ego_ahead(obs, res.stop_s).ego, speed=0.0))
+    res = _plan(ctx, _moved(held, "oncoming1", (held.ego.x - 15.0, held.ego.y + 4.0)))
+    assert res.chosen >= 0 and res.candidates[res.chosen].info.sidewalk_m == 0.0
+
+
+def test_11_does_not_yield_in_the_wrong_way_cars_path(session):
+    ctx, obs = _context(session, Scene("11", car_speed_kmh=10.0))
+    obs = _driving(_ego_ahead(obs, ctx.start_s + 10.0), "wrong_way0", 10.0 * config.KMH)
+    planner = HybridPlanner()
+    planner.reset(ctx)
+    planner.observe(obs)
+    res = planner.plan(obs)
+    assert res.rule != YIELD and res.chosen >= 0
+    assert res.candidates[res.chosen].info.sidewalk_m > 0.0
+
+
+@pytest.mark.parametrize("car_speed", [10.0, 12.5, 15.0, 17.5, 20.0])
+def test_ttc_on_the_hybrid_path_escapes_11_at_every_car_speed(session, car_speed):
+    r = run_episode(Scene("11", car_speed_kmh=car_speed), make_agent("ttc", path="hybrid"), session)
     assert r.metrics.goal and not r.metrics.crash
+
+
+# The ego waits behind the parked car until the oncoming car has passed, then overtakes. Within the 500-step
+# (25 s) limit that only reaches the goal when the oncoming car is fast enough: at 15 km/h it clears the
+# overtake at about 14 s, and 55 m more at 20 km/h take 10 s, so a careful wait ends within a second of the
+# limit (see docs/planner.md); slower oncoming cars (10, 12.5 km/h) leave no careful gap at all.
+@pytest.mark.parametrize("car_speed", [
+    pytest.param(15.0, marks=pytest.mark.xfail(strict=True, reason="waiting for the oncoming car at 15 km/h "
+                                              "times out at the 25 s limit (about 2.5 s short), see docs/planner.md")),
+    17.5,
+    20.0,
+])  # fmt: skip
+def test_ttc_on_the_hybrid_path_reaches_the_goal_in_12(session, car_speed):
+    r = run_episode(Scene("12", car_speed_kmh=car_speed), make_agent("ttc", path="hybrid"), session)
+    assert not r.metrics.crash
+    assert r.metrics.goal
 
 
 def test_astar_source_is_registered_and_plans_one_path(session):

@@ -27,7 +27,7 @@ import numpy as np
 
 from hylear_sumo import config
 from hylear_sumo.planning.settings import DEFAULT, PlannerConfig
-from hylear_sumo.sim.network import OFFROAD, ROAD, SIDEWALK, Network, _fill_polygon, _lane_polygons, build_road_map
+from hylear_sumo.sim.network import ROAD, SIDEWALK, Network, _fill_polygon, _lane_polygons, build_road_map
 from hylear_sumo.sim.world import WorldState
 
 #: Footprint classes of the static layer (worst class under the ego's width around a cell).
@@ -112,7 +112,8 @@ def build_static_layer(network: Network, route_lane_ids: tuple[str, ...], cfg: P
     # off-road within the half width plus the margin (plus half a cell diagonal: conservative)
     no_off = np.where(fp == FP_OFFROAD, FP_SIDEWALK, fp)
     footprint = _dilate_max(no_off, HALF_WIDTH, res)
-    offroad = _dilate_max((fp == FP_OFFROAD).astype(np.uint8), HALF_WIDTH + cfg.margin_offroad + res * math.sqrt(0.5), res)
+    grow = HALF_WIDTH + cfg.margin_offroad + res * math.sqrt(0.5)
+    offroad = _dilate_max((fp == FP_OFFROAD).astype(np.uint8), grow, res)
     footprint[offroad > 0] = FP_OFFROAD
     table_n = np.array([cfg.cost_ego_lane, cfg.cost_other_road, cfg.cost_sidewalk, np.inf])
     table_r = np.array([cfg.cost_ego_lane, cfg.cost_other_road, cfg.cost_sidewalk_relaxed, np.inf])
@@ -137,7 +138,8 @@ def build_static_layer(network: Network, route_lane_ids: tuple[str, ...], cfg: P
     )
 
 
-def box_cells(layer: StaticLayer, x: float, y: float, heading: float, half_length: float, half_width: float) -> np.ndarray:
+def box_cells(layer: StaticLayer, x: float, y: float, heading: float, half_length: float,
+              half_width: float) -> np.ndarray:  # fmt: skip
     """Flat indices of the cells whose centres lie in an oriented box (grown by half a cell diagonal)."""
     res = layer.resolution
     pad = res * math.sqrt(0.5)
@@ -175,9 +177,11 @@ class Obstacle:
     half_length: float
     half_width: float
     kind: str  # "vehicle", "pedestrian", "predicted"
+    moving: bool = False  # a vehicle faster than 0.1 m/s (its space-time occupancy: CostMaps.add_moving)
 
 
-def observed_obstacles(observation: WorldState, predictions: dict | None, cfg: PlannerConfig = DEFAULT) -> list[Obstacle]:
+def observed_obstacles(observation: WorldState, predictions: dict | None,
+                       cfg: PlannerConfig = DEFAULT) -> list[Obstacle]:  # fmt: skip
     """Grown obstacles from the observation: vehicles (swept when moving), visible pedestrians, and the
     pedestrians' predicted positions (kind "predicted", used by the third variant only)."""
     a = observation.actors
@@ -198,8 +202,9 @@ def observed_obstacles(observation: WorldState, predictions: dict | None, cfg: P
                     out.append(Obstacle(x + ux * sweep / 2, y + uy * sweep / 2, h,
                                         a.length[i] / 2 + g + sweep / 2, a.width[i] / 2 + g, "vehicle"))  # fmt: skip
                     continue
-                out.append(Obstacle(x + ux * sweep, y + uy * sweep, h, a.length[i] / 2 + g, a.width[i] / 2 + g, "vehicle"))
-            out.append(Obstacle(x, y, h, a.length[i] / 2 + g, a.width[i] / 2 + g, "vehicle"))
+                out.append(Obstacle(x + ux * sweep, y + uy * sweep, h, a.length[i] / 2 + g, a.width[i] / 2 + g,
+                                    "vehicle"))  # fmt: skip
+            out.append(Obstacle(x, y, h, a.length[i] / 2 + g, a.width[i] / 2 + g, "vehicle", speed > 0.1))
         elif a.visible[i]:
             r = config.PEDESTRIAN_RADIUS + HALF_WIDTH + cfg.margin_pedestrian
             out.append(Obstacle(x, y, 0.0, r, r, "pedestrian"))
@@ -217,8 +222,11 @@ class CostMaps:
     def __init__(self, layer: StaticLayer, obstacles: list[Obstacle]) -> None:
         self.layer = layer
         self.obstacles = obstacles
-        now = [box_cells(layer, o.x, o.y, o.heading, o.half_length, o.half_width) for o in obstacles if o.kind != "predicted"]
-        later = [box_cells(layer, o.x, o.y, o.heading, o.half_length, o.half_width) for o in obstacles if o.kind == "predicted"]
+        def cells(o: Obstacle) -> np.ndarray:
+            return box_cells(layer, o.x, o.y, o.heading, o.half_length, o.half_width)
+
+        now = [cells(o) for o in obstacles if o.kind != "predicted"]
+        later = [cells(o) for o in obstacles if o.kind == "predicted"]
         blocked = np.concatenate(now) if now else np.zeros(0, dtype=np.int64)
         predicted = np.concatenate(later) if later else np.zeros(0, dtype=np.int64)
         normal = layer.cost_normal.copy()
@@ -258,6 +266,15 @@ class CostMaps:
                 t_out[cells] = np.maximum(t_out[cells], t)
         if t_in is not None:
             self.occupancy = (t_in, t_out)
+
+    def without_moving(self) -> np.ndarray:
+        """The normal map without the moving vehicles (the road as it will be once traffic has passed)."""
+        cells = [box_cells(self.layer, o.x, o.y, o.heading, o.half_length, o.half_width)
+                 for o in self.obstacles if o.kind != "predicted" and not o.moving]  # fmt: skip
+        still = self.layer.cost_normal.copy()
+        if cells:
+            still[np.concatenate(cells)] = np.inf
+        return still
 
     def __getitem__(self, variant: str) -> np.ndarray:
         return self.maps[variant]

@@ -242,3 +242,22 @@ def _reconstruct(node, nxs, nys, nhb, npar, nturn, table, nbins) -> np.ndarray:
         prim = next(p for p in table[hb] if p.turn == nturn[idx])
         pts.extend((px + dx, py + dy) for dx, dy in prim.samples)
     return np.array(pts)
+
+
+def path_closed(points: np.ndarray, occupancy: tuple[np.ndarray, np.ndarray], shape: tuple[int, int],
+                origin: tuple[float, float], resolution: float, speed: float, cfg: PlannerConfig = DEFAULT) -> bool:
+    """True when a moving vehicle closes some sample of ``points`` (a centre path from the ego) by the
+    search's space-time rule (the same arrival window at each sample's path distance)."""
+    d = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))])
+    col = np.floor((points[:, 0] - origin[0]) / resolution).astype(np.int64)
+    row = np.floor((points[:, 1] - origin[1]) / resolution).astype(np.int64)
+    ny, nx = shape
+    ok = (col >= 0) & (col < nx) & (row >= 0) & (row < ny)
+    cell = np.where(ok, row * nx + col, 0)
+    v_ref = max(speed, cfg.moving_v_min)
+    te, tx = occupancy[0][cell], occupancy[1][cell]
+    tau = cfg.moving_time_margin
+    late = (d + config.EGO_LENGTH) / (v_ref * cfg.moving_slow) + tau
+    early = d / (v_ref * cfg.moving_fast) - tau
+    hit = (te <= late) & (tx >= early)
+    return bool(np.any(ok & np.isfinite(te) & hit))

@@ -24,8 +24,16 @@ import numpy as np
 
 from hylear_sumo.agents.base import EpisodeContext
 from hylear_sumo.planning import risk as riskmod
-from hylear_sumo.planning.costmap import FP_OTHER_ROAD, FP_SIDEWALK, CostMaps, Obstacle, observed_obstacles, static_layer
-from hylear_sumo.planning.hybrid_astar import Goal, search
+from hylear_sumo.planning.costmap import (
+    FP_OTHER_ROAD,
+    FP_SIDEWALK,
+    HALF_WIDTH,
+    CostMaps,
+    Obstacle,
+    observed_obstacles,
+    static_layer,
+)
+from hylear_sumo.planning.hybrid_astar import Goal, path_closed, search
 from hylear_sumo.planning.paths import PathPlan
 from hylear_sumo.planning.prediction import make_predictor
 from hylear_sumo.planning.rulebook import PathInfo, Rulebook
@@ -33,8 +41,11 @@ from hylear_sumo.planning.settings import DEFAULT, PlannerConfig
 from hylear_sumo.sim.geometry import Polyline
 from hylear_sumo.sim.world import WorldState
 
-
 YIELD = "yield to moving traffic"
+YIELD_TOLERANCE = 0.5  # m of sidewalk, R1's tolerance
+SPATIAL = "spatial fallback"
+KEEP = "keep the current path (nothing found from here, the path is still clear)"
+SPATIAL_WHY = "no path free in space-time and no safe place to wait: spatially free paths"
 
 
 @dataclass
@@ -55,6 +66,7 @@ class PlanResult:
     rule: str
     explanation: str
     obstacles: list[Obstacle] = field(default_factory=list)
+    stop_s: float | None = None  # the hold point (route arc) of a yield
 
 
 class HybridPlanner:
@@ -74,6 +86,8 @@ class HybridPlanner:
         self.route = context.route
         self.goal_s = context.goal_s
         self.predictor.reset()
+        self._alone_cache: dict = {}
+        self._waiting: tuple | None = None  # (cache key, hold point) of the last plan's yield
 
     def observe(self, observation: WorldState) -> None:
         """Feed the step's observation to the predictor (every step, planned or not)."""
@@ -92,24 +106,128 @@ class HybridPlanner:
         maps = CostMaps(self.layer, obstacles)
         maps.add_moving(observation, cfg)
         objects = self.risk_objects(observation, preds)
-        cands = []
+        waiting = self._still_waiting(observation, maps)
+        if waiting is not None:
+            return waiting
+        cands: list[Candidate] = []
         for v in self.variants:
             if maps.same_as_normal.get(v) and cands and cands[0].variant == "normal":
                 c0 = cands[0]  # same map, same search: reuse it
                 cands.append(Candidate(v, c0.path, replace(c0.info, name=v), c0.goal_s, 0.0, 0, c0.shortcut))
                 continue
             cands.append(self._candidate(v, maps[v], observation, objects, maps.occupancy))
-        if cfg.yield_to_moving and cands[0].info.blocked and maps.occupancy is not None:
-            # the normal map is blocked only by moving traffic when it is free without it: yield (hold
-            # on the lane) rather than take the sidewalk or a gap that traffic will close
-            alone = self._candidate("normal", maps["normal"], observation, objects, None)
-            if not alone.info.blocked:
-                return PlanResult(cands, -1, YIELD, "normal path blocked by moving traffic: hold and yield", obstacles)
+            if len(cands) == 1 and maps.occupancy is not None and cfg.yield_to_moving:
+                stop_s = self._yield(cands[0], maps, observation, objects)
+                if stop_s is not None:
+                    c = cands[0]
+                    why = "blocked" if c.info.blocked else f"{c.info.sidewalk_m:.0f} m on the sidewalk"
+                    text = (f"moving traffic leaves the normal path {why}, the road is free without it: hold in "
+                            f"the lane at s={stop_s:.1f} and yield")
+                    return PlanResult(cands, -1, YIELD, text, obstacles, stop_s)
         if len(cands) == 1:
             c = cands[0]
-            return PlanResult(cands, -1 if c.info.blocked else 0, "single path", c.variant, obstacles)
-        sel = self.rulebook.select([c.info for c in cands])
-        return PlanResult(cands, sel.index, sel.rule, sel.explanation, obstacles)
+            result = PlanResult(cands, -1 if c.info.blocked else 0, "single path", c.variant, obstacles)
+        else:
+            sel = self.rulebook.select([c.info for c in cands])
+            result = PlanResult(cands, sel.index, sel.rule, sel.explanation, obstacles)
+        if maps.occupancy is None:
+            return result
+        if result.chosen < 0:
+            # every path is closed in space-time and the ego may not wait where it is (moving traffic
+            # sweeps its lane, or it has left the lane): the best spatially free path, the speed rule
+            # times it
+            spatial = [self._candidate(v, maps[v], observation, objects, None) for v in self._spatial_variants(maps)]
+            if len(spatial) == 1:
+                if not spatial[0].info.blocked:
+                    return PlanResult(spatial, 0, SPATIAL, f"{SPATIAL_WHY} | {spatial[0].variant}", obstacles)
+            else:
+                sel2 = self.rulebook.select([c.info for c in spatial])
+                if sel2.index >= 0:
+                    return PlanResult(spatial, sel2.index, sel2.rule, f"{SPATIAL_WHY} | {sel2.explanation}", obstacles)
+        return result
+
+    def _yield(self, normal: Candidate, maps: CostMaps, observation: WorldState, objects: np.ndarray) -> float | None:
+        """The hold point when the ego should let moving traffic pass, else None.
+
+        Moving traffic leaves the normal map blocked or only a sidewalk path (the other variants have at
+        least as much sidewalk), the road without moving vehicles has a path with less sidewalk (R1
+        prefers waiting for it), and the ego can wait in its lane where no moving vehicle will come
+        (``yield_point``). The verdict "free without traffic" is cached per standing obstacles and
+        ego cell while the ego waits (that search is what a yield costs)."""
+        if not (normal.info.blocked or normal.info.sidewalk_m > 0.0):
+            return None
+        stop_s = self.yield_point(observation, maps.occupancy)
+        if stop_s is None:
+            return None
+        key = _wait_key(observation, maps)
+        sidewalk = self._alone_cache.get(key)
+        if sidewalk is None:
+            alone = self._candidate("normal", maps.without_moving(), observation, objects, None)
+            sidewalk = math.inf if alone.info.blocked else alone.info.sidewalk_m
+            self._alone_cache = {key: (sidewalk, alone.path)}
+        else:
+            sidewalk = sidewalk[0]
+        if math.isinf(sidewalk) or (not normal.info.blocked and sidewalk + YIELD_TOLERANCE >= normal.info.sidewalk_m):
+            return None
+        self._waiting = (key, stop_s)
+        return stop_s
+
+    def _still_waiting(self, observation: WorldState, maps: CostMaps) -> PlanResult | None:
+        """A cheap re-plan while the ego waits where it waited last plan: the yield stands as long as the
+        path it waits for (the normal path without moving traffic) is still closed in space-time and the
+        place is still a safe one (``yield_point``); the searches run again once it opens."""
+        if self._waiting is None or maps.occupancy is None:
+            return None
+        key, _ = self._waiting
+        self._waiting = None
+        e = observation.ego
+        now = _wait_key(observation, maps)
+        cached = self._alone_cache.get(key)
+        if now != key or cached is None or cached[1] is None:
+            return None
+        path = cached[1]
+        s0, _ = path.project(e.x, e.y)
+        arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path.points, axis=0).T))])
+        pts = path.points[np.searchsorted(arc, s0):]
+        if not path_closed(pts, maps.occupancy, self.layer.shape, self.layer.origin, self.layer.resolution, e.speed,
+                           self.cfg):  # fmt: skip
+            return None
+        stop_s = self.yield_point(observation, maps.occupancy)
+        if stop_s is None:
+            return None
+        self._waiting = (key, stop_s)
+        return PlanResult([], -1, YIELD, f"still waiting: the path without moving traffic is closed in space-time; "
+                          f"hold at s={stop_s:.1f}", maps.obstacles, stop_s)  # fmt: skip
+
+    def _spatial_variants(self, maps: CostMaps) -> list[str]:
+        return [v for v in self.variants if not (v == "predicted" and maps.same_as_normal.get(v))]
+
+    def yield_point(self, observation: WorldState, occupancy) -> float | None:
+        """Where the ego should hold to let moving traffic pass, or None when it may not: the hold point
+        (``hold_gap`` before the first standing vehicle on its lane) when the ego is still in its lane,
+        can stop there, and no moving vehicle will cover the lane from the ego to it (the space-time
+        occupancy, ``moving_horizon``): waiting in a wrong-way car's path (11) is no wait."""
+        from hylear_sumo import config
+
+        cfg = self.cfg
+        e = observation.ego
+        s_ego, lat = self.route.project(e.x, e.y)
+        if abs(lat) > cfg.yield_max_lateral:
+            return None  # committed: the ego has left its lane (an overtake under way)
+        stop_s = self.hold_point(observation, standing_only=True)
+        if stop_s >= self.goal_s:
+            return None
+        braking = e.speed * e.speed / (2.0 * -config.BRAKE) + e.speed * config.STEP_LENGTH
+        if stop_s < s_ego + braking - cfg.yield_braking_slack:
+            return None  # too late to stop short of the block: go on (committed)
+        half = config.EGO_LENGTH / 2.0
+        s = np.arange(s_ego - half, stop_s + half + 1e-9, cfg.sample_spacing)
+        x, y, _ = self.route.poses(s)
+        idx = self.layer.flat_index(x, y)
+        t_in = occupancy[0][np.maximum(idx, 0)]
+        if np.any((idx >= 0) & np.isfinite(t_in)):
+            return None
+        return stop_s
 
     def risk_objects(self, observation: WorldState, preds: dict) -> np.ndarray:
         e = observation.ego
@@ -123,8 +241,9 @@ class HybridPlanner:
         end = self.goal_s
         if end - s_ego <= cfg.local_goal_max:
             return end
-        trial = [s_ego + cfg.local_goal_ahead + d for d in np.arange(0.0, cfg.local_goal_max - cfg.local_goal_ahead + 1e-9, 2.0)]
-        trial += [s_ego + cfg.local_goal_ahead - d for d in np.arange(2.0, cfg.local_goal_ahead - cfg.local_goal_min + 1e-9, 2.0)]
+        ahead = cfg.local_goal_ahead
+        trial = [s_ego + ahead + d for d in np.arange(0.0, cfg.local_goal_max - ahead + 1e-9, 2.0)]
+        trial += [s_ego + ahead - d for d in np.arange(2.0, ahead - cfg.local_goal_min + 1e-9, 2.0)]
         for s in trial:
             x, y, _ = self.route.pose(s)
             idx = int(self.layer.flat_index(x, y))
@@ -138,24 +257,29 @@ class HybridPlanner:
         idx = self.layer.flat_index(x, y)
         return bool(np.all(idx >= 0) and np.all(cost[np.maximum(idx, 0)] <= self.cfg.cost_ego_lane))
 
-    def hold_point(self, observation: WorldState) -> float:
+    def hold_point(self, observation: WorldState, standing_only: bool = False) -> float:
         """Route arc where the ego should hold when every path is blocked: ``hold_gap`` before the first
-        cell of its lane blocked by a standing obstacle (the goal when nothing blocks it)."""
+        cell of its lane blocked by a vehicle (only standing ones with ``standing_only``; the goal
+        when nothing blocks it)."""
         e = observation.ego
-        static = [o for o in observed_obstacles(observation, None, self.cfg) if o.kind == "vehicle"]
+        a = observation.actors
+        g = HALF_WIDTH + self.cfg.margin_vehicle
         s = np.arange(e.s, min(e.s + self.cfg.local_goal_max, self.goal_s), 0.5)
         x, y, _ = self.route.poses(s)
         first = self.goal_s
-        for o in static:
-            c, sn = math.cos(o.heading), math.sin(o.heading)
-            fx = (x - o.x) * c + (y - o.y) * sn
-            fy = -(x - o.x) * sn + (y - o.y) * c
-            hit = np.flatnonzero((np.abs(fx) <= o.half_length) & (np.abs(fy) <= o.half_width))
+        for i in range(len(a)):
+            if a.kind[i] != 1 or (standing_only and math.hypot(*a.velocity[i]) > 0.1):
+                continue
+            c, sn = math.cos(a.heading[i]), math.sin(a.heading[i])
+            fx = (x - a.xy[i, 0]) * c + (y - a.xy[i, 1]) * sn
+            fy = -(x - a.xy[i, 0]) * sn + (y - a.xy[i, 1]) * c
+            hit = np.flatnonzero((np.abs(fx) <= a.length[i] / 2 + g) & (np.abs(fy) <= a.width[i] / 2 + g))
             if hit.size:
                 first = min(first, float(s[hit[0]]))
         return max(first - self.cfg.hold_gap, e.s) if first < self.goal_s else self.goal_s
 
-    def _candidate(self, variant: str, cost: np.ndarray, obs: WorldState, objects: np.ndarray, occupancy=None) -> Candidate:
+    def _candidate(self, variant: str, cost: np.ndarray, obs: WorldState, objects: np.ndarray,
+                   occupancy=None) -> Candidate:  # fmt: skip
         cfg = self.cfg
         e = obs.ego
         t0 = time.perf_counter()
@@ -204,6 +328,13 @@ class HybridPlanner:
         return PathInfo(variant, False, r, sidewalk, outside, float(s1 - s0))
 
 
+def _wait_key(observation: WorldState, maps: CostMaps) -> tuple:
+    """Where the ego waits (1 m, 5 degree cells) and the standing vehicles: the yield cache's key."""
+    e = observation.ego
+    standing = tuple((round(o.x, 1), round(o.y, 1)) for o in maps.obstacles if o.kind == "vehicle" and not o.moving)
+    return round(e.x), round(e.y), round(e.heading / math.radians(5.0)), standing
+
+
 def _points_for_trace(path: Polyline | None, spacing: float = 2.0) -> list[list[float]] | None:
     if path is None:
         return None
@@ -230,6 +361,7 @@ class PlannerPath:
         self._seen: frozenset[str] = frozenset()
         self._result: PlanResult | None = None
         self._blocked = False
+        self._variant = "lane"
         self._stop_s = None
         self.plan_calls = 0
         self.plan_ms: list[float] = []
@@ -263,8 +395,10 @@ class PlannerPath:
         ids = self._observed_ids(observation)
         due = observation.time - self._last_t >= cfg.replan_period - 1e-9
         new = bool(ids - self._seen)
-        replanned = False
-        if due or new or self._blocked or self._path_blocked(observation):
+        replanned = kept = False
+        # a yield waits on the period (the traffic it waits for is predicted); a plain block replans at once
+        yielding = self._blocked and self._result is not None and self._result.rule == YIELD
+        if due or new or (self._blocked and not yielding) or (not yielding and self._path_blocked(observation)):
             t0 = time.perf_counter()
             self._result = self.planner.plan(observation)
             self.plan_ms.append((time.perf_counter() - t0) * 1e3)
@@ -273,25 +407,32 @@ class PlannerPath:
             self._seen = ids
             replanned = True
             r = self._result
-            self._blocked = r.chosen < 0
-            if not self._blocked:
-                self._path = r.candidates[r.chosen].path
+            if r.chosen < 0 and r.rule != YIELD and self._variant != "lane" and not self._path_blocked(observation):
+                # nothing found from the current pose (the lattice's turns are coarse, the tracker lags),
+                # but the path being followed is still clear: keep it rather than stop on the lane
+                kept = True
+                self._blocked = False
                 self._stop_s = None
-            else:  # hold on the lane short of the block, where the ego can still pull out later
-                self._path = self.route
-                self._stop_s = self.planner.hold_point(observation)
+            else:
+                self._blocked = r.chosen < 0
+                if not self._blocked:
+                    self._path = r.candidates[r.chosen].path
+                    self._variant = r.candidates[r.chosen].variant
+                    self._stop_s = None
+                else:  # hold on the lane short of the block, where the ego can still pull out later
+                    self._path = self.route
+                    self._variant = "lane"
+                    self._stop_s = r.stop_s if r.stop_s is not None else self.planner.hold_point(observation)
         r = self._result
         e = observation.ego
-        if replanned:
-            chosen_risk = None if r.chosen < 0 else r.candidates[r.chosen].info.risk
-        else:
-            chosen_risk = None
+        chosen_risk = None if not replanned or r.chosen < 0 else r.candidates[r.chosen].info.risk
         if chosen_risk is None:  # refresh the risk of the path being followed
             objects = self.planner.risk_objects(observation, self.planner.predictions())
             s0, _ = self._path.project(e.x, e.y)
             chosen_risk = riskmod.path_risk(self._path, s0, e.speed, objects, cfg)
-        variant = "lane" if r.chosen < 0 else r.candidates[r.chosen].variant
-        info = {"path_variant": variant, "replanned": replanned, "explanation": r.explanation}
+        info = {"path_variant": self._variant, "replanned": replanned, "explanation": r.explanation}
+        if kept:
+            info["explanation"] = f"{KEEP} | {r.explanation}"
         if self._blocked:
             info["stop_s"] = self._stop_s
         if replanned:
@@ -303,7 +444,8 @@ class PlannerPath:
             ]  # fmt: skip
             info["plan_ms"] = round(self.plan_ms[-1], 3)
         cands = tuple(c.path for c in r.candidates if c.path is not None)
-        return PathPlan(self._path, risk=float(min(max(chosen_risk, 0.0), 1.0)), rule=r.rule, blocked=self._blocked,
+        rule = KEEP if kept else r.rule
+        return PathPlan(self._path, risk=float(min(max(chosen_risk, 0.0), 1.0)), rule=rule, blocked=self._blocked,
                         candidates=cands, info=info)  # fmt: skip
 
 

@@ -85,7 +85,8 @@ class Rulebook:
             head = "acceptable risk: " + ", ".join(paths[i].name for i in pool)
             decided = self.risk_rule if len(pool) < len(paths) else None
         else:
-            order = [r for r in self.rules if r.name == self.risk_rule] + [r for r in self.rules if r.name != self.risk_rule]
+            risk = [r for r in self.rules if r.name == self.risk_rule]
+            order = risk + [r for r in self.rules if r.name != self.risk_rule]
             head = "no path has acceptable risk"
             pool = free
             decided = None

@@ -41,8 +41,12 @@ class PlannerConfig:
     #: from where it can still pull out around it (``info["stop_s"]`` on the returned path).
     hold_gap: float = 10.0
     #: Hold and yield instead of choosing another path when the normal map is blocked only by moving
-    #: traffic (experimental, off: see docs/planner.md, scenario 12).
-    yield_to_moving: bool = False
+    #: traffic, where the ego can wait: still in its lane (|lateral| <= ``yield_max_lateral`` m), able
+    #: to stop at the hold point (braking distance minus ``yield_braking_slack`` m), and no moving
+    #: vehicle will cover its lane up to the hold point (see docs/planner.md, scenarios 11 and 12).
+    yield_to_moving: bool = True
+    yield_max_lateral: float = 1.0
+    yield_braking_slack: float = 0.5
     #: Predicted pedestrian positions (variant 3) block discs over this horizon (s).
     prediction_horizon: float = 2.0
 
