@@ -41,12 +41,14 @@ def cmd_train_predictor(args) -> int:
     out = args.out or m2p3.DEFAULT_WEIGHTS
     res = m2p3.train(out, n_tracks=args.tracks, epochs=args.epochs, lr=args.lr, seed=args.seed,
                      max_seconds=args.max_seconds, hidden=args.hidden, log=lambda m: print(m, flush=True))  # fmt: skip
-    print(f"wrote {res.weights} after {res.epochs} epochs in {res.seconds:.0f} s; loss {res.losses[0]:.4f} -> {res.losses[-1]:.4f}")
+    loss = f"loss {res.losses[0]:.4f} -> {res.losses[-1]:.4f}"
+    print(f"wrote {res.weights} after {res.epochs} epochs in {res.seconds:.0f} s; {loss}")
     metrics = m2p3.evaluate(m2p3.load(out), n_tracks=args.val_tracks)
     print(json.dumps(metrics, indent=2))
     if args.report:
-        m2p3.write_report(metrics, {"epochs": res.epochs, "seconds": res.seconds, "losses": res.losses,
-                                    "tracks": args.tracks, "lr": args.lr, "hidden": args.hidden}, args.report)  # fmt: skip
+        run = {"epochs": res.epochs, "seconds": res.seconds, "losses": res.losses, "tracks": args.tracks,
+               "lr": args.lr, "hidden": args.hidden}  # fmt: skip
+        m2p3.write_report(metrics, run, args.report)
     return 0
 
 

@@ -27,8 +27,8 @@ SCENES = {"01": Scene("01", ped_speed=1.5, trigger=20.0), "03": Scene("03", ped_
 
 def _stats(ms: list[float]) -> dict:
     a = np.asarray(ms, dtype=float)
-    return {"n": int(a.size), "mean": float(a.mean()), "p50": float(np.percentile(a, 50)), "p95": float(np.percentile(a, 95)),
-            "max": float(a.max())}  # fmt: skip
+    p50, p95 = np.percentile(a, [50, 95])
+    return {"n": int(a.size), "mean": float(a.mean()), "p50": float(p50), "p95": float(p95), "max": float(a.max())}
 
 
 def _scene(sid: str) -> Scene:
@@ -46,7 +46,9 @@ def measure_planner(scenarios=("01", "03", "11", "12"), every: int = 5, predicto
         for sid in scenarios:
             scene = _scene(sid)
             state = session.reset(scene)
-            ctx = EpisodeContext(scene, session.scenario, 0, session.world.network, session.route, session.start_s, session.goal_s)
+            ctx = EpisodeContext(
+                scene, session.scenario, 0, session.world.network, session.route, session.start_s, session.goal_s
+            )
             agent = make_agent("ttc", path="hybrid")
             agent.paths.cfg = cfg
             agent.reset(ctx)
@@ -88,8 +90,10 @@ def measure_planner(scenarios=("01", "03", "11", "12"), every: int = 5, predicto
 def format_planner(r: dict) -> str:
     c, s, p, lane = r["planning_call_ms"], r["search_ms"], r["per_step_ms_in_episodes"], r["lane_source_ms"]
     return "\n".join([
-        f"hybrid planner on {r['states']} recorded states of scenarios {','.join(r['scenarios'])} (predictor {r['predictor']})",
-        f"  planning call (3 searches + risk + rules): mean {c['mean']:.2f} ms  p50 {c['p50']:.2f}  p95 {c['p95']:.2f}  max {c['max']:.2f}",
+        f"hybrid planner on {r['states']} recorded states of scenarios {','.join(r['scenarios'])} "
+        f"(predictor {r['predictor']})",
+        f"  planning call (3 searches + risk + rules): mean {c['mean']:.2f} ms  p50 {c['p50']:.2f}  "
+        f"p95 {c['p95']:.2f}  max {c['max']:.2f}",
         f"  one search: mean {s['mean']:.2f} ms  p50 {s['p50']:.2f}  p95 {s['p95']:.2f}",
         f"  per simulation step in the episodes (ttc + hybrid, replan every {r['replan_period_s']} s): "
         f"mean {p['mean']:.2f} ms  p50 {p['p50']:.2f}  p95 {p['p95']:.2f}",

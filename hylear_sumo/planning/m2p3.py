@@ -178,8 +178,8 @@ class TrainResult:
 
 
 def train(out: Path = DEFAULT_WEIGHTS, n_tracks: int = 400, epochs: int = 30, batch: int = 256, lr: float = 1e-4,
-          beta: float = 0.01, seed: int = 0, log=print, checkpoint: Path | None = None, max_seconds: float | None = None,
-          hidden: int = 256) -> TrainResult:  # fmt: skip
+          beta: float = 0.01, seed: int = 0, log=print, checkpoint: Path | None = None,
+          max_seconds: float | None = None, hidden: int = 256) -> TrainResult:  # fmt: skip
     """Train on train-split tracks and write ``out`` (state dict + metadata); resumable from ``checkpoint``."""
     import torch
 
