@@ -213,7 +213,7 @@ def train(out: Path = DEFAULT_WEIGHTS, n_tracks: int = 400, epochs: int = 30, ba
             opt.zero_grad()
             loss.backward()
             opt.step()
-            total += float(loss) * len(idx)
+            total += loss.item() * len(idx)
             n += len(idx)
         losses.append(total / n)
         log(f"epoch {epoch + 1}/{epochs} loss {losses[-1]:.5f} ({time.perf_counter() - t0:.0f} s)")
