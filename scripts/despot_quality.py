@@ -86,7 +86,8 @@ def summary(paths: list[str]) -> str:
     fmt = lambda x: "-" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.2f}"  # noqa: E731
     lines = ["| method | " + " | ".join(table.columns) + " |", "|---" * (len(table.columns) + 1) + "|"]
     for method, r in table.iterrows():
-        lines.append(f"| {method} | " + " | ".join(str(int(v)) if k in ("SI", "scenarios", "scenes") else fmt(v) for k, v in r.items()) + " |")
+        cells = [str(int(v)) if k in ("SI", "scenarios", "scenes") else fmt(v) for k, v in r.items()]
+        lines.append(f"| {method} | " + " | ".join(cells) + " |")
     pcs = per.reset_index()[["method", "scenario", "n", "crash", "near_miss", "goal", "ttg", "exec_ms"]]
     return "\n".join(lines) + "\n\nper scenario:\n" + pcs.round(2).to_string(index=False)
 

@@ -81,8 +81,8 @@ def measure_despot(states: list | None = None, **options) -> dict:
             else:
                 timings[key]["skip"].append(ms)
     desc = agents["is"].describe()["options"]
-    out = {"states": len(states), "scenes": [s.key for s in PERF_SCENES],
-           "K": desc["K"], "D": desc["D"], "budget_ms": desc["budget_ms"], "trial_cap": desc["trials"] or None}  # fmt: skip
+    out = {"states": len(states), "scenes": [s.key for s in PERF_SCENES], "K": desc["K"], "D": desc["D"],
+           "budget_ms": desc["budget_ms"], "trial_cap": desc["trials"] or None}  # fmt: skip
     for key, t in timings.items():
         out[key] = {"search": _stats(t["search"]), "all": _stats(t["search"] + t["skip"]),
                     "mean_trials": round(float(np.mean(t["trials"])), 2) if t["trials"] else 0.0}  # fmt: skip
@@ -99,7 +99,8 @@ def format_despot(r: dict) -> str:
         lines.append(f"  {label}:")
         if s["n"]:
             lines.append(f"    searched decisions ({s['n']}): mean {s['mean_ms']:.2f}  p50 {s['p50_ms']:.2f}  "
-                         f"p95 {s['p95_ms']:.2f}  max {s['max_ms']:.2f} ms, {r[key]['mean_trials']} trials each")  # fmt: skip
+                         f"p95 {s['p95_ms']:.2f}  max {s['max_ms']:.2f} ms, "
+                         f"{r[key]['mean_trials']} trials each")  # fmt: skip
         lines.append(f"    all decisions ({a['n']}):      mean {a['mean_ms']:.2f}  p50 {a['p50_ms']:.2f}  "
                      f"p95 {a['p95_ms']:.2f} ms")  # fmt: skip
     return "\n".join(lines)
