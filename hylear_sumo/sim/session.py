@@ -263,7 +263,7 @@ class Session:
         accel = config.ACTION_ACCELERATIONS[self._executed]
         self._accel, self._steer = self.ego.step(accel, path if path is not None else self.route)
         prev = self._xy
-        ego_s, _ = self.route.project(self.ego.x, self.ego.y)
+        ego_s, ego_lat = self.route.project(self.ego.x, self.ego.y)
         self.actors.step(ego_s, config.STEP_LENGTH)
         self._xy, self._heading = self.actors.poses()
         self._velocity = (self._xy - prev) / config.STEP_LENGTH
@@ -274,7 +274,7 @@ class Session:
             raise SessionError(f"SUMO failed in {self.scene.key} at step {self.step_count}: {exc}") from exc
         self.step_count += 1
         self.time = self.step_count * config.STEP_LENGTH
-        state = self._state()
+        state = self._state(ego_s, ego_lat)
         if state.safety.crash or state.goal or self.step_count >= config.MAX_STEPS:
             self._done = True
         return state
@@ -294,9 +294,11 @@ class Session:
     def done(self) -> bool:
         return self._done
 
-    def _state(self) -> WorldState:
+    def _state(self, s: float | None = None, lat: float | None = None) -> WorldState:
+        """The world as it is now; ``s`` and ``lat`` are the ego's route frame when already known."""
         e = self.ego
-        s, lat = self.route.project(e.x, e.y)
+        if s is None or lat is None:
+            s, lat = self.route.project(e.x, e.y)
         peds = self._kind == PEDESTRIAN
         visible = np.ones(len(self._ids), dtype=bool)
         actors = Actors(
