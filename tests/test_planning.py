@@ -304,3 +304,48 @@ def test_tiny_m2p3_training_lowers_its_loss_and_writes_loadable_weights(tmp_path
     past = torch.zeros(2, m2p3.PAST, 2)
     assert model.sample(past, 3).shape == (3, 2, m2p3.FUTURE, 2)
     assert math.isfinite(float(model.sample(past, 1, mean=True).abs().sum()))
+
+
+# --- the path at the route's goal and after the overtake (the lane rejoin, docs/planner.md) --------------------
+def _route_lateral_at(path: Polyline, route: Polyline, s_route: float) -> float:
+    """The route-lateral offset of ``path`` where it passes the route arc ``s_route``."""
+    s = np.arange(0.0, path.length, 0.25)
+    x, y, _ = path.poses(s)
+    proj = np.array([route.project(a, b) for a, b in zip(x, y)])
+    i = int(np.argmax(proj[:, 0] >= s_route))
+    assert proj[i, 0] >= s_route, "the path does not reach the goal"
+    return float(proj[i, 1])
+
+
+# ego (x, y, heading, route arc, lateral, speed) and pedestrian (x) at plans of the IS-DESPOT run of
+# 09 / 1.5 m/s / trigger 20 where the old search passed the goal 4.4 m aside; and on the lane centre
+@pytest.mark.parametrize("ego,ped_x", [
+    ((198.409879691245, 8.095822516117549, 0.7208954508031212, 207.14324795480718, -3.354928778, 4.64), 202.7),
+    ((199.29666177929357, 8.843810879634445, 0.7109839232705116, 208.0093434352798, -2.583081849, 4.64), 202.325),
+    ((200.11775809437498, 9.655887750106395, 0.7572910058900977, 209.1978539909819, -1.882241906, 4.39), 201.95),
+    ((201.43, 5.5, 1.44, 205.0, 0.0, 4.8), 203.3),
+])  # fmt: skip
+def test_09_astar_path_ends_on_the_lane_centre_at_the_goal(session, ego, ped_x):
+    """09 after the left turn: the pedestrian crosses the cross road just before the goal. The search
+    may swerve behind it, but it must cross the goal line on the lane (within 1 m) and continue on
+    the lane centre line, not pass the goal on the sidewalk (the 4.4 m of the IS-DESPOT diagnosis)."""
+    ctx, obs = _context(session, Scene("09", ped_speed=1.5, trigger=20.0))
+    x, y, h, s, lat, v = ego
+    ego = replace(obs.ego, x=x, y=y, heading=h, s=s, lat=lat, speed=v)
+    ped = Actors(ids=("ped0",), roles=("pedestrian",), kind=np.array([0], dtype=np.int8), xy=np.array([[ped_x, 17.0]]),
+                 heading=np.array([math.pi]), velocity=np.array([[-1.5, 0.0]]), length=np.array([0.5]),
+                 width=np.array([0.5]), visible=np.array([True]))  # fmt: skip
+    o = replace(obs, ego=ego, actors=ped)
+    res = _plan(ctx, o, variants=("normal",))
+    if res.chosen < 0:
+        return  # blocked: the ego keeps the lane centre line (also on the lane at the goal)
+    path = res.candidates[0].path
+    assert abs(_route_lateral_at(path, obs.route, ctx.goal_s)) <= 1.0
+    assert abs(_route_lateral_at(path, obs.route, ctx.goal_s + 15.0)) <= 0.1  # back on the lane centre
+
+
+def test_12_ttc_hybrid_overtakes_without_touching_the_sidewalk(session):
+    r = run_episode(Scene("12", car_speed_kmh=20.0), make_agent("ttc", path="hybrid"), session)
+    assert r.metrics.goal and not r.metrics.crash
+    assert r.metrics.sidewalk_time == 0.0
+    assert r.metrics.oncoming_time > 0.0  # it did overtake through the oncoming lane

@@ -81,6 +81,10 @@ class Goal:
     heading: float
     lateral_tolerance: float
     heading_tolerance: float
+    #: The route's own goal: the path must cross the goal line within the tolerance. Otherwise (a local
+    #: goal on the way) any end beyond the line within the tolerance of the lane's centre line counts:
+    #: the path may pass the line aside (around an obstacle there) and rejoin the lane later.
+    crossing: bool = False
 
 
 @dataclass
@@ -128,6 +132,7 @@ def search(cost: np.ndarray, shape: tuple[int, int], origin: tuple[float, float]
         tau = cfg.moving_time_margin
         ego_len = config.EGO_LENGTH
     sx, sy, sh = start
+    past = not goal.crossing or (sx - gx) * gux + (sy - gy) * guy >= 0.0  # no crossing needed
     hb0 = int(round(sh / bin_w)) % nbins
 
     # node arrays (shared by all rounds)
@@ -203,8 +208,19 @@ def search(cost: np.ndarray, shape: tuple[int, int], origin: tuple[float, float]
                 h2 = math.hypot(gx - ex, gy - ey)
                 if g2 + h2 >= best_cost:
                     continue
+                # the route's goal: this primitive crosses the goal line within the tolerance (a path that
+                # passes the line off the lane and turns back to it later went past the goal aside)
                 rx, ry = ex - gx, ey - gy
-                at_goal = rx * gux + ry * guy >= 0.0 and abs(rx * guy - ry * gux) <= lat_tol
+                a1 = rx * gux + ry * guy
+                at_goal = False
+                if a1 >= 0.0:
+                    a0 = (x - gx) * gux + (y - gy) * guy
+                    if past:  # a local goal, or the search starts beyond the line: any end near it
+                        at_goal = abs(rx * guy - ry * gux) <= lat_tol
+                    elif a0 < 0.0:
+                        f = -a0 / (a1 - a0)
+                        cx, cy = x - gx + f * (rx - x + gx), y - gy + f * (ry - y + gy)
+                        at_goal = abs(cx * guy - cy * gux) <= lat_tol and abs(rx * guy - ry * gux) <= lat_tol
                 if at_goal:
                     dh = (hb2 * bin_w - goal.heading + math.pi) % (2.0 * math.pi) - math.pi
                     at_goal = abs(dh) <= head_tol

@@ -88,6 +88,7 @@ class HybridPlanner:
         self.predictor.reset()
         self._alone_cache: dict = {}
         self._waiting: tuple | None = None  # (cache key, hold point) of the last plan's yield
+        self._rejoin_end: float | None = None  # route arc where the last free lane rejoin ended
 
     def observe(self, observation: WorldState) -> None:
         """Feed the step's observation to the predictor (every step, planned or not)."""
@@ -295,22 +296,122 @@ class HybridPlanner:
             shortcut = True
             found = True
         else:
+            goal = Goal(gx, gy, gh, cfg.goal_lateral_tolerance, cfg.goal_heading_tolerance, goal_s >= self.goal_s)
             res = search(cost, self.layer.shape, self.layer.origin, self.layer.resolution, (e.x, e.y, e.heading),
-                         Goal(gx, gy, gh, cfg.goal_lateral_tolerance, cfg.goal_heading_tolerance), e.speed, cfg,
-                         occupancy)  # fmt: skip
+                         goal, e.speed, cfg, occupancy)  # fmt: skip
             expansions = res.expansions
             found = res.found
             path = None
             if found:
-                s_end, _ = self.route.project(*res.points[-1])
-                tail = self.route.sub(s_end + cfg.join_gap, max(goal_s, s_end) + cfg.path_extension).points
-                path = Polyline(np.vstack([res.points, tail]))
+                path = self._join_lane(res.points, cost, occupancy, e.speed, goal_s)
         ms = (time.perf_counter() - t0) * 1e3
         if not found:
             info = PathInfo(variant, True, 1.0, math.inf, math.inf, math.inf)
             return Candidate(variant, None, info, goal_s, ms, expansions, shortcut)
         info = self.path_info(variant, path, obs, objects, goal_s)
         return Candidate(variant, path, info, goal_s, (time.perf_counter() - t0) * 1e3, expansions, shortcut)
+
+    def rejoin_curve(self, s0: float, d0: float, slope: float, strict: bool = True) -> tuple | None:
+        """A curve back to the lane centre from lateral ``d0`` (m, right positive) and slope ``slope``
+        (dd/ds) at route arc ``s0``: a quintic d(s) with slope and curvature zero at its end, of the first
+        length in ``rejoin_lengths`` within the curvature and overshoot limits (the last one when not
+        ``strict``; None when none fits). Returns (s, d) sampled every ``sample_spacing``.
+
+        A cubic (lateral and slope continuous): the rest of a cubic from a point on it is the same cubic,
+        so a re-plan from the pose the ego has reached on it, to the same end, gives the same curve
+        (a quintic with zero curvature at its start would start flat again at every re-plan and the ego
+        would creep along beside the lane)."""
+        cfg = self.cfg
+        lengths = cfg.rejoin_lengths
+        if self._rejoin_end is not None and self._rejoin_end - s0 >= lengths[0]:
+            lengths = (self._rejoin_end - s0, *lengths)  # the last plan's curve first: it stays the same cubic
+        for n, length in enumerate(lengths):
+            t = np.linspace(0.0, 1.0, max(int(round(length / cfg.sample_spacing)), 2) + 1)
+            t2, t3 = t * t, t * t * t
+            m0 = slope * length
+            d = d0 * (1.0 - 3.0 * t2 + 2.0 * t3) + m0 * (t - 2.0 * t2 + t3)
+            dd = (d0 * (-6.0 + 12.0 * t) + m0 * (-4.0 + 6.0 * t)) / length**2
+            # overshoot: past the centre, or further out than the start (a bulge)
+            over = max(float(np.max(np.abs(d))) - abs(d0),
+                       float(np.max(-d * math.copysign(1.0, d0))) if abs(d0) > 0.05 else 0.0)  # fmt: skip
+            last = n == len(lengths) - 1
+            if (np.max(np.abs(dd)) <= cfg.rejoin_curvature and over <= cfg.rejoin_overshoot) or (last and not strict):
+                return s0 + t * length, d
+        return None
+
+    def _curve_points(self, s: np.ndarray, d: np.ndarray) -> np.ndarray:
+        x, y, h = self.route.poses(s)
+        return np.column_stack([x + d * np.sin(h), y - d * np.cos(h)])
+
+    def _rejoin_from(self, pts: np.ndarray, i: int, strict: bool = True) -> tuple | None:
+        """The rejoin curve from the search sample ``i`` (its heading from the next sample)."""
+        s_i, d_i = self.route.project(*pts[i])
+        j = min(i + 1, len(pts) - 1)
+        a, b = (pts[i], pts[j]) if j > i else (pts[i - 1], pts[i])
+        _, _, rh = self.route.pose(s_i)
+        dh = (math.atan2(b[1] - a[1], b[0] - a[0]) - rh + math.pi) % (2.0 * math.pi) - math.pi
+        if abs(dh) > math.radians(60.0):
+            return None
+        return self.rejoin_curve(s_i, d_i, -math.tan(dh), strict)
+
+    def _join_lane(self, pts: np.ndarray, cost: np.ndarray, occupancy, speed: float, goal_s: float) -> Polyline:
+        """The search's path joined to the lane centre: at the first free rejoin (``rejoin_*``), else by a
+        rejoin curve from the search's end; then the route to ``path_extension`` beyond the local goal."""
+        from hylear_sumo.planning.hybrid_astar import BODY_OFFSET
+
+        cfg = self.cfg
+        sp = cfg.sample_spacing
+        layer = self.layer
+        s_end, _ = self.route.project(*pts[-1])
+        idx = layer.flat_index(pts[:, 0], pts[:, 1])
+        c = np.where(idx >= 0, cost[np.maximum(idx, 0)], np.inf)
+        cum = np.concatenate([[0.0], np.cumsum(c[1:] * sp)])  # the search's cost to each sample
+        stride = max(int(round(cfg.rejoin_stride / sp)), 1)
+        at_route_goal = goal_s >= self.goal_s
+        chosen = None
+        for i in range(0, len(pts) - 1, stride):
+            curve = self._rejoin_from(pts, i)
+            if curve is None:
+                continue
+            s_c, d_c = curve
+            if at_route_goal and s_c[-1] > goal_s and abs(np.interp(goal_s, s_c, d_c)) > cfg.goal_lateral_tolerance:
+                continue  # it would pass the route's goal aside: the search's goal line holds there
+            s_cmp = max(float(s_c[-1]), s_end, goal_s)
+            lane_s = np.arange(float(s_c[-1]) + sp, s_cmp + 1e-9, sp)
+            new = np.vstack([self._curve_points(s_c, d_c), self._curve_points(lane_s, np.zeros_like(lane_s))])
+            cell = layer.flat_index(new[:, 0], new[:, 1])
+            if np.any(cell < 0):
+                continue
+            cc = cost[cell]
+            if not np.all(np.isfinite(cc)):
+                continue
+            hd = np.arctan2(*np.gradient(new, axis=0).T[::-1])
+            off = BODY_OFFSET * np.column_stack([np.cos(hd), np.sin(hd)])
+            body = layer.flat_index(*np.vstack([new + off, new - off]).T)
+            if np.any(body < 0) or not np.all(np.isfinite(cost[body])):
+                continue
+            rem_s = np.arange(s_end + sp, s_cmp + 1e-9, sp)
+            rem_lane = self._curve_points(rem_s, np.zeros_like(rem_s))
+            rc = layer.flat_index(rem_lane[:, 0], rem_lane[:, 1])
+            remainder = cum[-1] - cum[i] + float(np.sum(np.where(rc >= 0, cost[np.maximum(rc, 0)], np.inf)) * sp)
+            if float(np.sum(cc[1:]) * sp) > cfg.rejoin_slack * remainder:
+                continue
+            cand = np.vstack([pts[: i + 1], new[1:]])
+            if occupancy is not None and path_closed(cand, occupancy, layer.shape, layer.origin, layer.resolution,
+                                                     speed, cfg):  # fmt: skip
+                continue
+            chosen = (cand, s_cmp)
+            self._rejoin_end = float(s_c[-1])
+            break
+        if chosen is None:
+            self._rejoin_end = None
+        if chosen is None:  # from the search's end (past the goal line), as the appended route always was
+            s_c, d_c = self._rejoin_from(pts, len(pts) - 1, strict=False) or (np.array([s_end]), np.array([0.0]))
+            cand = np.vstack([pts, self._curve_points(s_c, d_c)[1:]])
+            chosen = (cand, float(s_c[-1]))
+        cand, s_last = chosen
+        tail = self.route.sub(s_last + sp, max(goal_s, s_last) + cfg.path_extension).points
+        return Polyline(np.vstack([cand, tail]))
 
     def path_info(self, variant: str, path: Polyline, obs: WorldState, objects: np.ndarray, goal_s: float) -> PathInfo:
         """The rules' measurements on ``path`` up to the local goal, and its risk."""

@@ -73,7 +73,18 @@ class PlannerConfig:
     goal_lateral_tolerance: float = 1.0  #: m either side of the route at the goal line
     goal_heading_tolerance: float = math.radians(20.0)
     path_extension: float = 30.0  #: m of route appended beyond the local goal (tracker look-ahead)
-    join_gap: float = 3.0  #: m along the route between the search's end and the appended route
+    #: The lane rejoin (docs/planner.md): the path leaves the search for a smooth curve back to the lane
+    #: centre (a quintic in the route's frame: lateral, slope and curvature continuous, zero at the lane)
+    #: at the first search point, every ``rejoin_stride`` m, from where the curve and the lane after it
+    #: are free (cost map, body discs, space-time) and cost at most ``rejoin_slack`` x the search's own
+    #: remainder; otherwise the curve starts at the search's end (beyond the goal line, unchecked as
+    #: the appended route always was). Curve lengths tried in order; the first whose curvature stays
+    #: within ``rejoin_curvature`` (1/m) and that overshoots the centre by at most ``rejoin_overshoot``.
+    rejoin_lengths: tuple[float, ...] = (6.0, 8.0, 10.0, 12.0, 15.0, 18.0, 22.0, 26.0, 30.0, 35.0, 40.0)
+    rejoin_curvature: float = 0.06
+    rejoin_overshoot: float = 0.6
+    rejoin_stride: float = 2.0
+    rejoin_slack: float = 1.25
     #: The lane shortcut: when the lane centre ahead is free and the ego sits on it, the lane is the
     #: path (the search's optimum there); tolerances of "sits on it".
     shortcut_lateral: float = 0.3
