@@ -91,5 +91,7 @@ SI_NEAR_MISS_LIMIT = 10.0  # %
 
 # --- reference agents -------------------------------------------------------------------------------------
 TTC_HORIZON = 3.0  # s, the ttc agent brakes for a predicted meeting within this time
+#: Extra metres an agent keeps before a blocked plan's hold point when it decides to brake for it.
+HOLD_MARGIN = 0.2
 #: Discs that cover a car's footprint in time-to-collision checks (count along its length).
 CAR_COVER_DISCS = 3

@@ -9,11 +9,14 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
-from hylear_sumo.agents.base import EpisodeContext
+from hylear_sumo import config
 from hylear_sumo.sim.geometry import Polyline
 from hylear_sumo.sim.world import WorldState
+
+if TYPE_CHECKING:  # agents import the path sources; the context is only a type here
+    from hylear_sumo.agents.base import EpisodeContext
 
 
 class PathSourceError(ValueError):
@@ -39,10 +42,8 @@ def must_hold(plan: PathPlan, ego_s: float, speed: float) -> bool:
     stop_s = plan.info.get("stop_s") if plan.blocked else None
     if stop_s is None:
         return False
-    from hylear_sumo import config
-
     braking = speed * speed / (2.0 * -config.BRAKE) + speed * config.STEP_LENGTH
-    return stop_s - ego_s <= braking + 0.2
+    return stop_s - ego_s <= braking + config.HOLD_MARGIN
 
 
 class PathSource(Protocol):
