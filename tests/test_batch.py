@@ -105,6 +105,6 @@ def test_failing_hanging_and_crashing_episodes_are_stored_as_errors(tmp_path, mo
 def test_demo_prints_table_1(capsys):
     from hylear_sumo.cli.main import main
 
-    assert main(["demo", "--per-scenario", "1"]) == 0
+    assert main(["demo", "--per-scenario", "1", "--methods", "constant,ttc"]) == 0
     out = capsys.readouterr().out
     assert "| method" in out and "constant" in out and "ttc" in out

@@ -86,3 +86,10 @@ def test_bad_input_exits_2_from_the_shell():
     assert out.returncode == 2 and out.stdout == ""
     assert out.stderr.strip().splitlines() == ["hylear-sumo: error: unknown scenario '13': choose one of "
                                                "01, 02, 03, 04, 05, 06, 07, 08, 09, 10, 11, 12"]  # fmt: skip
+
+
+def test_demo_with_an_unknown_method_gives_one_line(capsys):
+    assert main(["demo", "--methods", "nobody"]) == 2
+    assert capsys.readouterr().err.strip().splitlines() == [
+        "hylear-sumo: error: unknown method 'nobody': choose one of constant, ttc, is-despot-p, is-despot"
+    ]

@@ -181,8 +181,14 @@ def cmd_replay(args) -> int:
     return 0
 
 
-def run_demo(per_scenario: int, workers: int = 2, log_file: Path | None = None, verbose: bool = False) -> int:
-    """``hylear-sumo demo``: the reference agents on a few quick-split scenes per scenario, Table 1."""
+#: The methods of ``hylear-sumo demo``: the two reference agents and the POMDP planner.
+DEMO_METHODS = "constant,ttc,is-despot-p"
+
+
+def run_demo(per_scenario: int, workers: int = 2, log_file: Path | None = None, verbose: bool = False,
+             methods: str | None = None) -> int:  # fmt: skip
+    """``hylear-sumo demo``: a few quick-split scenes per scenario for ``methods``, then Table 1."""
+    methods = methods or DEMO_METHODS
     from hylear_sumo.metrics.table import load_episodes, render
     from hylear_sumo.runner.batch import BatchConfig, run_batch
     from hylear_sumo.runner.methods import parse_methods
@@ -191,12 +197,12 @@ def run_demo(per_scenario: int, workers: int = 2, log_file: Path | None = None, 
     scenes = select_scenes("quick", max_scenes=per_scenario)
     with tempfile.TemporaryDirectory(prefix="hylear-demo-") as tmp:
         store = Path(tmp) / "demo.sqlite"
-        cfg = BatchConfig(methods=parse_methods("constant,ttc"), scenes=scenes, store=store, workers=workers,
+        cfg = BatchConfig(methods=parse_methods(methods), scenes=scenes, store=store, workers=workers,
                           split="quick", log_file=log_file or default_log_file(), verbose=verbose,
                           command="hylear-sumo demo")  # fmt: skip
         summary = run_batch(cfg, progress=sys.stderr.isatty())
-        print(f"demo: {len(scenes)} scenes of the quick split ({per_scenario} per scenario), reference agents, "
+        print(f"demo: {len(scenes)} scenes of the quick split ({per_scenario} per scenario), {methods}, "
               f"{summary.done} episodes in {summary.wall_s:.1f} s on {workers} workers")  # fmt: skip
         print(render(load_episodes(store), "md"))
-    print("full runs: hylear-sumo bench --methods constant,ttc --split test; then hylear-sumo table")
+    print(f"full runs: hylear-sumo bench --methods {methods} --split test; then hylear-sumo table")
     return 0

@@ -79,8 +79,9 @@ def build_parser() -> argparse.ArgumentParser:
     nets.add_argument("action", choices=("build", "check"))
     nets.set_defaults(func=cmd_networks)
 
-    demo = sub.add_parser("demo", help="a short benchmark run of the reference agents that prints a table")
+    demo = sub.add_parser("demo", help="a short benchmark run that prints Table 1")
     demo.add_argument("--per-scenario", type=int, default=3, help="scenes per scenario from the quick split")
+    demo.add_argument("--methods", help="as for bench (default: constant,ttc,is-despot-p)")
     add_log_options(demo)
     demo.set_defaults(func=cmd_demo)
 
@@ -200,24 +201,25 @@ def cmd_networks(args) -> int:
 
 
 def cmd_demo(args) -> int:
-    """A short batch of the reference agents on 2 workers (``hylear-sumo bench``), then Table 1."""
+    """A short batch on 2 workers (``hylear-sumo bench``), then Table 1."""
     from hylear_sumo.cli.bench import run_demo
 
     if args.per_scenario < 1:
         raise UsageError("--per-scenario must be at least 1")
-    return run_demo(args.per_scenario, workers=2, log_file=args.log, verbose=args.verbose)
+    return run_demo(args.per_scenario, workers=2, log_file=args.log, verbose=args.verbose, methods=args.methods)
 
 
 def main(argv: list[str] | None = None) -> int:
     from hylear_sumo.agents import AgentError
     from hylear_sumo.planning.paths import PathSourceError
+    from hylear_sumo.runner.methods import MethodError
     from hylear_sumo.scenarios.catalogue import ScenarioError
     from hylear_sumo.sim.network import NetworkError
 
     try:
         args = build_parser().parse_args(argv)
         return args.func(args)
-    except (UsageError, ScenarioError, AgentError, PathSourceError) as exc:
+    except (UsageError, ScenarioError, AgentError, PathSourceError, MethodError) as exc:
         print(f"hylear-sumo: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
     except (NetworkError, FileNotFoundError, PermissionError, IsADirectoryError) as exc:
