@@ -61,12 +61,15 @@ def build_network(layout: str, out_file: Path | None = None) -> Path:
     """Run netconvert on the plain sources of ``layout``; writes the committed net unless told otherwise."""
     src = network_dir(layout)
     out = out_file or src / f"{layout}.net.xml"
+    # the committed net records a path relative to its folder in its header, so a rebuild differs only
+    # in the header's time stamp
+    target = f"{layout}.net.xml" if out_file is None else str(out.resolve())
     cmd = [
         netconvert_binary(),
         "-n", f"{layout}.nod.xml",
         "-e", f"{layout}.edg.xml",
         "-x", f"{layout}.con.xml",
-        "-o", str(out.resolve()),
+        "-o", target,
         *NETCONVERT_OPTIONS,
     ]  # fmt: skip
     result = subprocess.run(cmd, cwd=src, capture_output=True, text=True, check=False)
