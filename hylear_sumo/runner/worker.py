@@ -9,6 +9,7 @@ A worker that dies (a crash inside SUMO's C++) or overruns its time is the execu
 
 from __future__ import annotations
 
+import json
 import os
 import socket
 import sys
@@ -92,6 +93,8 @@ def _trace_frame(result, recorder: _PathRecorder | None):
     df = result.trace.to_frame()
     info = result.trace.info
     df["rule"] = [i.get("rule") if isinstance(i, dict) else None for i in info]
+    # the hybrid planner's alternative paths, on the steps it replanned (JSON: variant, blocked, risk, points)
+    df["candidates"] = [_candidates_json(i) for i in info]
     if recorder is not None:
         xs, ys = [], []
         for i in range(len(df)):
@@ -108,6 +111,14 @@ def _trace_frame(result, recorder: _PathRecorder | None):
         df["path_x"] = xs
         df["path_y"] = ys
     return df
+
+
+def _candidates_json(info) -> str | None:
+    cands = info.get("candidates") if isinstance(info, dict) else None
+    if not cands:
+        return None
+    keep = ("variant", "blocked", "risk", "points")
+    return json.dumps([{k: c.get(k) for k in keep} for c in cands], separators=(",", ":"))
 
 
 def _error_text(exc: BaseException) -> str:

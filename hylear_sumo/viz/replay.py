@@ -1,5 +1,6 @@
 """Draw an episode from above: lanes, sidewalks, crossings, the ego, the other actors, visible and
-hidden pedestrians, the planned path, and a speed/acceleration panel.
+hidden pedestrians, the planned path and the hybrid planner's candidate paths (dashed, as of its
+latest replanning), and a speed/acceleration panel.
 
 The episode comes from its stored trace (``bench --traces``) or, when none was kept, is re-simulated
 from its stored scene, method, options and seed (the benchmark is deterministic) and checked against
@@ -38,6 +39,7 @@ COLOURS = {
     "ped_visible": "#2ca02c",
     "ped_hidden": "#ff7f0e",
     "path": "#9467bd",
+    "candidate": "#bcbd22",
     "lane_route": "#ffffff",
 }
 
@@ -138,6 +140,17 @@ def _actors(trace: pd.DataFrame) -> list[str]:
     return [c[:-2] for c in trace.columns if c.endswith("_x") and c != "path_x" and f"{c[:-2]}_visible" in trace]
 
 
+def _candidate_rows(trace: pd.DataFrame) -> list[list[dict]]:
+    """Per row, the planner's candidate paths of its latest replanning step (empty before the first)."""
+    rows, current = [], []
+    column = trace["candidates"] if "candidates" in trace else [None] * len(trace)
+    for text in column:
+        if isinstance(text, str) and text:
+            current = json.loads(text)
+        rows.append(current)
+    return rows
+
+
 class _TopView:
     """Artists of one top view, updated per frame."""
 
@@ -154,6 +167,11 @@ class _TopView:
         ax.set_yticks([])
         (self.past,) = ax.plot([], [], color=COLOURS["ego"], lw=1.0, alpha=0.6, zorder=5)
         (self.path,) = ax.plot([], [], color=COLOURS["path"], lw=1.6, zorder=6)
+        self.candidates = _candidate_rows(trace)
+        n_lines = max((len(c) for c in self.candidates), default=0)
+        self.candidate_lines = [
+            ax.plot([], [], color=COLOURS["candidate"], lw=0.9, ls=(0, (3, 2)), zorder=5.5)[0] for _ in range(n_lines)
+        ]
         self.ego = Polygon(np.zeros((4, 2)), closed=True, fc=COLOURS["ego"], ec="black", lw=0.6, zorder=8)
         ax.add_patch(self.ego)
         self.actor_ids = _actors(trace)
@@ -178,6 +196,10 @@ class _TopView:
             self.path.set_data(px, r["path_y"])
         else:
             self.path.set_data([], [])
+        cands = self.candidates[i]
+        for k, line in enumerate(self.candidate_lines):
+            pts = cands[k]["points"] if k < len(cands) and cands[k].get("points") else []
+            line.set_data([p[0] for p in pts], [p[1] for p in pts])
         for aid, patch in self.patches.items():
             ax_, ay = float(r[f"{aid}_x"]), float(r[f"{aid}_y"])
             if aid.startswith("ped"):
@@ -217,7 +239,10 @@ def _title(row: dict, info: dict) -> str:
 
 def replay_episode(store_path, episode_id: int, out: Path, frames: int = 6, fps: int = 10,
                    resimulate: bool = False) -> dict:  # fmt: skip
-    """Draw episode ``episode_id`` of the store into ``out`` (.gif or .png); returns where it came from."""
+    """Draw episode ``episode_id`` of the store into ``out`` (.gif or .png).
+
+    Returns where the trace came from, the frames drawn and the trace's rows.
+    """
     out = Path(out)
     row, trace, info = episode_trace(store_path, episode_id, resimulate)
     if row["status"] != "ok" and info["source"] != "re-simulated":
@@ -263,5 +288,6 @@ def replay_episode(store_path, episode_id: int, out: Path, frames: int = 6, fps:
         plt.close(fig)
     else:
         raise ReplayError(f"output must end in .gif or .png, got {out}")
-    info["frames"] = n
+    info["frames"] = len(picks)  # drawn
+    info["rows"] = n  # of the trace
     return info
