@@ -90,6 +90,7 @@ def test_bad_input_exits_2_from_the_shell():
 
 def test_demo_with_an_unknown_method_gives_one_line(capsys):
     assert main(["demo", "--methods", "nobody"]) == 2
-    assert capsys.readouterr().err.strip().splitlines() == [
-        "hylear-sumo: error: unknown method 'nobody': choose one of constant, ttc, is-despot-p, is-despot"
-    ]
+    lines = capsys.readouterr().err.strip().splitlines()
+    # other tests may have registered test-only agents, which the list of choices then names too
+    assert len(lines) == 1
+    assert lines[0].startswith("hylear-sumo: error: unknown method 'nobody': choose one of constant, ttc, is-despot-p")
