@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from hylear_sumo.agents import AgentError, make_agent
+from hylear_sumo.agents.despot import DEFAULT_TRIALS
 from hylear_sumo.planning.paths import PATH_SOURCES
 from hylear_sumo.pomdp.belief import BeliefParams, BeliefTracker, PedestrianBelief, _Hypotheses
 from hylear_sumo.pomdp.despot import Despot, DespotParams, PedestrianPrior, sample_scenarios
@@ -236,3 +237,13 @@ def test_the_model_knows_the_speed_band_and_the_turn_governor():
     assert out.v[0] == pytest.approx(10.0 - 5.0 * 0.25)
     rows = rows_for(1, 60.0, 7.0, 1)
     assert model.step(rows, np.array([0]), 0).rows.v[0] == pytest.approx(7.0)  # at the cap: held
+
+
+def test_the_default_options_are_deterministic(session):
+    """No option given: the trial cap, not the clock, ends each search, so reruns match step for step."""
+    scene = Scene("03", ped_speed=1.2, trigger=30.0)
+    runs = [run_episode(scene, make_agent("is-despot-p", path="lane", K=30), session, seed=3) for _ in range(2)]
+    first, second = (r.trace for r in runs)
+    trials = [[i.get("despot_trials") for i in t.info] for t in (first, second)]
+    assert trials[0] == trials[1] and 0 < max(t or 0 for t in trials[0]) <= DEFAULT_TRIALS  # the capped search ran
+    assert first.action_agent == second.action_agent and first.ego == second.ego

@@ -20,9 +20,10 @@ skipped.
 
 Options (keyword arguments, strings accepted as from the command line):
 ``K`` scenarios, ``D`` depth (model steps of 0.25 s), ``lambda`` regularisation, ``budget_ms`` time
-budget per decision, ``is`` importance sampling on/off, ``trials`` trial cap (0 = none: budget only;
-a cap makes the decisions deterministic and machine-independent), ``discount``, ``alpha`` proposal
-mass on critical hypotheses, ``period`` environment steps between decisions.
+budget per decision (used when ``trials=0``), ``is`` importance sampling on/off, ``trials`` trial cap
+(default 5: decisions deterministic and machine-independent; 0 = none, the anytime search stops at the
+budget), ``discount``, ``alpha`` proposal mass on critical hypotheses, ``period`` environment steps
+between decisions.
 """
 
 from __future__ import annotations
@@ -39,7 +40,11 @@ from hylear_sumo.pomdp.despot import Despot, DespotParams, PedestrianPrior, samp
 from hylear_sumo.pomdp.model import ACCELERATE, BRAKE, MAINTAIN, ModelParams, SpeedModel, rows_for
 from hylear_sumo.sim.world import WorldState
 
-VERSION = "2"  # 2: turn governor, the speed band in the model
+VERSION = "3"  # 2: turn governor, the speed band in the model; 3: a trial cap by default
+#: Trials per decision by default: a cap, not a clock, so that the same scene, method and seed give the
+#: same trajectory on any machine (about the 15 ms budget's worth on the 2-core developer machine);
+#: ``trials=0`` gives the anytime mode, stopped by ``budget_ms``.
+DEFAULT_TRIALS = 5
 
 GOAL_MARGIN = 1.0  # m: a path must pass the goal this much inside the goal tolerance
 
@@ -96,7 +101,7 @@ OPTIONS: dict[str, tuple] = {
     "lambda": (_float_in(0.0, 10.0), 0.001, "regularisation per action node"),
     "budget_ms": (_float_in(0.0, 60000.0, lo_open=True), 15.0, "time budget per decision, ms"),
     "is": (_bool, True, "importance sampling on/off"),
-    "trials": (_int_min(0), 0, "trial cap per decision (0: none, the budget decides)"),
+    "trials": (_int_min(0), DEFAULT_TRIALS, "trial cap per decision (0: none, the time budget decides)"),
     "discount": (_float_in(0.0, 1.0, lo_open=True), 0.98, "discount per model step"),
     "alpha": (_float_in(0.0, 0.99), 0.5, "proposal mass on critical hypotheses"),
     "period": (_int_min(1), 1, "environment steps between decisions"),

@@ -1,7 +1,7 @@
 """``hylear-sumo perf despot``: IS-DESPOT decision time on recorded states, with and without IS.
 
 States are recorded from real episodes (the agent driving, on the lane path so that only the speed
-planner is timed), then every recorded decision is replayed with the default K, D and time budget,
+planner is timed), then every recorded decision is replayed with the default K, D and trial cap,
 once with importance sampling and once without, interleaved, on one core. Decisions that skip the
 search (nothing in the way: the upper-bound policy is optimal) are reported apart.
 """
