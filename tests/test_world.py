@@ -172,7 +172,24 @@ def test_ego_on_the_sidewalk_is_not_a_crash_but_off_road_is(session):
     assert safety.crash_check(30.0, -7.5, 0.0, empty, beyond) == "offroad"
 
 
-def test_fused_pedestrian_checks_agree_with_the_separate_definitions():
+def _reference_checks(x, y, h, v, xy, vel):
+    """The definitions of benchmark.md section 6, written plainly, one pedestrian at a time."""
+    from hylear_sumo.sim.geometry import disc_box_distance, ray_box_entry_time, to_local
+
+    L, W, r = config.EGO_LENGTH, config.EGO_WIDTH, config.PEDESTRIAN_RADIUS
+    fx, fy = to_local(xy[:, 0], xy[:, 1], x, y, h)
+    clearance = np.maximum(disc_box_distance(xy[:, 0], xy[:, 1], x, y, h, L, W) - r, 0.0)
+    near = v > config.NEAR_MISS_MIN_SPEED and bool(np.any(
+        (fx <= L / 2 + config.NEAR_MISS_FRONT) & (fx >= -L / 2 - config.NEAR_MISS_SIDE)
+        & (np.abs(fy) <= W / 2 + config.NEAR_MISS_SIDE)))  # fmt: skip
+    rel = vel - v * np.array([np.cos(h), np.sin(h)])
+    rvx, rvy = to_local(rel[:, 0] + x, rel[:, 1] + y, x, y, h)  # rotate the relative velocity
+    ttc = np.array([float(ray_box_entry_time(fx[i], fy[i], rvx[i], rvy[i], L / 2 + r, W / 2 + r))
+                    for i in range(len(xy))])  # fmt: skip
+    return clearance, near, ttc
+
+
+def test_fused_pedestrian_checks_agree_with_the_plain_definitions():
     from hylear_sumo.sim import safety
     from hylear_sumo.sim.world import PEDESTRIAN, Actors
 
@@ -185,9 +202,10 @@ def test_fused_pedestrian_checks_agree_with_the_separate_definitions():
         actors = Actors(tuple(f"p{i}" for i in range(n)), ("pedestrian",) * n, np.full(n, PEDESTRIAN, np.int8),
                         xy, np.zeros(n), vel, np.full(n, 0.5), np.full(n, 0.5), np.ones(n, bool))  # fmt: skip
         fused = safety.pedestrian_checks(x, y, h, v, xy, vel)
-        np.testing.assert_allclose(fused.clearance, safety.pedestrian_clearance(x, y, h, actors))
-        ttc = safety.time_to_collision(x, y, h, v, xy, vel, np.full(n, config.PEDESTRIAN_RADIUS))
+        clearance, near, ttc = _reference_checks(x, y, h, v, xy, vel)
+        np.testing.assert_allclose(fused.clearance, clearance)
         np.testing.assert_allclose(fused.ttc, ttc)
-        assert fused.near_miss == safety.near_miss_check(x, y, h, v, actors)
+        assert fused.near_miss == near
+        np.testing.assert_array_equal(fused.hit, clearance <= 0.0)
         ok_road = np.full(4, 1, dtype=np.uint8)
         assert (safety.crash_check(x, y, h, actors, ok_road) != "") == bool(fused.hit.any())

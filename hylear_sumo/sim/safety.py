@@ -18,10 +18,8 @@ from hylear_sumo.sim.geometry import (
     Polyline,
     box_corners,
     boxes_overlap,
-    disc_box_distance,
     ray_box_entry_time,
     segments_hit_boxes,
-    to_local,
 )
 from hylear_sumo.sim.network import OFFROAD, RoadMap
 from hylear_sumo.sim.world import Actors
@@ -77,8 +75,7 @@ def crash_check(
     peds = actors.pedestrians
     if peds.any():
         if ped_hit is None:
-            d = disc_box_distance(actors.xy[peds, 0], actors.xy[peds, 1], x, y, heading, _L, _W)
-            ped_hit = d <= config.PEDESTRIAN_RADIUS
+            ped_hit = pedestrian_checks(x, y, heading, 0.0, actors.xy[peds], actors.velocity[peds]).hit
         hit = np.flatnonzero(ped_hit)
         if hit.size:
             return actors.ids[np.flatnonzero(peds)[hit[0]]]
@@ -96,26 +93,6 @@ def crash_check(
     return ""
 
 
-def near_miss_check(x: float, y: float, heading: float, speed: float, actors: Actors) -> bool:
-    """A pedestrian's centre inside the footprint grown 1.5 m ahead and 0.5 m behind and aside."""
-    if speed <= config.NEAR_MISS_MIN_SPEED:
-        return False
-    peds = actors.pedestrians
-    if not peds.any():
-        return False
-    fx, fy = to_local(actors.xy[peds, 0], actors.xy[peds, 1], x, y, heading)
-    front = _L / 2 + config.NEAR_MISS_FRONT
-    back = -_L / 2 - config.NEAR_MISS_SIDE
-    side = _W / 2 + config.NEAR_MISS_SIDE
-    return bool(np.any((fx <= front) & (fx >= back) & (np.abs(fy) <= side)))
-
-
-def pedestrian_clearance(x: float, y: float, heading: float, actors: Actors) -> np.ndarray:
-    peds = actors.pedestrians
-    d = disc_box_distance(actors.xy[peds, 0], actors.xy[peds, 1], x, y, heading, _L, _W)
-    return np.maximum(d - config.PEDESTRIAN_RADIUS, 0.0)
-
-
 @dataclass(frozen=True)
 class PedestrianChecks:
     clearance: np.ndarray  # m between the footprint and each disc
@@ -129,8 +106,10 @@ def pedestrian_checks(
 ) -> PedestrianChecks:
     """Crash, near-miss, clearance and TTC for every pedestrian at once, from one change of frame.
 
-    The same definitions as :func:`crash_check`, :func:`near_miss_check`, :func:`pedestrian_clearance`
-    and :func:`time_to_collision`, fused because the session runs them every step.
+    Hit: the 0.25 m disc overlaps the footprint. Near-miss: the centre inside the footprint grown
+    1.5 m ahead and 0.5 m behind and aside, while the ego moves. Clearance: footprint to disc. TTC:
+    constant-velocity time until the centre enters the footprint grown by the radius (square corners,
+    so it errs early). tests/test_world.py checks them against plainly written definitions.
     """
     r = config.PEDESTRIAN_RADIUS
     c, s = math.cos(heading), math.sin(heading)
@@ -144,24 +123,6 @@ def pedestrian_checks(
     rvx, rvy = vel[:, 0] - speed * c, vel[:, 1] - speed * s
     ttc = ray_box_entry_time(fx, fy, rvx * c + rvy * s, -rvx * s + rvy * c, _L / 2 + r, _W / 2 + r)
     return PedestrianChecks(np.maximum(dist - r, 0.0), dist <= r, near, ttc)
-
-
-def time_to_collision(
-    x: float, y: float, heading: float, speed: float, centres: np.ndarray, velocities: np.ndarray, radii: np.ndarray
-) -> np.ndarray:
-    """Constant-velocity time until discs (m, 2) meet the ego footprint grown by their radius.
-
-    The grown box has square corners, so the estimate errs toward the earlier time.
-    """
-    if len(centres) == 0:
-        return np.zeros(0)
-    c, s = math.cos(heading), math.sin(heading)
-    rel_vx = velocities[:, 0] - speed * c
-    rel_vy = velocities[:, 1] - speed * s
-    fx, fy = to_local(centres[:, 0], centres[:, 1], x, y, heading)
-    vx = rel_vx * c + rel_vy * s
-    vy = -rel_vx * s + rel_vy * c
-    return ray_box_entry_time(fx, fy, vx, vy, _L / 2 + radii, _W / 2 + radii)
 
 
 def path_conflict_time(
