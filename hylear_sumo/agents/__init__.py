@@ -39,6 +39,23 @@ def _learned(method: str):
     return make
 
 
+def _hyleap(path: str | None = None, checkpoint: str | None = None, weights: str | None = None, **options) -> Agent:
+    """HyLEAP: the learned method's weights options plus IS-DESPOT's options (K, D, trials, ...)."""
+    from hylear_sumo.agents.learned import make_learned
+
+    return make_learned("hyleap", path, checkpoint=checkpoint, weights=weights, **options)
+
+
+def _hyleap_identity(path: str | None = None, checkpoint: str | None = None, weights: str | None = None,
+                     **options) -> dict:  # fmt: skip
+    from hylear_sumo.agents.learned import learned_identity
+
+    return learned_identity("hyleap", path, checkpoint=checkpoint, weights=weights)
+
+
+_hyleap.identity_options = _hyleap_identity
+
+
 class AgentError(ValueError):
     """An unknown agent or a bad agent option."""
 
@@ -52,13 +69,18 @@ AGENTS: dict[str, tuple[Callable[..., Agent], str]] = {
     "navsac-p": (_learned("navsac-p"), "NavSAC's greedy speed (trained weights) on one hybrid A* path (astar)"),
     "hylear": (_learned("hylear"), "HyLEAR: NavSAC's greedy speed (trained by interposed learning from IS-DESPOT) on "
                                    "the hybrid planner's path (path source hybrid)"),
+    "a2c-cadrl-p": (_learned("a2c-cadrl-p"), "A2C with an LSTM on the image and CADRL pedestrian features (trained "
+                                             "weights), greedy speed on one hybrid A* path (astar)"),
+    "hyleap": (_hyleap, "HyLEAP: IS-DESPOT with a learned upper bound and rollout policy (trained weights) on one "
+                        "hybrid A* path (astar); IS-DESPOT's options as for is-despot-p"),
 }
 
 
 def make_agent(name: str, path: str | None = None, **options) -> Agent:
     """An agent by name, steering along the path source ``path`` ("lane", "astar", "hybrid"); without
     one, the agent's own default (``lane`` for the reference agents, ``astar`` for is-despot-p,
-    ``hybrid`` for is-despot and the learned methods on it, ``astar`` for navsac-p, ``hybrid`` for hylear)."""
+    ``hybrid`` for is-despot and the learned methods on it, ``astar`` for navsac-p, a2c-cadrl-p and hyleap,
+    ``hybrid`` for hylear)."""
     if name not in AGENTS:
         raise AgentError(f"unknown agent {name!r}: choose one of {', '.join(AGENTS)}")
     if path is None:

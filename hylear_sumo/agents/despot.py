@@ -167,6 +167,7 @@ class DespotAgent:
         self._last_action = ACCELERATE
         self._last_decision_step = -(10**9)
         self.stats = {"decisions": 0, "searches": 0}
+        self.last_model = self.last_peds = self.last_search = None
         self._curve_s, self._curve_v = curve_speeds(context.route, self.model_params)
 
     def curve_cap(self, route_s):
@@ -210,7 +211,8 @@ class DespotAgent:
             with np.errstate(divide="ignore", invalid="ignore"):
                 t_in = np.where(lat * v_lat < 0, (abs(lat) - hw) / np.abs(v_lat), np.inf)
             critical = (sp > s0 - config.EGO_LENGTH) & (inside | (t_in <= horizon))
-            out.append(PedestrianPrior(x, y, dirs, speeds, b.weights, np.broadcast_to(critical, speeds.shape)))
+            out.append(PedestrianPrior(x, y, dirs, speeds, b.weights, np.broadcast_to(critical, speeds.shape),
+                                       velocity=(float(a.velocity[i, 0]), float(a.velocity[i, 1]))))  # fmt: skip
         return out
 
     def _vehicles(self, obs: WorldState, plan, path, s0: float) -> np.ndarray:
@@ -242,7 +244,12 @@ class DespotAgent:
         return abs(lat) <= config.GOAL_TOLERANCE - GOAL_MARGIN
 
     def act(self, observation: WorldState) -> Decision:
-        plan = self.paths.plan(observation)
+        return self.decide(observation, self.paths.plan(observation))
+
+    def decide(self, observation: WorldState, plan) -> Decision:
+        """The speed action on ``plan`` (this step's plan of the path source). The decision's model, its
+        pedestrians and the search's result stay in ``last_model``, ``last_peds`` and ``last_search``
+        (None where the search was skipped) for a learner that watches the planner (HyLEAP)."""
         path = plan.path
         ctx = self.context
         fallback = path is not ctx.route and not self._reaches_goal(path, observation.ego.s)
@@ -266,6 +273,7 @@ class DespotAgent:
             speed_band=ctx.scenario.speed_band, curve_speed=lambda s: self.curve_cap(s + offset),
         )  # fmt: skip
         self.stats["decisions"] += 1
+        self.last_model, self.last_peds, self.last_search = model, peds, None
         if not peds and model.clear_ahead(e.speed):
             action = MAINTAIN if e.speed >= config.SPEED_LIMIT - 1e-6 else ACCELERATE
             info["despot"] = "clear"
@@ -274,6 +282,7 @@ class DespotAgent:
             w = sample_scenarios(peds, model, rng, self.search_params.importance, self.search_params.alpha)
             result = self.despot.search(model, rows, w)
             action = result.action
+            self.last_search = result
             self.stats["searches"] += 1
             info.update(despot_trials=result.trials, despot_nodes=result.nodes,
                         despot_lower=[round(x, 5) for x in result.action_lower])  # fmt: skip

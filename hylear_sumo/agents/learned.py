@@ -1,5 +1,7 @@
-"""Agents that act with a trained policy: ``navsac-p`` (NavSAC on the single hybrid A* path) and
-``hylear`` (NavSAC trained by interposed learning, on the hybrid planner's path).
+"""Agents that act with a trained policy: ``navsac-p`` (NavSAC on the single hybrid A* path),
+``hylear`` (NavSAC trained by interposed learning, on the hybrid planner's path), ``a2c-cadrl-p``
+(A2C with an LSTM on CADRL pedestrian features, on the single hybrid A* path) and ``hyleap``
+(IS-DESPOT with learned bounds, :mod:`hylear_sumo.agents.hyleap`).
 
 The agent sees exactly what the policy saw in training: it feeds the same
 :class:`~hylear_sumo.observation.encoder.ObservationEncoder` every step with its observed state, its
@@ -15,7 +17,7 @@ from pathlib import Path
 import torch
 
 from hylear_sumo.agents.base import Decision, EpisodeContext
-from hylear_sumo.learning.policy import DEFAULT_CHECKPOINTS, LoadedPolicy, load_policy
+from hylear_sumo.learning.policy import ALGORITHMS, DEFAULT_CHECKPOINTS, LoadedPolicy, load_policy
 from hylear_sumo.observation.encoder import ObservationEncoder, ObservationFeed, ObservationSpec
 from hylear_sumo.planning.paths import make_path_source
 from hylear_sumo.sim.world import WorldState
@@ -75,6 +77,40 @@ class PolicyAgent:
         return Decision(decided, path=plan.path, info=plan.trace_info())
 
 
+class RecurrentPolicyAgent(PolicyAgent):
+    """A2C-CADRL-p: the greedy action of a recurrent policy; the LSTM state starts at zero in every
+    episode and steps once per decision, as in training."""
+
+    def __init__(self, name: str, policy: LoadedPolicy, path: str, keep_observations: bool = False) -> None:
+        from hylear_sumo.learning.a2c import OBSERVATION
+
+        super().__init__(name, policy, path, keep_observations)
+        self.encoder = ObservationEncoder(ObservationSpec(parts=OBSERVATION, image=policy.config.image))
+        self.feed = ObservationFeed(self.encoder)
+        self.state = None
+
+    def reset(self, context: EpisodeContext) -> None:
+        super().reset(context)
+        self.state = None
+
+    def act(self, observation: WorldState) -> Decision:
+        plan = self.paths.plan(observation)
+        self.feed.see(observation, plan.path)
+        if self._steps % self.period == 0:
+            obs = self.encoder.encode()
+            if self.observations is not None:
+                self.observations.append(obs)
+            with torch.inference_mode():
+                logits, _, self.state = self.policy.net.step(obs, self.state)
+            decided = int(logits.argmax())
+        else:
+            decided = self._action
+        self._action = decided
+        self.feed.acted(decided)
+        self._steps += 1
+        return Decision(decided, path=plan.path, info=plan.trace_info())
+
+
 def resolve_checkpoint(method: str, checkpoint: str | Path | None) -> Path:
     return Path(checkpoint) if checkpoint is not None else DEFAULT_CHECKPOINTS[method]
 
@@ -84,18 +120,34 @@ LEARNED_METHODS = {
     "navsac-p": ("astar", "NavSAC's greedy speed on the single hybrid A* path"),
     "hylear": ("hybrid", "NavSAC trained by interposed learning from IS-DESPOT; greedy speed on the hybrid planner's "
                          "path, no IS-DESPOT at test time"),
+    "a2c-cadrl-p": ("astar", "A2C with an LSTM on the image and CADRL pedestrian features; greedy speed on the single "
+                             "hybrid A* path"),
+    "hyleap": ("astar", "IS-DESPOT whose upper bound and rollout policy come from a learned network, on the single "
+                        "hybrid A* path"),
 }
 
 
-def make_learned(method: str, path: str | None = None, checkpoint: str | None = None,
-                 weights: str | None = None) -> PolicyAgent:  # fmt: skip
+def make_learned(method: str, path: str | None = None, checkpoint: str | None = None, weights: str | None = None,
+                 **options):  # fmt: skip
     """A learned method's agent: its trained policy's greedy speed on its path source.
 
     ``checkpoint``: a weights file (default: the shipped one); ``weights``: the expected checkpoint hash
-    (the benchmark adds it to the method's identity, so that other weights are another method)."""
-    policy = load_policy(resolve_checkpoint(method, checkpoint))
+    (the benchmark adds it to the method's identity, so that other weights are another method);
+    ``options``: HyLEAP's IS-DESPOT options (as for ``is-despot-p``), none for the others."""
+    from hylear_sumo.agents import AgentError
+
+    policy = load_policy(resolve_checkpoint(method, checkpoint), ALGORITHMS[method])
     check_weights(policy, weights)
-    return PolicyAgent(method, policy, path or LEARNED_METHODS[method][0])
+    path = path or LEARNED_METHODS[method][0]
+    if method == "hyleap":
+        from hylear_sumo.agents.hyleap import HyLEAPAgent
+
+        return HyLEAPAgent(policy, path, options)
+    if options:
+        raise AgentError(f"{method}: unknown option(s) {', '.join(sorted(options))}: it takes path, checkpoint, weights")
+    if method == "a2c-cadrl-p":
+        return RecurrentPolicyAgent(method, policy, path)
+    return PolicyAgent(method, policy, path)
 
 
 def check_weights(policy: LoadedPolicy, weights: str | None) -> None:
@@ -105,9 +157,9 @@ def check_weights(policy: LoadedPolicy, weights: str | None) -> None:
         raise CheckpointError(f"{policy.path}: its hash is {policy.checkpoint_hash}, not the {weights} asked for")
 
 
-def learned_identity(method: str, path: str | None = None, checkpoint: str | None = None,
-                     weights: str | None = None) -> dict:  # fmt: skip
+def learned_identity(method: str, path: str | None = None, checkpoint: str | None = None, weights: str | None = None,
+                     **options) -> dict:  # fmt: skip
     """The options that identify the method in the store: the given ones plus the weights' hash."""
-    policy = load_policy(resolve_checkpoint(method, checkpoint))
+    policy = load_policy(resolve_checkpoint(method, checkpoint), ALGORITHMS[method])
     check_weights(policy, weights)
     return {"weights": policy.checkpoint_hash}

@@ -12,9 +12,15 @@ from pathlib import Path
 TRAINABLE = {
     "navsac-p": "NavSAC by its own exploration on the single hybrid A* path (train split, all scenarios)",
     "hylear": "NavSAC by interposed learning from IS-DESPOT on the hybrid planner's path (collector + learner)",
+    "a2c-cadrl-p": "A2C with an LSTM on the image and CADRL pedestrian features, on the single hybrid A* path "
+                   "(whole episodes collected in parallel processes)",
+    "hyleap": "HyLEAP: IS-DESPOT's learned upper bound and rollout policy, from the planner's own episodes in rounds "
+              "of collect -> train (single hybrid A* path)",
 }
 #: the path source each trained method steers along
-TRAIN_PATH = {"navsac-p": "astar", "hylear": "hybrid"}
+TRAIN_PATH = {"navsac-p": "astar", "hylear": "hybrid", "a2c-cadrl-p": "astar", "hyleap": "astar"}
+#: the algorithm of each trained method's checkpoints
+ALGORITHM = {"navsac-p": "navsac", "hylear": "navsac", "a2c-cadrl-p": "a2c", "hyleap": "hyleap"}
 MAX_SEED = 2**32 - 1
 
 
@@ -57,8 +63,12 @@ def register_train(tr_sub, parser_class) -> None:
                        help="validation scenes per scenario (default 6)")  # fmt: skip
         t.add_argument("--checkpoint-every", type=_positive_float, default=3.0, help="minutes between checkpoints")
         t.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                       help="a NavSAC hyperparameter, e.g. --set gamma=0.99 (see docs/learning.md)")  # fmt: skip
+                       help=f"a hyperparameter of {config_class(method).__name__}, e.g. --set gamma=0.99 "
+                            "(see docs/learning.md)")  # fmt: skip
         t.add_argument("--no-progress", action="store_true", help="no progress bar")
+        if method in ("a2c-cadrl-p", "hyleap"):
+            t.add_argument("--collectors", type=_int_range(1, 64),
+                           help="processes that drive the episodes (default 2; a resumed run keeps its own)")  # fmt: skip
         if method == "hylear":
             t.add_argument("--mix", choices=("annealed", "original"), default="annealed",
                            help="annealed: the planner's share falls from 1 to a floor (default); original: "
@@ -117,14 +127,31 @@ def register(sub, perf_sub, parser_class) -> None:
     d.set_defaults(func=cmd_perf_decision)
 
 
-def hyperparameters(pairs: list[str]):
-    """A NavSACConfig from ``KEY=VALUE`` texts (values as JSON where they parse)."""
+def config_class(method: str):
+    """The config dataclass of a trained method's algorithm."""
+    algorithm = ALGORITHM[method]
+    if algorithm == "a2c":
+        from hylear_sumo.learning.a2c import A2CConfig
+
+        return A2CConfig
+    if algorithm == "hyleap":
+        from hylear_sumo.learning.hyleap import HyLEAPConfig
+
+        return HyLEAPConfig
+    from hylear_sumo.learning.navsac import NavSACConfig
+
+    return NavSACConfig
+
+
+def hyperparameters(pairs: list[str], cls=None):
+    """A config of ``cls`` (default NavSACConfig) from ``KEY=VALUE`` texts (values as JSON where they parse)."""
     from dataclasses import fields
 
     from hylear_sumo.cli.main import UsageError
-    from hylear_sumo.learning.navsac import NavSACConfig
 
-    known = {f.name: f for f in fields(NavSACConfig)}
+    if cls is None:
+        from hylear_sumo.learning.navsac import NavSACConfig as cls
+    known = {f.name: f for f in fields(cls)}
     values = {}
     for pair in pairs:
         key, eq, text = pair.partition("=")
@@ -139,7 +166,7 @@ def hyperparameters(pairs: list[str]):
             raise UsageError(f"--set {pair!r}: not a finite number")
         values[key] = tuple(value) if isinstance(value, list) else value
     try:
-        return NavSACConfig(**values)
+        return cls(**values)
     except (TypeError, ValueError) as exc:
         raise UsageError(str(exc)) from None
 
@@ -151,16 +178,16 @@ def _interrupt(signum, frame) -> None:
 def cmd_train_learner(args) -> int:
     from hylear_sumo.cli.main import UsageError, sumo_messages
     from hylear_sumo.learning.checkpoint import read_meta
-    from hylear_sumo.learning.navsac import NavSACConfig
     from hylear_sumo.learning.train import RunConfig, train_navsac
 
+    cls = config_class(args.method)
     out = args.out or Path("runs") / f"{args.method}-s{args.seed}"
     if out.exists() and not out.is_dir():
         raise UsageError(f"--out {out}: exists and is not a folder")
     if args.resume:
-        meta = read_meta(out / "last.pt", "navsac")  # CheckpointError: one line
-        cfg = NavSACConfig.from_dict(meta["config"])
-        asked = hyperparameters(args.set).to_dict() if args.set else {}
+        meta = read_meta(out / "last.pt", ALGORITHM[args.method])  # CheckpointError: one line
+        cfg = cls.from_dict(meta["config"])
+        asked = hyperparameters(args.set, cls).to_dict() if args.set else {}
         given = {pair.partition("=")[0].strip() for pair in args.set}
         changed = sorted(k for k in given if asked[k] != cfg.to_dict()[k])
         if changed:
@@ -169,7 +196,10 @@ def cmd_train_learner(args) -> int:
         if seed != args.seed and args.seed != 0:
             raise UsageError(f"--seed {args.seed}: the run in {out} was started with seed {seed}")
     else:
-        cfg = hyperparameters(args.set + ([f"imitation_weight={args.imitation}"] if args.method == "hylear" else []))
+        extra = [f"imitation_weight={args.imitation}"] if args.method == "hylear" else []
+        if getattr(args, "collectors", None) is not None and args.method != "hylear":
+            extra.append(f"collectors={args.collectors}")
+        cfg = hyperparameters(args.set + extra, cls)
         seed = args.seed
         if (out / "last.pt").exists():
             raise UsageError(f"{out} already holds a run: pass --resume, or choose another --out")
@@ -190,6 +220,14 @@ def cmd_train_learner(args) -> int:
 
             h = HyLEARConfig.from_dict(meta["extra_config"]["hylear"]) if args.resume else hylear_settings(args)
             result = train_hylear(out, run, cfg, h, resume=args.resume, progress=not args.no_progress)
+        elif args.method == "a2c-cadrl-p":
+            from hylear_sumo.learning.a2c import train_a2c
+
+            result = train_a2c(out, run, cfg, resume=args.resume, progress=not args.no_progress)
+        elif args.method == "hyleap":
+            from hylear_sumo.learning.hyleap import train_hyleap
+
+            result = train_hyleap(out, run, cfg, resume=args.resume, progress=not args.no_progress)
         else:
             result = train_navsac(out, run, cfg, resume=args.resume, progress=not args.no_progress)
     v = result["validation"] or {}

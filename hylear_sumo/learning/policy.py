@@ -11,15 +11,18 @@ from hylear_sumo.learning.checkpoint import CheckpointError, load_into, load_sta
 
 #: The shipped weights of each learned method (committed with their training log and curve).
 WEIGHTS_DIR = config.PACKAGE_DIR / "learning" / "weights"
-DEFAULT_CHECKPOINTS = {"navsac-p": WEIGHTS_DIR / "navsac-p.pt", "hylear": WEIGHTS_DIR / "hylear.pt"}
+DEFAULT_CHECKPOINTS = {"navsac-p": WEIGHTS_DIR / "navsac-p.pt", "hylear": WEIGHTS_DIR / "hylear.pt",
+                       "a2c-cadrl-p": WEIGHTS_DIR / "a2c-cadrl-p.pt", "hyleap": WEIGHTS_DIR / "hyleap.pt"}  # fmt: skip
+#: learned method -> the algorithm whose checkpoints it loads
+ALGORITHMS = {"navsac-p": "navsac", "hylear": "navsac", "a2c-cadrl-p": "a2c", "hyleap": "hyleap"}
 
 
 @dataclass(frozen=True)
 class LoadedPolicy:
     path: Path
     meta: dict
-    config: object  # NavSACConfig
-    net: object  # NavSACPolicy, in eval mode
+    config: object  # NavSACConfig, A2CConfig or HyLEAPConfig
+    net: object  # NavSACPolicy, A2CNet or HyLEAPNet, in eval mode
 
     @property
     def checkpoint_hash(self) -> str:
@@ -30,31 +33,50 @@ class LoadedPolicy:
         return int(self.config.decision_period)
 
 
-_CACHE: dict[tuple[str, float, int], LoadedPolicy] = {}
+_CACHE: dict[tuple[str, str, float, int], LoadedPolicy] = {}
+
+
+def _navsac(meta: dict, state: dict, path: Path):
+    from hylear_sumo.learning.navsac import NavSACConfig, NavSACPolicy
+
+    try:
+        cfg = NavSACConfig.from_dict(meta["config"])
+    except (KeyError, TypeError, ValueError) as exc:
+        raise CheckpointError(f"{path}: bad hyperparameters in its metadata ({exc})") from None
+    net = NavSACPolicy(cfg)
+    load_into(net.trunk, state, "trunk", path)
+    load_into(net.policy, state, "policy", path)
+    return cfg, net.eval()
+
+
+def _a2c(meta: dict, state: dict, path: Path):
+    from hylear_sumo.learning.a2c import load_acting
+
+    return load_acting(meta, state, path)
+
+
+def _hyleap(meta: dict, state: dict, path: Path):
+    from hylear_sumo.learning.hyleap import load_acting
+
+    return load_acting(meta, state, path)
+
+
+#: algorithm -> (meta, state, path) -> (config, network in eval mode)
+LOADERS = {"navsac": _navsac, "a2c": _a2c, "hyleap": _hyleap}
 
 
 def load_policy(path: str | Path, algorithm: str = "navsac") -> LoadedPolicy:
     """The policy in weights file ``path`` (``CheckpointError`` with one line if anything is wrong)."""
-    from hylear_sumo.learning.navsac import NavSACConfig, NavSACPolicy
-
     path = Path(path)
     try:
         st = path.stat()
-        key = (str(path.resolve()), st.st_mtime, st.st_size)
+        key = (algorithm, str(path.resolve()), st.st_mtime, st.st_size)
     except OSError:
         key = None
     if key is not None and key in _CACHE:
         return _CACHE[key]
     meta = read_meta(path, algorithm)
-    try:
-        cfg = NavSACConfig.from_dict(meta["config"])
-    except (KeyError, TypeError, ValueError) as exc:
-        raise CheckpointError(f"{path}: bad hyperparameters in its metadata ({exc})") from None
-    state = load_state(path)
-    net = NavSACPolicy(cfg)
-    load_into(net.trunk, state, "trunk", path)
-    load_into(net.policy, state, "policy", path)
-    net.eval()
+    cfg, net = LOADERS[algorithm](meta, load_state(path), path)
     policy = LoadedPolicy(path=path, meta=meta, config=cfg, net=net)
     if key is not None:
         _CACHE[key] = policy

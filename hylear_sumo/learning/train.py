@@ -99,14 +99,23 @@ def make_cts_env(run: RunConfig, cfg: NavSACConfig, scenes: Sequence[Scene] | No
 
 def evaluate(env, act: Callable[[dict], int], scenes: Sequence[Scene]) -> dict:
     """Greedy episodes of ``act`` on ``scenes``: crash, near-miss and goal % overall, SI over scenarios."""
-    per: dict[str, list[dict]] = {}
+    results = []
     for scene in scenes:
         obs, info = env.reset(options={"scene": scene})
         while True:
             obs, _, terminated, truncated, info = env.step(act(obs))
             if terminated or truncated:
                 break
-        per.setdefault(scene.scenario, []).append(info["metrics"])
+        results.append((scene.scenario, info["metrics"]))
+    return summarise(results)
+
+
+def summarise(results: Sequence[tuple[str, dict]]) -> dict:
+    """Validation figures of (scenario, episode metrics) pairs: crash, near-miss and goal % overall, SI
+    over the scenarios, and the score that picks ``best.pt``."""
+    per: dict[str, list[dict]] = {}
+    for scenario, metrics in results:
+        per.setdefault(scenario, []).append(metrics)
     allm = [m for ms in per.values() for m in ms]
     n = len(allm)
     crash = 100.0 * sum(m["crash"] for m in allm) / n
@@ -159,6 +168,8 @@ COUNTERS = {"env_steps": 0, "decisions": 0, "updates": 0, "episodes": 0, "traini
             "best_score": -math.inf, "last_eval_at_s": 0.0, "weights_version": 0}  # fmt: skip
 #: the losses' columns of train.csv (NaN before the first update), as NavSAC.update returns them
 LOSS_COLUMNS = ("q_loss", "v_loss", "policy_loss", "imitation_loss", "alpha", "entropy", "q_mean")
+#: the default buffer of :class:`TrainingRun` (NavSAC's replay buffer)
+_NAVSAC_BUFFER = object()
 #: per-session time counters (the shares in train.csv are of this session's time)
 _TIMES = ("time_update_s", "time_env_s", "time_plan_s", "time_act_s", "time_eval_s")
 
@@ -167,18 +178,28 @@ class TrainingRun:
     """The bookkeeping every learner's loop shares: the learner and its buffer, counters, the run's
     folder (checkpoints, logs, curve), validation, the progress display and the time budget."""
 
-    def __init__(self, out: str | Path, run: RunConfig, cfg: NavSACConfig, *, algorithm: str, resume: bool,
-                 progress: bool, extra_config: dict | None = None) -> None:  # fmt: skip
+    def __init__(self, out: str | Path, run: RunConfig, cfg, *, algorithm: str, resume: bool, progress: bool,
+                 extra_config: dict | None = None, algo=None, buffer=_NAVSAC_BUFFER,
+                 loss_columns: Sequence[str] = LOSS_COLUMNS, counters: dict | None = None) -> None:  # fmt: skip
+        """``cfg``: the algorithm's config dataclass (``to_dict`` / ``from_dict``); ``algo``: the learner
+        (default a NavSAC of ``cfg``) with ``update(batch) -> losses``, ``state_dict``,
+        ``load_state_dict`` and ``policy_state_dict`` (what ``best.pt`` holds); ``buffer``: a replay
+        buffer saved with the checkpoint (default NavSAC's; None for none); ``counters``: the learner's
+        own counters beside :data:`COUNTERS`, kept in the checkpoint and restored on resume."""
         self.out = out = Path(out)
         out.mkdir(parents=True, exist_ok=True)
         self.last = out / "last.pt"
         self.run, self.cfg, self.algorithm = run, cfg, algorithm
         self.extra_config = extra_config or {}
-        self.counters = dict(COUNTERS)
-        self.algo = NavSAC(cfg, seed=run.seed)
-        self.buffer = ReplayBuffer(cfg.buffer_size, cfg.image.shape, VECTOR_SIZE, seed=run.seed)
+        self.counters = {**COUNTERS, **(counters or {})}
+        self.algo = algo if algo is not None else NavSAC(cfg, seed=run.seed)
+        if buffer is _NAVSAC_BUFFER:
+            buffer = ReplayBuffer(cfg.buffer_size, cfg.image.shape, VECTOR_SIZE, seed=run.seed)
+        self.buffer = buffer
         self.rng = np.random.default_rng(run.seed + 1)
         self.validation: dict | None = None
+        #: called first by every checkpoint (a learner that saves data of its own beside it)
+        self.before_checkpoint: Callable[[], None] | None = None
         if resume:
             self._resume()
         elif self.last.exists():
@@ -189,7 +210,7 @@ class TrainingRun:
         self.budget_s = run.hours * 3600.0
         self.bar = _Progress(self.budget_s, self.counters["training_time_s"], progress)
         self.recent: deque = deque(maxlen=run.recent_episodes)
-        self.losses: dict = dict.fromkeys(LOSS_COLUMNS, float("nan"))
+        self.losses: dict = dict.fromkeys(loss_columns, float("nan"))
         self.extra: dict = {}
         self._start = time.monotonic()
         self._base = self.counters["training_time_s"]
@@ -200,20 +221,21 @@ class TrainingRun:
         if not self.last.exists():
             raise CheckpointError(f"{self.last}: nothing to resume (no checkpoint in {self.out})")
         meta = read_meta(self.last, self.algorithm)
-        if NavSACConfig.from_dict(meta["config"]) != self.cfg or meta.get("extra_config", {}) != self.extra_config:
+        if type(self.cfg).from_dict(meta["config"]) != self.cfg or meta.get("extra_config", {}) != self.extra_config:
             raise CheckpointError(f"{self.last}: made with other hyperparameters than this run's")
         self.algo.load_state_dict(load_state(self.last))
         for k in self.counters:
             self.counters[k] = meta.get(k, self.counters[k])
         self.validation = meta.get("validation")
         buf_path = self.out / "buffer.npz"
-        if buf_path.exists():
+        if self.buffer is not None and buf_path.exists():
             try:
                 self.buffer.load(buf_path)
             except (ValueError, OSError, EOFError) as exc:
                 raise CheckpointError(f"{buf_path}: cannot load the replay buffer ({exc})") from None
         if "behaviour_rng" in meta:
             self.rng.bit_generator.state = meta["behaviour_rng"]
+        if self.buffer is not None and "buffer_rng" in meta:
             self.buffer.rng.bit_generator.state = meta["buffer_rng"]
 
     # --- time -------------------------------------------------------------------------------------------------
@@ -235,19 +257,27 @@ class TrainingRun:
                 **self.counters, "validation": validation}  # fmt: skip
 
     def checkpoint(self) -> None:
+        if self.before_checkpoint is not None:
+            self.before_checkpoint()
         self.counters["training_time_s"] = self.elapsed()
-        self.buffer.save(self.out / "buffer.npz")
         m = self.meta(self.validation)
         m["behaviour_rng"] = self.rng.bit_generator.state
-        m["buffer_rng"] = self.buffer.rng.bit_generator.state
+        if self.buffer is not None:
+            self.buffer.save(self.out / "buffer.npz")
+            m["buffer_rng"] = self.buffer.rng.bit_generator.state
         save_checkpoint(self.last, self.algo.state_dict(), m)
         self._last_ckpt = time.monotonic()
 
     def validate(self, env, scenes: Sequence) -> dict:
         t0 = time.monotonic()
         result = evaluate(env, lambda o: self.algo.act(o, greedy=True), scenes)
+        return self.record_validation(result, time.monotonic() - t0)
+
+    def record_validation(self, result: dict, seconds: float) -> dict:
+        """Log a validation's result (:func:`summarise`), keep ``best.pt`` if it is the best so far, and
+        redraw the curve."""
         c = self.counters
-        c["time_eval_s"] += time.monotonic() - t0
+        c["time_eval_s"] += seconds
         c["last_eval_at_s"] = self.elapsed()
         self.validation = result
         row = {"training_time_s": round(self.elapsed(), 1), "env_steps": c["env_steps"], "updates": c["updates"],
@@ -272,7 +302,7 @@ class TrainingRun:
             "decisions": c["decisions"],
             "updates": c["updates"],
             "episodes": c["episodes"],
-            "buffer": len(self.buffer),
+            "buffer": len(self.buffer) if self.buffer is not None else 0,
             "recent_return": float(np.mean([r[0] for r in recent])) if recent else float("nan"),
             "recent_crash_pct": 100.0 * sum(r[1] for r in recent) / n,
             "recent_goal_pct": 100.0 * sum(r[2] for r in recent) / n,
@@ -317,8 +347,9 @@ class TrainingRun:
         c, recent = self.counters, self.recent
         n = max(len(recent), 1)
         text = (f"steps {c['env_steps']:,} upd {c['updates']:,} eps {c['episodes']:,} "
-                f"crash {100.0 * sum(r[1] for r in recent) / n:.0f}% goal {100.0 * sum(r[2] for r in recent) / n:.0f}% "
-                f"α {self.algo.alpha:.1e}")  # fmt: skip
+                f"crash {100.0 * sum(r[1] for r in recent) / n:.0f}% goal {100.0 * sum(r[2] for r in recent) / n:.0f}%")  # fmt: skip
+        if hasattr(self.algo, "alpha"):
+            text += f" α {self.algo.alpha:.1e}"
         for k, v in (extra or {}).items():
             text += f" {k} {v:.2f}" if isinstance(v, float) else f" {k} {v}"
         v = self.validation

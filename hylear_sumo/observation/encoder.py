@@ -35,12 +35,25 @@ from hylear_sumo.sim.geometry import Polyline
 from hylear_sumo.sim.network import RoadMap
 from hylear_sumo.sim.world import WorldState
 
+#: The parts of the default observation (the env's and NavSAC's).
 OBSERVATION_PARTS = ("image", "vector")
+#: Parts an observation may hold besides: ``pedestrians``, the CADRL-style features of A2C-CADRL-p.
+EXTRA_PARTS = ("pedestrians",)
 N_ACTIONS = len(config.ACTION_ACCELERATIONS)
 VECTOR_SIZE = 2 + N_ACTIONS
 #: Bounds of the vector part: last reward (a crash at the limit earns -1.1 plus shaping), speed, one-hot.
 VECTOR_LOW = np.array([-2.0, 0.0] + [0.0] * N_ACTIONS, dtype=np.float32)
 VECTOR_HIGH = np.array([2.0, 1.0] + [1.0] * N_ACTIONS, dtype=np.float32)
+#: The ``pedestrians`` part (CADRL, Chen et al. 2017): one row per nearest visible pedestrian, nearest
+#: first, zeros where there are fewer: position and velocity relative to the ego in the ego's frame
+#: (x ahead, y to the left; the velocity is the pedestrian's minus the ego's), its radius, and 1 for a
+#: row that holds a pedestrian.
+CADRL_PEDESTRIANS = 3
+PEDESTRIAN_FEATURES = ("x", "y", "vx", "vy", "radius", "present")
+CADRL_POSITION_SCALE = 20.0  # m per unit of x, y
+CADRL_VELOCITY_SCALE = config.SPEED_LIMIT  # m/s per unit of vx, vy
+PEDESTRIANS_LOW = np.array([-5.0, -5.0, -3.0, -3.0, 0.0, 0.0], dtype=np.float32)
+PEDESTRIANS_HIGH = np.array([5.0, 5.0, 3.0, 3.0, 2.0, 1.0], dtype=np.float32)
 
 
 @dataclass(frozen=True)
@@ -52,9 +65,10 @@ class ObservationSpec:
 
     def __post_init__(self) -> None:
         parts = (self.parts,) if isinstance(self.parts, str) else tuple(self.parts)
-        bad = [p for p in parts if p not in OBSERVATION_PARTS]
+        allowed = OBSERVATION_PARTS + EXTRA_PARTS
+        bad = [p for p in parts if p not in allowed]
         if bad or not parts or len(set(parts)) != len(parts):
-            raise ValueError(f"observation must name some of {OBSERVATION_PARTS} once each, got {parts}")
+            raise ValueError(f"observation must name some of {allowed} once each, got {parts}")
         object.__setattr__(self, "parts", parts)
 
 
@@ -93,6 +107,8 @@ class ObservationEncoder:
             obs["image"] = self.draw(self.spec.image)
         if "vector" in self.spec.parts:
             obs["vector"] = self.vector()
+        if "pedestrians" in self.spec.parts:
+            obs["pedestrians"] = self.pedestrians()
         return obs
 
     # --- parts ----------------------------------------------------------------------------------------------
@@ -103,6 +119,28 @@ class ObservationEncoder:
         if self.previous_action is not None:
             vec[2 + self.previous_action] = 1.0
         return vec
+
+    def pedestrians(self) -> np.ndarray:
+        """The CADRL features of the nearest visible pedestrians, (CADRL_PEDESTRIANS, 6) float32."""
+        state = self._state
+        e, a = state.ego, state.actors
+        out = np.zeros((CADRL_PEDESTRIANS, len(PEDESTRIAN_FEATURES)), dtype=np.float32)
+        idx = np.flatnonzero(a.pedestrians & a.visible)
+        if not idx.size:
+            return out
+        c, sn = np.cos(e.heading), np.sin(e.heading)
+        d = a.xy[idx] - (e.x, e.y)
+        rel_v = a.velocity[idx] - e.speed * np.array([c, sn])
+        near = np.argsort(np.hypot(d[:, 0], d[:, 1]), kind="stable")[:CADRL_PEDESTRIANS]
+        d, rel_v = d[near], rel_v[near]
+        n = len(near)
+        out[:n, 0] = (d[:, 0] * c + d[:, 1] * sn) / CADRL_POSITION_SCALE
+        out[:n, 1] = (d[:, 1] * c - d[:, 0] * sn) / CADRL_POSITION_SCALE
+        out[:n, 2] = (rel_v[:, 0] * c + rel_v[:, 1] * sn) / CADRL_VELOCITY_SCALE
+        out[:n, 3] = (rel_v[:, 1] * c - rel_v[:, 0] * sn) / CADRL_VELOCITY_SCALE
+        out[:n, 4] = config.PEDESTRIAN_RADIUS
+        out[:n, 5] = 1.0
+        return np.clip(out, PEDESTRIANS_LOW, PEDESTRIANS_HIGH)
 
     def draw(self, image: ImageSpec) -> np.ndarray:
         """The bird's-eye image of the last recorded state, drawn with ``image`` (also for ``render``)."""
@@ -147,10 +185,15 @@ def observation_spaces(spec: ObservationSpec):
         out["image"] = spaces.Box(0, 255, spec.image.shape, dtype=np.uint8)
     if "vector" in spec.parts:
         out["vector"] = spaces.Box(VECTOR_LOW, VECTOR_HIGH, dtype=np.float32)
+    if "pedestrians" in spec.parts:
+        low = np.tile(PEDESTRIANS_LOW, (CADRL_PEDESTRIANS, 1))
+        out["pedestrians"] = spaces.Box(low, np.tile(PEDESTRIANS_HIGH, (CADRL_PEDESTRIANS, 1)), dtype=np.float32)
     return spaces.Dict(out)
 
 
 __all__: Sequence[str] = (
+    "CADRL_PEDESTRIANS",
+    "EXTRA_PARTS",
     "N_ACTIONS",
     "OBSERVATION_PARTS",
     "VECTOR_HIGH",

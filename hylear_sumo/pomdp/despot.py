@@ -129,6 +129,7 @@ class PedestrianPrior:
     speeds: np.ndarray  # (H,)
     weights: np.ndarray  # (H,) belief p
     critical: np.ndarray  # (H,) bool: this hypothesis brings the pedestrian into the ego's path
+    velocity: tuple[float, float] = (0.0, 0.0)  # observed (m/s, world frame); HyLEAP's real-state features
 
 
 def proposal(p: np.ndarray, critical: np.ndarray, alpha: float) -> np.ndarray:

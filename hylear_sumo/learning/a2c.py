@@ -1,0 +1,382 @@
+"""A2C-CADRL-p: advantage actor-critic with an LSTM on CADRL-style pedestrian features (methods.md
+section 5), on the single hybrid A* path (path source ``astar``).
+
+Input per decision: the learners' bird's-eye image (48 x 48) and the scalar vector (last reward, the
+ego's speed, previous action) through the shared CNN trunk, and the CADRL features of the nearest
+visible pedestrians (the observation part ``pedestrians``: position and velocity relative to the ego
+in its frame, radius, present; Chen et al. 2017) through a small MLP; both feed an LSTM whose state is
+the policy's memory over the episode (zero at every episode's start), then an actor (3 logits) and a
+critic (the state's value).
+
+The losses, over the valid steps of a batch of whole episodes (means over steps):
+
+* n-step return  ``G_t = Σ_{k<m} γ^k r_{t+k} + γ^m V(s_{t+m})``, ``m = min(n, T − t)``, where
+  ``V(s_T)`` is the critic's value of the final observation after a truncation (the 500-step cap)
+  and 0 after a crash or the goal (terminal); the critic's values in G carry no gradient;
+* advantage      ``A_t = G_t − V(s_t)``;
+* actor          ``−log π(a_t | h_t) · A_t`` (A_t without gradient);
+* critic         ``½ (G_t − V(s_t))²``, weighted by ``value_coef``;
+* entropy bonus  ``−entropy_coef · H(π(· | h_t))``.
+
+Rollouts: whole episodes, collected in ``collectors`` processes (:mod:`~hylear_sumo.learning.workers`)
+with the current weights, ``episodes_per_update`` of them per update (synchronous A2C: every episode
+of an update comes from the weights being updated).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass, fields
+from pathlib import Path
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from hylear_sumo.learning.networks import ImageVectorTrunk
+from hylear_sumo.observation.encoder import CADRL_PEDESTRIANS, N_ACTIONS, PEDESTRIAN_FEATURES, VECTOR_SIZE
+from hylear_sumo.observation.image import LEARNER_IMAGE, ImageSpec
+
+OBSERVATION = ("image", "vector", "pedestrians")
+LOSS_COLUMNS = ("policy_loss", "value_loss", "entropy", "advantage_abs", "value_mean", "grad_norm")
+
+
+@dataclass(frozen=True)
+class A2CConfig:
+    """Every hyperparameter of A2C-CADRL-p (docs/learning.md says why)."""
+
+    image_height: int = LEARNER_IMAGE.height
+    """Observation image height, px (the learners' 48 x 48 crop at 0.8 m/px)."""
+    image_width: int = LEARNER_IMAGE.width
+    """Observation image width, px."""
+    image_resolution: float = LEARNER_IMAGE.resolution
+    """Metres per pixel of the observation image."""
+    image_ego_row: int = LEARNER_IMAGE.ego_row
+    """Image row of the ego's centre."""
+    image_ped_radius: float = LEARNER_IMAGE.ped_draw_radius
+    """Smallest radius a pedestrian is drawn with, m."""
+    decision_period: int = 5
+    """Simulation steps (0.05 s each) per decision: 0.25 s, as NavSAC-p."""
+    gamma: float = 0.98
+    """Discount per decision (0.996 per 0.05 s step; docs/learning.md, "Decision period and γ")."""
+    n_steps: int = 16
+    """n of the n-step return: 16 decisions = 4 s, about the time from seeing a crossing pedestrian
+    to meeting it."""
+    entropy_coef: float = 0.01
+    """Weight of the entropy bonus."""
+    value_coef: float = 0.5
+    """Weight of the critic's loss."""
+    learning_rate: float = 3e-4
+    """Adam step size."""
+    grad_clip: float = 0.5
+    """Gradient-norm clip of an update."""
+    features: int = 256
+    """Width of the CNN trunk's dense layer (image + vector)."""
+    pedestrian_hidden: int = 64
+    """Units of the MLP over the CADRL pedestrian features."""
+    lstm_hidden: int = 256
+    """LSTM state size."""
+    initial_probabilities: tuple[float, float, float] = (0.6, 0.25, 0.15)
+    """The actor's output bias starts at the log of these (accelerate / maintain / brake): a uniform
+    policy's mean acceleration is negative, so the first episodes would stand at the start and never
+    meet a pedestrian (NavSAC's warm-up lesson, docs/learning.md)."""
+    episodes_per_update: int = 4
+    """Whole episodes per update, all collected with the weights being updated."""
+    collectors: int = 2
+    """Processes that collect the episodes (each its own libsumo)."""
+    threads: int = 1
+    """torch threads of the learner."""
+
+    def __post_init__(self) -> None:
+        checks = {
+            "decision_period": self.decision_period >= 1,
+            "gamma": 0.0 <= self.gamma < 1.0,
+            "n_steps": self.n_steps >= 1,
+            "entropy_coef": self.entropy_coef >= 0,
+            "value_coef": self.value_coef > 0,
+            "learning_rate": self.learning_rate > 0,
+            "grad_clip": self.grad_clip > 0,
+            "features": self.features >= 1,
+            "pedestrian_hidden": self.pedestrian_hidden >= 1,
+            "lstm_hidden": self.lstm_hidden >= 1,
+            "episodes_per_update": self.episodes_per_update >= 1,
+            "collectors": self.collectors >= 1,
+            "threads": self.threads >= 1,
+            "image_height": self.image_height >= 36,
+            "image_width": self.image_width >= 36,
+        }
+        bad = [k for k, ok in checks.items() if not ok]
+        if bad:
+            raise ValueError(f"A2CConfig: out of range: {', '.join(f'{k}={getattr(self, k)!r}' for k in bad)}")
+        p = self.initial_probabilities
+        if len(p) != N_ACTIONS or min(p) <= 0 or not math.isclose(sum(p), 1.0, abs_tol=1e-6):
+            raise ValueError(f"A2CConfig: initial_probabilities must be {N_ACTIONS} positive probabilities, got {p}")
+
+    @property
+    def image(self) -> ImageSpec:
+        return ImageSpec(height=self.image_height, width=self.image_width, resolution=self.image_resolution,
+                         ego_row=self.image_ego_row, ped_draw_radius=self.image_ped_radius)  # fmt: skip
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        d["initial_probabilities"] = list(self.initial_probabilities)
+        return d
+
+    @classmethod
+    def from_dict(cls, data: dict) -> A2CConfig:
+        unknown = sorted(set(data) - {f.name for f in fields(cls)})
+        if unknown:
+            raise ValueError(f"unknown A2C hyperparameters: {', '.join(unknown)}")
+        d = dict(data)
+        if "initial_probabilities" in d:
+            d["initial_probabilities"] = tuple(d["initial_probabilities"])
+        return cls(**d)
+
+
+class A2CNet(nn.Module):
+    """CNN trunk (image + vector) and pedestrian MLP -> LSTM -> actor logits and critic value."""
+
+    def __init__(self, cfg: A2CConfig) -> None:
+        super().__init__()
+        self.trunk = ImageVectorTrunk(cfg.image.shape, VECTOR_SIZE, cfg.features)
+        n_ped = CADRL_PEDESTRIANS * len(PEDESTRIAN_FEATURES)
+        self.pedestrians = nn.Sequential(nn.Linear(n_ped, cfg.pedestrian_hidden), nn.ReLU())
+        self.lstm = nn.LSTM(cfg.features + cfg.pedestrian_hidden, cfg.lstm_hidden, batch_first=True)
+        self.actor = nn.Linear(cfg.lstm_hidden, N_ACTIONS)
+        self.critic = nn.Linear(cfg.lstm_hidden, 1)
+        with torch.no_grad():
+            self.actor.weight.mul_(0.01)  # the first policy is the initial probabilities, not a random tilt
+            self.actor.bias.copy_(torch.log(torch.tensor(cfg.initial_probabilities)))
+
+    def forward(self, image, vector, pedestrians, state=None):
+        """Sequences (B, T, ...) from ``state`` (None: zeros, an episode's start) -> logits (B, T, 3),
+        values (B, T) and the LSTM state after the last step."""
+        b, t = image.shape[:2]
+        feats = self.trunk(image.reshape(b * t, *image.shape[2:]), vector.reshape(b * t, -1))
+        peds = self.pedestrians(pedestrians.reshape(b * t, -1))
+        out, state = self.lstm(torch.cat([feats, peds], dim=1).reshape(b, t, -1), state)
+        return self.actor(out), self.critic(out).squeeze(-1), state
+
+    @torch.no_grad()
+    def step(self, obs: dict, state=None):
+        """One decision from one observation: logits (3,), value, the next LSTM state."""
+        image = torch.from_numpy(np.ascontiguousarray(obs["image"]))[None, None]
+        vector = torch.from_numpy(np.asarray(obs["vector"], dtype=np.float32))[None, None]
+        peds = torch.from_numpy(np.asarray(obs["pedestrians"], dtype=np.float32))[None, None]
+        logits, value, state = self(image, vector, peds, state)
+        return logits[0, 0], float(value[0, 0]), state
+
+
+def n_step_returns(rewards, values, lengths, terminal, gamma: float, n: int) -> torch.Tensor:
+    """n-step returns of a padded batch: rewards (B, T), values (B, T + 1) where ``values[b, T_b]`` is the
+    value of episode b's final observation, lengths (B,) = T_b, terminal (B,) bool. Returns G (B, T),
+    zero beyond each episode's end (see the module docstring)."""
+    rewards, values = torch.as_tensor(rewards, dtype=torch.float32), torch.as_tensor(values, dtype=torch.float32)
+    lengths = torch.as_tensor(lengths, dtype=torch.long)
+    terminal = torch.as_tensor(terminal, dtype=torch.bool)
+    b, t = rewards.shape
+    steps = torch.arange(t)[None, :]
+    valid = steps < lengths[:, None]
+    g = torch.zeros(b, t)
+    for k in range(n):  # over the n look-ahead steps, not over time or episodes
+        idx = (steps + k).clamp(max=t - 1)
+        inside = (steps + k) < lengths[:, None]
+        g = g + (gamma**k) * torch.where(inside, rewards.gather(1, idx.expand(b, t)), torch.zeros(()))
+    end = torch.minimum(steps + n, lengths[:, None])  # the state that bootstraps: s_{t+m}
+    boot = values.gather(1, end)
+    boot = torch.where((end == lengths[:, None]) & terminal[:, None], torch.zeros(()), boot)
+    g = g + gamma ** (end - steps).to(torch.float32) * boot
+    return torch.where(valid, g, torch.zeros(()))
+
+
+class A2C:
+    """The learner: the network, its optimiser and one update (the losses above)."""
+
+    def __init__(self, cfg: A2CConfig, seed: int = 0) -> None:
+        torch.manual_seed(seed)
+        torch.set_num_threads(cfg.threads)
+        self.cfg = cfg
+        self.net = A2CNet(cfg)
+        self.optimizer = torch.optim.Adam(self.net.parameters(), lr=cfg.learning_rate)
+        self.updates = 0
+
+    def update(self, batch: dict) -> dict[str, float]:
+        """One update on a padded batch of whole episodes (:func:`pad_episodes`)."""
+        cfg = self.cfg
+        image, vector = torch.from_numpy(batch["image"]), torch.from_numpy(batch["vector"])
+        peds = torch.from_numpy(batch["pedestrians"])
+        action, lengths = torch.from_numpy(batch["action"]), torch.from_numpy(batch["length"])
+        logits, values, _ = self.net(image, vector, peds)  # (B, T + 1, 3), (B, T + 1)
+        t = action.shape[1]
+        g = n_step_returns(batch["reward"], values.detach(), lengths, batch["terminal"], cfg.gamma, cfg.n_steps)
+        mask = (torch.arange(t)[None, :] < lengths[:, None]).float()
+        count = mask.sum()
+        log_pi = F.log_softmax(logits[:, :t], dim=-1)
+        v = values[:, :t]
+        advantage = (g - v).detach()
+        log_pi_a = log_pi.gather(2, action[:, :, None]).squeeze(2)
+        policy_loss = -(log_pi_a * advantage * mask).sum() / count
+        value_loss = 0.5 * (((g - v) ** 2) * mask).sum() / count
+        entropy = (-(log_pi.exp() * log_pi).sum(-1) * mask).sum() / count
+        loss = policy_loss + cfg.value_coef * value_loss - cfg.entropy_coef * entropy
+        self.optimizer.zero_grad(set_to_none=True)
+        loss.backward()
+        grad_norm = nn.utils.clip_grad_norm_(self.net.parameters(), cfg.grad_clip)
+        self.optimizer.step()
+        self.updates += 1
+        return {"policy_loss": policy_loss.item(), "value_loss": value_loss.item(), "entropy": entropy.item(),
+                "advantage_abs": float((advantage.abs() * mask).sum() / count), "value_mean": float((v.detach() * mask).sum() / count),
+                "grad_norm": float(grad_norm)}  # fmt: skip
+
+    # --- state ------------------------------------------------------------------------------------------------
+    def state_dict(self) -> dict:
+        return {"net": self.net.state_dict(), "optimizer": self.optimizer.state_dict(), "updates": self.updates,
+                "torch_rng": torch.get_rng_state()}  # fmt: skip
+
+    def policy_state_dict(self) -> dict:
+        """What acting needs (the whole network: the critic is a few hundred numbers)."""
+        return {"net": self.net.state_dict()}
+
+    def load_state_dict(self, state: dict) -> None:
+        self.net.load_state_dict(state["net"])
+        self.optimizer.load_state_dict(state["optimizer"])
+        self.updates = int(state["updates"])
+        torch.set_rng_state(state["torch_rng"])
+
+
+def pad_episodes(episodes: Sequence[dict]) -> dict:
+    """A batch of whole episodes, padded to the longest: observations (B, T + 1, ...) with the final
+    observation at index T_b, actions and rewards (B, T), length (B,), terminal (B,)."""
+    t = max(len(e["action"]) for e in episodes)
+    b = len(episodes)
+
+    def pad(key: str, n: int) -> np.ndarray:
+        first = episodes[0][key]
+        out = np.zeros((b, n, *first.shape[1:]), dtype=first.dtype)
+        for i, e in enumerate(episodes):
+            out[i, : len(e[key])] = e[key]
+        return out
+
+    return {"image": pad("image", t + 1), "vector": pad("vector", t + 1), "pedestrians": pad("pedestrians", t + 1),
+            "action": pad("action", t), "reward": pad("reward", t),
+            "length": np.array([len(e["action"]) for e in episodes], dtype=np.int64),
+            "terminal": np.array([e["terminal"] for e in episodes], dtype=bool)}  # fmt: skip
+
+
+# --- collection in worker processes ------------------------------------------------------------------------
+def worker_setup(cfg_dict: dict, path: str) -> dict:
+    """A worker's state: its env (one libsumo per process) and its copy of the network."""
+    from hylear_sumo.envs import CTSEnv
+
+    cfg = A2CConfig.from_dict(cfg_dict)
+    env = CTSEnv(split="train", path=path, observation=OBSERVATION, image=cfg.image,
+                 decision_period=cfg.decision_period)  # fmt: skip
+    return {"cfg": cfg, "env": env, "net": A2CNet(cfg).eval(), "version": None}
+
+
+def worker_episode(worker: dict, job: dict) -> dict:
+    """One whole episode of ``job["scene"]`` with the job's weights: sampled actions (greedy ones with
+    ``job["greedy"]``), the LSTM state zero at the start. Returns the arrays of :func:`pad_episodes`,
+    the metrics and the time spent."""
+    from hylear_sumo.learning.workers import from_numpy
+
+    t0 = time.monotonic()
+    if job["version"] != worker["version"]:
+        worker["net"].load_state_dict(from_numpy(job["weights"]))
+        worker["version"] = job["version"]
+    env, net = worker["env"], worker["net"]
+    gen = torch.Generator().manual_seed(int(job["seed"]))
+    obs, _ = env.reset(seed=int(job["seed"]), options={"scene": job["scene"]})
+    seen, actions, rewards, state = [obs], [], [], None
+    plan_ms = 0.0
+    while True:
+        logits, _, state = net.step(obs, state)
+        if job["greedy"]:
+            action = int(logits.argmax())
+        else:
+            action = int(torch.multinomial(F.softmax(logits, dim=0), 1, generator=gen))
+        obs, reward, terminated, truncated, info = env.step(action)
+        plan_ms += env.step_plan_ms
+        actions.append(action)
+        rewards.append(reward)
+        seen.append(obs)
+        if terminated or truncated:
+            break
+    out = {"metrics": info["metrics"], "scenario": job["scene"].scenario, "env_steps": int(info["step"]),
+           "terminal": bool(terminated), "return": float(sum(rewards)), "wall_s": time.monotonic() - t0,
+           "planner_s": plan_ms / 1e3}  # fmt: skip
+    if not job["greedy"]:
+        out.update(image=np.stack([o["image"] for o in seen]), vector=np.stack([o["vector"] for o in seen]),
+                   pedestrians=np.stack([o["pedestrians"] for o in seen]),
+                   action=np.asarray(actions, dtype=np.int64), reward=np.asarray(rewards, dtype=np.float32))  # fmt: skip
+    return out
+
+
+def train_a2c(out: str | Path, run, cfg: A2CConfig = A2CConfig(), *, resume: bool = False, progress: bool = True,
+              eval_scenes=None) -> dict:  # fmt: skip
+    """Train (or resume) A2C-CADRL-p in folder ``out``; returns the final counters and validation."""
+    from hylear_sumo.learning.train import TrainingRun, summarise, validation_scenes
+    from hylear_sumo.learning.workers import EpisodePool, to_numpy
+    from hylear_sumo.scenarios.scenes import split_scenes
+
+    algo = A2C(cfg, seed=run.seed)
+    tr = TrainingRun(out, run, cfg, algorithm="a2c", resume=resume, progress=progress, algo=algo, buffer=None,
+                     loss_columns=LOSS_COLUMNS)  # fmt: skip
+    c = tr.counters
+    scenes = split_scenes(run.split)
+    if eval_scenes is None:
+        eval_scenes = validation_scenes(run.eval_per_scenario)
+    pool = EpisodePool(cfg.collectors, worker_setup, (cfg.to_dict(), run.path))
+
+    def jobs(scene_list, greedy: bool, first_seed: int) -> list[dict]:
+        weights = to_numpy(algo.policy_state_dict()["net"])
+        return [{"scene": s, "seed": first_seed + i, "greedy": greedy, "weights": weights, "version": algo.updates}
+                for i, s in enumerate(scene_list)]  # fmt: skip
+
+    def validate() -> None:
+        t0 = time.monotonic()
+        results = pool.map(worker_episode, jobs(eval_scenes, True, 10**9))
+        tr.record_validation(summarise([(r["scenario"], r["metrics"]) for r in results]), time.monotonic() - t0)
+
+    wall = planner = 0.0
+    try:
+        while not tr.done():
+            t0 = time.monotonic()
+            drawn = [scenes[int(tr.rng.integers(len(scenes)))] for _ in range(cfg.episodes_per_update)]
+            episodes = pool.map(worker_episode, jobs(drawn, False, run.seed * 1_000_003 + c["episodes"]))
+            c["time_env_s"] += time.monotonic() - t0
+            for e in episodes:
+                c["env_steps"] += e["env_steps"]
+                c["decisions"] += len(e["action"])
+                tr.episode_ended(e["return"], e["metrics"]["crash"], e["metrics"]["goal"])
+                wall += e["wall_s"]
+                planner += e["planner_s"]
+            batch = pad_episodes(episodes)
+            tr.update(1, lambda: batch)
+            extra = {"episode_len": round(float(np.mean([len(e["action"]) for e in episodes])), 1),
+                     "collector_planner_share": round(planner / max(wall, 1e-9), 3)}  # fmt: skip
+            tr.periodic(validate, extra)
+    except KeyboardInterrupt:
+        tr.stop_reason = "interrupted"
+    try:
+        result = tr.finish(validate)
+    finally:
+        pool.close()
+    return result
+
+
+# --- acting ------------------------------------------------------------------------------------------------
+def load_acting(meta: dict, state: dict, path) -> tuple[A2CConfig, A2CNet]:
+    """The config and network of an A2C checkpoint (CheckpointError with one line if they do not fit)."""
+    from hylear_sumo.learning.checkpoint import CheckpointError, load_into
+
+    try:
+        cfg = A2CConfig.from_dict(meta["config"])
+    except (KeyError, TypeError, ValueError) as exc:
+        raise CheckpointError(f"{path}: bad hyperparameters in its metadata ({exc})") from None
+    net = A2CNet(cfg)
+    load_into(net, state, "net", path)
+    return cfg, net.eval()

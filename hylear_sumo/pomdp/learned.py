@@ -1,0 +1,179 @@
+"""Learned bounds and default policy for the DESPOT search (HyLEAP, methods.md section 5), in numpy.
+
+A *node head* maps the model state of every row of a node (one scenario each) to a value and three
+action logits: ``head.evaluate(features) -> (value (n,), logits (n, 3))``. HyLEAP's head is a small
+MLP whose first layer also takes a context computed once per decision from the real observation
+history (:mod:`hylear_sumo.learning.hyleap`); here it is only a function of the rows' features, so the
+search stays numpy and vectorised over rows (no per-row or per-node Python loop).
+
+- :func:`node_features`: the model state of rows at a depth, as a fixed-length vector per row (the
+  ego's speed, speed cap, distance to go and previous action; the model's pedestrians and the two
+  nearest vehicles relative to the ego, in its frame).
+- :class:`LearnedUpperBound`: the head's value, **repaired** to be usable as an upper bound: never
+  above the optimistic time-to-goal value (a true upper bound of every row), and the search keeps
+  every node's upper bound at least its lower bound (``Despot._bounds`` and ``Node``); the share of
+  rows cut down to the optimistic value is counted in ``clipped_share``.
+- :class:`LearnedPolicy`: the head's greedy action per row, the rollouts' default policy.
+- :class:`LearnedLowerBound`: the best (per node) of IS-DESPOT's open-loop profiles and a rollout of
+  the learned policy for ``rollout_steps`` model steps, ended with the learned value.
+"""
+
+from __future__ import annotations
+
+from typing import Protocol
+
+import numpy as np
+
+from hylear_sumo import config
+from hylear_sumo.pomdp.despot import OpenLoopLowerBound, RolloutLowerBound
+from hylear_sumo.pomdp.model import N_ACTIONS, Rows, SpeedModel
+
+#: pedestrians and vehicles in a node's features (the model holds at most ModelParams.max_peds = 3)
+FEATURE_PEDESTRIANS = 3
+FEATURE_VEHICLES = 2
+#: per actor: x ahead, y to the left (ego frame, / POSITION_SCALE), vx, vy relative to the ego
+#: (/ VELOCITY_SCALE), 1 where the slot holds an actor
+ACTOR_FEATURES = 5
+EGO_FEATURES = 3 + N_ACTIONS  # speed, speed cap, distance to go, previous action one-hot
+N_FEATURES = EGO_FEATURES + ACTOR_FEATURES * (FEATURE_PEDESTRIANS + FEATURE_VEHICLES)
+POSITION_SCALE = 20.0  # m per unit
+VELOCITY_SCALE = config.SPEED_LIMIT  # m/s per unit
+DISTANCE_SCALE = 100.0  # m per unit of the distance to go
+POSITION_CLIP = 5.0
+VELOCITY_CLIP = 3.0
+DISTANCE_CLIP = 3.0
+
+
+class NodeHead(Protocol):
+    def evaluate(self, features: np.ndarray) -> tuple[np.ndarray, np.ndarray]: ...
+
+
+def _actor_block(fx, fy, rvx, rvy, present) -> np.ndarray:
+    """(n, k, 5) actor features from ego-frame positions and relative velocities (n, k)."""
+    out = np.stack([np.clip(fx / POSITION_SCALE, -POSITION_CLIP, POSITION_CLIP),
+                    np.clip(fy / POSITION_SCALE, -POSITION_CLIP, POSITION_CLIP),
+                    np.clip(rvx / VELOCITY_SCALE, -VELOCITY_CLIP, VELOCITY_CLIP),
+                    np.clip(rvy / VELOCITY_SCALE, -VELOCITY_CLIP, VELOCITY_CLIP), present], axis=-1)  # fmt: skip
+    return np.where(present[..., None] > 0, out, 0.0)
+
+
+def node_features(model: SpeedModel, rows: Rows, depth: int, ped_velocity: np.ndarray | None = None) -> np.ndarray:
+    """(n, N_FEATURES) float32: the model state of ``rows`` at the start of the step taken at ``depth``.
+
+    Pedestrians move with their scenario's intended velocity (the model's hidden state);
+    ``ped_velocity`` (P, 2) replaces it by an observed velocity (the real state at the root, for
+    training). Vehicles: the two nearest to the ego at that time, with their known velocity.
+    """
+    n = len(rows)
+    ex, ey, c, sn = model.ego_pose(rows.s)
+    v = rows.v
+    out = np.zeros((n, N_FEATURES), dtype=np.float32)
+    out[:, 0] = v / VELOCITY_SCALE
+    out[:, 1] = np.minimum(model.speed_cap(rows.s), config.SPEED_LIMIT) / VELOCITY_SCALE
+    remaining = model.d_goal - (rows.s - model.s0)
+    out[:, 2] = np.clip(remaining / DISTANCE_SCALE, 0.0, DISTANCE_CLIP)
+    out[np.arange(n), 3 + np.clip(rows.prev, 0, N_ACTIONS - 1)] = 1.0
+    j = min(2 * depth, model.n_half - 1)
+    c1, s1 = c[:, None], sn[:, None]
+    evx, evy = (v * c)[:, None], (v * sn)[:, None]
+    col = EGO_FEATURES
+    p = min(model.n_peds, FEATURE_PEDESTRIANS)
+    if p:
+        dx = model.PX[j, rows.idx, :p] - ex[:, None]
+        dy = model.PY[j, rows.idx, :p] - ey[:, None]
+        if ped_velocity is None:
+            pvx, pvy = model.PVX[rows.idx, :p], model.PVY[rows.idx, :p]
+        else:
+            pv = np.asarray(ped_velocity, dtype=float).reshape(-1, 2)[:p]
+            pvx, pvy = np.broadcast_to(pv[:, 0], (n, p)), np.broadcast_to(pv[:, 1], (n, p))
+        rx, ry = pvx - evx, pvy - evy
+        block = _actor_block(dx * c1 + dy * s1, dy * c1 - dx * s1, rx * c1 + ry * s1, ry * c1 - rx * s1, np.ones((n, p)))
+        out[:, col : col + p * ACTOR_FEATURES] = block.reshape(n, -1)
+    col += FEATURE_PEDESTRIANS * ACTOR_FEATURES
+    if model.n_veh:
+        dx = model._vx[j][None, :] - ex[:, None]
+        dy = model._vy[j][None, :] - ey[:, None]
+        k = min(model.n_veh, FEATURE_VEHICLES)
+        near = np.argsort(dx * dx + dy * dy, axis=1, kind="stable")[:, :k]
+        dx, dy = np.take_along_axis(dx, near, axis=1), np.take_along_axis(dy, near, axis=1)
+        rx, ry = model._vvx[near] - evx, model._vvy[near] - evy
+        block = _actor_block(dx * c1 + dy * s1, dy * c1 - dx * s1, rx * c1 + ry * s1, ry * c1 - rx * s1, np.ones((n, k)))
+        out[:, col : col + k * ACTOR_FEATURES] = block.reshape(n, -1)
+    return out
+
+
+class LearnedUpperBound:
+    """The head's value per row, at most the optimistic time-to-goal value (see the module docstring).
+
+    ``margin`` is added to the learned value before the cut (a positive margin keeps the bound more
+    optimistic, so the search explores more)."""
+
+    def __init__(self, head: NodeHead, margin: float = 0.0) -> None:
+        self.head = head
+        self.margin = float(margin)
+        self.rows = 0
+        self.clipped = 0
+
+    def value(self, model: SpeedModel, rows: Rows, depth: int) -> np.ndarray:
+        learned, _ = self.head.evaluate(node_features(model, rows, depth))
+        learned = np.asarray(learned, dtype=float) + self.margin
+        optimistic = model.optimistic_value(rows.s, rows.v)
+        self.rows += len(rows)
+        self.clipped += int((learned > optimistic).sum())
+        return np.minimum(learned, optimistic)
+
+    @property
+    def clipped_share(self) -> float:
+        return self.clipped / max(self.rows, 1)
+
+
+class LearnedPolicy:
+    """The head's greedy action per row (the rollouts' default policy)."""
+
+    def __init__(self, head: NodeHead) -> None:
+        self.head = head
+
+    def actions(self, model: SpeedModel, rows: Rows, depth: int) -> np.ndarray:
+        _, logits = self.head.evaluate(node_features(model, rows, depth))
+        return np.asarray(logits).argmax(axis=1)
+
+
+class LearnedLowerBound:
+    """Per row, the values of IS-DESPOT's open-loop profiles (unless ``profiles`` is off) and of a rollout
+    of the learned policy for ``rollout_steps`` model steps ended with ``leaf`` (the learned upper
+    bound); each node takes the best of them, as the search does for any set of alternative policies."""
+
+    def __init__(self, head: NodeHead, leaf: LearnedUpperBound, rollout_steps: int, profiles: bool = True) -> None:
+        self.rollout = RolloutLowerBound(LearnedPolicy(head), leaf=leaf, max_steps=rollout_steps)
+        self.profiles = OpenLoopLowerBound() if profiles else None
+
+    def value(self, model: SpeedModel, rows: Rows, depth: int) -> np.ndarray:
+        learned = self.rollout.value(model, rows, depth)
+        if self.profiles is None:
+            return learned
+        return np.concatenate([self.profiles.value(model, rows, depth), learned[:, None]], axis=1)
+
+
+class MLPHead:
+    """A node head from numpy weights: two ReLU layers and a linear output (value, 3 logits); the first
+    layer's context part is folded into its bias once per decision (:meth:`set_context`), so a node
+    costs three small matrix products over its rows."""
+
+    def __init__(self, w1f, w1c, b1, w2, b2, w3, b3) -> None:
+        f32 = np.float32
+        self.w1f, self.w1c, self.b1 = (np.asarray(a, dtype=f32) for a in (w1f, w1c, b1))
+        self.w2, self.b2, self.w3, self.b3 = (np.asarray(a, dtype=f32) for a in (w2, b2, w3, b3))
+        if self.w1f.shape[1] != N_FEATURES:
+            raise ValueError(f"node head expects {self.w1f.shape[1]} features, the model gives {N_FEATURES}")
+        self.bias1 = self.b1.copy()
+        self.rows = 0
+
+    def set_context(self, context: np.ndarray | None) -> None:
+        self.bias1 = self.b1 if context is None else (self.w1c @ np.asarray(context, dtype=np.float32) + self.b1)
+
+    def evaluate(self, features: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        self.rows += len(features)
+        h = np.maximum(features @ self.w1f.T + self.bias1, 0.0)
+        h = np.maximum(h @ self.w2.T + self.b2, 0.0)
+        out = h @ self.w3.T + self.b3
+        return out[:, 0].astype(float), out[:, 1:]
