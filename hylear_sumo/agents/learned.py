@@ -144,7 +144,8 @@ def make_learned(method: str, path: str | None = None, checkpoint: str | None = 
 
         return HyLEAPAgent(policy, path, options)
     if options:
-        raise AgentError(f"{method}: unknown option(s) {', '.join(sorted(options))}: it takes path, checkpoint, weights")
+        unknown = ", ".join(sorted(options))
+        raise AgentError(f"{method}: unknown option(s) {unknown}: it takes path, checkpoint and weights")
     if method == "a2c-cadrl-p":
         return RecurrentPolicyAgent(method, policy, path)
     return PolicyAgent(method, policy, path)

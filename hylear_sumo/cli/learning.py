@@ -13,9 +13,9 @@ TRAINABLE = {
     "navsac-p": "NavSAC by its own exploration on the single hybrid A* path (train split, all scenarios)",
     "hylear": "NavSAC by interposed learning from IS-DESPOT on the hybrid planner's path (collector + learner)",
     "a2c-cadrl-p": "A2C with an LSTM on the image and CADRL pedestrian features, on the single hybrid A* path "
-                   "(whole episodes collected in parallel processes)",
+    "(whole episodes collected in parallel processes)",
     "hyleap": "HyLEAP: IS-DESPOT's learned upper bound and rollout policy, from the planner's own episodes in rounds "
-              "of collect -> train (single hybrid A* path)",
+    "of collect -> train (single hybrid A* path)",
 }
 #: the path source each trained method steers along
 TRAIN_PATH = {"navsac-p": "astar", "hylear": "hybrid", "a2c-cadrl-p": "astar", "hyleap": "astar"}
@@ -67,8 +67,11 @@ def register_train(tr_sub, parser_class) -> None:
                             "(see docs/learning.md)")  # fmt: skip
         t.add_argument("--no-progress", action="store_true", help="no progress bar")
         if method in ("a2c-cadrl-p", "hyleap"):
-            t.add_argument("--collectors", type=_int_range(1, 64),
-                           help="processes that drive the episodes (default 2; a resumed run keeps its own)")  # fmt: skip
+            t.add_argument(
+                "--collectors",
+                type=_int_range(1, 64),
+                help="processes that drive the episodes (default 2; a resumed run keeps its own)",
+            )
         if method == "hylear":
             t.add_argument("--mix", choices=("annealed", "original"), default="annealed",
                            help="annealed: the planner's share falls from 1 to a floor (default); original: "

@@ -228,8 +228,8 @@ class A2C:
         self.optimizer.step()
         self.updates += 1
         return {"policy_loss": policy_loss.item(), "value_loss": value_loss.item(), "entropy": entropy.item(),
-                "advantage_abs": float((advantage.abs() * mask).sum() / count), "value_mean": float((v.detach() * mask).sum() / count),
-                "grad_norm": float(grad_norm)}  # fmt: skip
+                "advantage_abs": float((advantage.abs() * mask).sum() / count),
+                "value_mean": float((v.detach() * mask).sum() / count), "grad_norm": float(grad_norm)}  # fmt: skip
 
     # --- state ------------------------------------------------------------------------------------------------
     def state_dict(self) -> dict:
@@ -309,9 +309,8 @@ def worker_episode(worker: dict, job: dict) -> dict:
            "terminal": bool(terminated), "return": float(sum(rewards)), "wall_s": time.monotonic() - t0,
            "planner_s": plan_ms / 1e3}  # fmt: skip
     if not job["greedy"]:
-        out.update(image=np.stack([o["image"] for o in seen]), vector=np.stack([o["vector"] for o in seen]),
-                   pedestrians=np.stack([o["pedestrians"] for o in seen]),
-                   action=np.asarray(actions, dtype=np.int64), reward=np.asarray(rewards, dtype=np.float32))  # fmt: skip
+        out.update({k: np.stack([o[k] for o in seen]) for k in OBSERVATION})
+        out.update(action=np.asarray(actions, dtype=np.int64), reward=np.asarray(rewards, dtype=np.float32))
     return out
 
 
@@ -354,8 +353,7 @@ def train_a2c(out: str | Path, run, cfg: A2CConfig = A2CConfig(), *, resume: boo
                 tr.episode_ended(e["return"], e["metrics"]["crash"], e["metrics"]["goal"])
                 wall += e["wall_s"]
                 planner += e["planner_s"]
-            batch = pad_episodes(episodes)
-            tr.update(1, lambda: batch)
+            tr.update(1, lambda episodes=episodes: pad_episodes(episodes))
             extra = {"episode_len": round(float(np.mean([len(e["action"]) for e in episodes])), 1),
                      "collector_planner_share": round(planner / max(wall, 1e-9), 3)}  # fmt: skip
             tr.periodic(validate, extra)

@@ -40,7 +40,6 @@ Episodes are collected, and validation episodes driven, in ``collectors`` worker
 from __future__ import annotations
 
 import concurrent.futures as cf
-import math
 import time
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
@@ -561,4 +560,3 @@ def load_acting(meta: dict, state: dict, path) -> tuple[HyLEAPConfig, HyLEAPNet]
     net = HyLEAPNet(cfg)
     load_into(net, state, "net", path)
     return cfg, net.eval()
-

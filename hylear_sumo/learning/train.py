@@ -346,8 +346,9 @@ class TrainingRun:
     def progress_text(self, extra: dict | None = None) -> str:
         c, recent = self.counters, self.recent
         n = max(len(recent), 1)
-        text = (f"steps {c['env_steps']:,} upd {c['updates']:,} eps {c['episodes']:,} "
-                f"crash {100.0 * sum(r[1] for r in recent) / n:.0f}% goal {100.0 * sum(r[2] for r in recent) / n:.0f}%")  # fmt: skip
+        crash, goal = 100.0 * sum(r[1] for r in recent) / n, 100.0 * sum(r[2] for r in recent) / n
+        text = f"steps {c['env_steps']:,} upd {c['updates']:,} eps {c['episodes']:,} "
+        text += f"crash {crash:.0f}% goal {goal:.0f}%"
         if hasattr(self.algo, "alpha"):
             text += f" α {self.algo.alpha:.1e}"
         for k, v in (extra or {}).items():

@@ -48,13 +48,16 @@ class NodeHead(Protocol):
     def evaluate(self, features: np.ndarray) -> tuple[np.ndarray, np.ndarray]: ...
 
 
-def _actor_block(fx, fy, rvx, rvy, present) -> np.ndarray:
-    """(n, k, 5) actor features from ego-frame positions and relative velocities (n, k)."""
+def _actor_block(dx, dy, rx, ry, c, s) -> np.ndarray:
+    """(n, k * 5) actor features from world-frame offsets and relative velocities (n, k), turned into the
+    ego's frame (heading cosines and sines (n, 1))."""
+    fx, fy, rvx, rvy = dx * c + dy * s, dy * c - dx * s, rx * c + ry * s, ry * c - rx * s
+    present = np.ones(dx.shape)
     out = np.stack([np.clip(fx / POSITION_SCALE, -POSITION_CLIP, POSITION_CLIP),
                     np.clip(fy / POSITION_SCALE, -POSITION_CLIP, POSITION_CLIP),
                     np.clip(rvx / VELOCITY_SCALE, -VELOCITY_CLIP, VELOCITY_CLIP),
                     np.clip(rvy / VELOCITY_SCALE, -VELOCITY_CLIP, VELOCITY_CLIP), present], axis=-1)  # fmt: skip
-    return np.where(present[..., None] > 0, out, 0.0)
+    return out.reshape(len(dx), -1)
 
 
 def node_features(model: SpeedModel, rows: Rows, depth: int, ped_velocity: np.ndarray | None = None) -> np.ndarray:
@@ -86,9 +89,7 @@ def node_features(model: SpeedModel, rows: Rows, depth: int, ped_velocity: np.nd
         else:
             pv = np.asarray(ped_velocity, dtype=float).reshape(-1, 2)[:p]
             pvx, pvy = np.broadcast_to(pv[:, 0], (n, p)), np.broadcast_to(pv[:, 1], (n, p))
-        rx, ry = pvx - evx, pvy - evy
-        block = _actor_block(dx * c1 + dy * s1, dy * c1 - dx * s1, rx * c1 + ry * s1, ry * c1 - rx * s1, np.ones((n, p)))
-        out[:, col : col + p * ACTOR_FEATURES] = block.reshape(n, -1)
+        out[:, col : col + p * ACTOR_FEATURES] = _actor_block(dx, dy, pvx - evx, pvy - evy, c1, s1)
     col += FEATURE_PEDESTRIANS * ACTOR_FEATURES
     if model.n_veh:
         dx = model._vx[j][None, :] - ex[:, None]
@@ -97,8 +98,7 @@ def node_features(model: SpeedModel, rows: Rows, depth: int, ped_velocity: np.nd
         near = np.argsort(dx * dx + dy * dy, axis=1, kind="stable")[:, :k]
         dx, dy = np.take_along_axis(dx, near, axis=1), np.take_along_axis(dy, near, axis=1)
         rx, ry = model._vvx[near] - evx, model._vvy[near] - evy
-        block = _actor_block(dx * c1 + dy * s1, dy * c1 - dx * s1, rx * c1 + ry * s1, ry * c1 - rx * s1, np.ones((n, k)))
-        out[:, col : col + k * ACTOR_FEATURES] = block.reshape(n, -1)
+        out[:, col : col + k * ACTOR_FEATURES] = _actor_block(dx, dy, rx, ry, c1, s1)
     return out
 
 
