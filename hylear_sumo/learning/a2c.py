@@ -137,13 +137,16 @@ class A2CConfig:
 
 
 class A2CNet(nn.Module):
-    """CNN trunk (image + vector) and pedestrian MLP -> LSTM -> actor logits and critic value."""
+    """CNN trunk (image + vector) and pedestrian MLP -> layer norm -> LSTM -> actor logits and critic value."""
 
     def __init__(self, cfg: A2CConfig) -> None:
         super().__init__()
         self.trunk = ImageVectorTrunk(cfg.image.shape, VECTOR_SIZE, cfg.features)
         n_ped = CADRL_PEDESTRIANS * len(PEDESTRIAN_FEATURES)
         self.pedestrians = nn.Sequential(nn.Linear(n_ped, cfg.pedestrian_hidden), nn.ReLU())
+        # the LSTM's input normalised: unbounded ReLU features saturate its gates (then its output, and the
+        # policy, no longer depend on the input: seen on the toy task of tests/test_a2c.py)
+        self.norm = nn.LayerNorm(cfg.features + cfg.pedestrian_hidden)
         self.lstm = nn.LSTM(cfg.features + cfg.pedestrian_hidden, cfg.lstm_hidden, batch_first=True)
         self.actor = nn.Linear(cfg.lstm_hidden, N_ACTIONS)
         self.critic = nn.Linear(cfg.lstm_hidden, 1)
@@ -157,7 +160,7 @@ class A2CNet(nn.Module):
         b, t = image.shape[:2]
         feats = self.trunk(image.reshape(b * t, *image.shape[2:]), vector.reshape(b * t, -1))
         peds = self.pedestrians(pedestrians.reshape(b * t, -1))
-        out, state = self.lstm(torch.cat([feats, peds], dim=1).reshape(b, t, -1), state)
+        out, state = self.lstm(self.norm(torch.cat([feats, peds], dim=1)).reshape(b, t, -1), state)
         return self.actor(out), self.critic(out).squeeze(-1), state
 
     @torch.no_grad()
@@ -192,6 +195,16 @@ def n_step_returns(rewards, values, lengths, terminal, gamma: float, n: int) -> 
     return torch.where(valid, g, torch.zeros(()))
 
 
+def returns_and_advantages(rewards, values, lengths, terminal, gamma: float, n: int):
+    """(G, A): the n-step returns of :func:`n_step_returns` and the advantages ``A_t = G_t − V(s_t)``,
+    both (B, T) and zero beyond each episode's end."""
+    g = n_step_returns(rewards, values, lengths, terminal, gamma, n)
+    values = torch.as_tensor(values, dtype=torch.float32)
+    t = g.shape[1]
+    valid = torch.arange(t)[None, :] < torch.as_tensor(lengths)[:, None]
+    return g, torch.where(valid, g - values[:, :t], torch.zeros(()))
+
+
 class A2C:
     """The learner: the network, its optimiser and one update (the losses above)."""
 
@@ -211,12 +224,12 @@ class A2C:
         action, lengths = torch.from_numpy(batch["action"]), torch.from_numpy(batch["length"])
         logits, values, _ = self.net(image, vector, peds)  # (B, T + 1, 3), (B, T + 1)
         t = action.shape[1]
-        g = n_step_returns(batch["reward"], values.detach(), lengths, batch["terminal"], cfg.gamma, cfg.n_steps)
+        g, advantage = returns_and_advantages(batch["reward"], values.detach(), lengths, batch["terminal"], cfg.gamma,
+                                              cfg.n_steps)  # fmt: skip
         mask = (torch.arange(t)[None, :] < lengths[:, None]).float()
         count = mask.sum()
         log_pi = F.log_softmax(logits[:, :t], dim=-1)
         v = values[:, :t]
-        advantage = (g - v).detach()
         log_pi_a = log_pi.gather(2, action[:, :, None]).squeeze(2)
         policy_loss = -(log_pi_a * advantage * mask).sum() / count
         value_loss = 0.5 * (((g - v) ** 2) * mask).sum() / count

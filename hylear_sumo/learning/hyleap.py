@@ -179,6 +179,7 @@ class HyLEAPNet(nn.Module):
     def __init__(self, cfg: HyLEAPConfig) -> None:
         super().__init__()
         self.trunk = ImageVectorTrunk(cfg.image.shape, VECTOR_SIZE, cfg.features)
+        self.norm = nn.LayerNorm(cfg.features)  # keeps the LSTM's gates out of saturation (as A2C-CADRL-p's)
         self.lstm = nn.LSTM(cfg.features, cfg.context_size, batch_first=True)
         self.fc1 = nn.Linear(cfg.context_size + N_FEATURES, cfg.head_hidden)
         self.fc2 = nn.Linear(cfg.head_hidden, cfg.head_hidden)
@@ -189,7 +190,7 @@ class HyLEAPNet(nn.Module):
         """Sequences (B, T, ...) from ``state`` (None: an episode's start) -> contexts (B, T, C), state."""
         b, t = image.shape[:2]
         feats = self.trunk(image.reshape(b * t, *image.shape[2:]), vector.reshape(b * t, -1))
-        return self.lstm(feats.reshape(b, t, -1), state)
+        return self.lstm(self.norm(feats).reshape(b, t, -1), state)
 
     def head(self, context, features):
         h = F.relu(self.fc1(torch.cat([context, features], dim=-1)))
