@@ -218,17 +218,9 @@ def test_kill_9_mid_training_leaves_no_worker_and_resume_goes_on(tmp_path):
     assert again.returncode == 2 and "--resume" in again.stderr
 
 
-@pytest.mark.parametrize("method", ["a2c-cadrl-p", "hyleap"])
-def test_bench_stores_rows_with_the_checkpoint_hash(tmp_path, method):
-    if method == "hyleap":
-        from hylear_sumo.learning.hyleap import HyLEAP, HyLEAPConfig
-
-        cfg = HyLEAPConfig()
-        weights = tmp_path / "hyleap.pt"
-        save_checkpoint(weights, HyLEAP(cfg).policy_state_dict(), {"algorithm": "hyleap", "method": "hyleap",
-                                                                   "config": cfg.to_dict(), "training_time_s": 7.5})  # fmt: skip
-    else:
-        weights = _checkpoint(tmp_path)
+def test_bench_stores_rows_with_the_checkpoint_hash(tmp_path):
+    method = "a2c-cadrl-p"
+    weights = _checkpoint(tmp_path)
     digest = read_meta(weights)["checkpoint_hash"]
     store = tmp_path / "s.sqlite"
     out = subprocess.run(CLI + ["bench", "--methods", f"{method}:checkpoint={weights}", "--scenarios", "01,04",

@@ -395,14 +395,27 @@ class _LastState:
         return self.session.last_executed_action
 
 
+def play_episode(agent, session, scene, seed: int = 0):
+    """``run_episode``'s episode (the same control loop), also returning the final world state (a
+    recording agent's last reward): (trace, metrics dict, final state)."""
+    from hylear_sumo.agents.base import EpisodeContext
+    from hylear_sumo.metrics.episode import episode_metrics
+    from hylear_sumo.runner.episode import Trace, drive
+
+    state = session.reset(scene)
+    ctx = EpisodeContext(scene=scene, scenario=session.scenario, seed=int(seed), network=session.world.network,
+                         route=session.route, start_s=session.start_s, goal_s=session.goal_s)  # fmt: skip
+    agent.reset(ctx)
+    wrapped = _LastState(session)
+    trace = drive(agent, wrapped, state, Trace(actor_ids=state.actors.ids))
+    return trace, episode_metrics(trace).to_dict(), wrapped.state if wrapped.state is not None else state
+
+
 def worker_episode(worker: dict, job: dict) -> dict:
     """One episode of HyLEAP on ``job["scene"]`` with the job's weights (None: the default bounds);
     returns the episode's metrics and, when ``job["record"]``, its training samples."""
-    from hylear_sumo.agents.base import EpisodeContext
     from hylear_sumo.agents.hyleap import HyLEAPAgent
     from hylear_sumo.learning.workers import from_numpy
-    from hylear_sumo.metrics.episode import episode_metrics
-    from hylear_sumo.runner.episode import Trace, drive
 
     t0 = time.monotonic()
     cfg, version = worker["cfg"], job["version"]
@@ -416,18 +429,12 @@ def worker_episode(worker: dict, job: dict) -> dict:
         agent = HyLEAPAgent(cfg, net, worker["path"], {})
         worker["agents"] = {version: agent}  # only the newest
     agent.record = bool(job["record"])
-    session, scene = worker["session"], job["scene"]
-    state = session.reset(scene)
-    ctx = EpisodeContext(scene=scene, scenario=session.scenario, seed=int(job["seed"]), network=session.world.network,
-                         route=session.route, start_s=session.start_s, goal_s=session.goal_s)  # fmt: skip
-    agent.reset(ctx)
-    wrapped = _LastState(session)
-    trace = drive(agent, wrapped, state, Trace(actor_ids=state.actors.ids))
-    metrics = episode_metrics(trace).to_dict()
-    out = {"scenario": scene.scenario, "metrics": metrics, "env_steps": int(wrapped.state.step if wrapped.state else 0),
+    scene = job["scene"]
+    _, metrics, final = play_episode(agent, worker["session"], scene, job["seed"])
+    out = {"scenario": scene.scenario, "metrics": metrics, "env_steps": int(final.step),
            "wall_s": time.monotonic() - t0, "searches": agent.stats["searches"]}  # fmt: skip
-    if job["record"] and wrapped.state is not None:
-        samples = agent.finish(wrapped.state.observed())
+    if job["record"]:
+        samples = agent.finish(final.observed())
         if samples is not None:
             out["episode"] = samples
             out["return"] = float(samples["reward"].sum())
