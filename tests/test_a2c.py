@@ -18,8 +18,8 @@ import torch
 from hylear_sumo.agents.learned import RecurrentPolicyAgent
 from hylear_sumo.envs import CTSEnv
 from hylear_sumo.learning.a2c import (
-    OBSERVATION,
     A2C,
+    OBSERVATION,
     A2CConfig,
     A2CNet,
     pad_episodes,
@@ -47,8 +47,8 @@ def test_n_step_returns_and_advantages_match_hand_computed_values():
     # episode 1 terminal: nothing after its end
     expected1 = [3 + 0.5 * 4, 4, 0, 0]
     assert g.numpy() == pytest.approx(np.array([expected0, expected1]), abs=1e-6)
-    assert a.numpy() == pytest.approx(np.array([expected0, expected1]) - np.array([[0.5, 0.4, 0.3, 0.2],
-                                                                                   [0.1, 0.2, 0, 0]]), abs=1e-6)  # fmt: skip
+    v = np.array([[0.5, 0.4, 0.3, 0.2], [0.1, 0.2, 0, 0]])
+    assert a.numpy() == pytest.approx(np.array([expected0, expected1]) - v, abs=1e-6)
     g_term, _ = returns_and_advantages(rewards, values, lengths, np.array([True, True]), gamma=0.5, n=2)
     assert g_term[0].numpy() == pytest.approx([1.075, 1.05, 1.5, -1.0], abs=1e-6)
     g_long, _ = returns_and_advantages(rewards, values, lengths, np.array([True, True]), gamma=0.5, n=10)
@@ -74,14 +74,15 @@ def _toy_episodes(rng, n: int, cfg: A2CConfig) -> list[dict]:
 
 
 def test_the_losses_learn_a_toy_batch_whose_answer_is_known():
-    cfg = A2CConfig(**{**SMALL.to_dict(), "learning_rate": 3e-3, "grad_clip": 5.0, "initial_probabilities": (1 / 3,) * 3})
+    uniform = (1 / 3,) * 3
+    cfg = A2CConfig(**{**SMALL.to_dict(), "learning_rate": 3e-3, "grad_clip": 5.0, "initial_probabilities": uniform})
     algo = A2C(cfg, seed=0)
     batch = pad_episodes(_toy_episodes(np.random.default_rng(0), 24, cfg))
     for _ in range(80):
         algo.update(batch)
     with torch.no_grad():
-        logits, values, _ = algo.net(torch.from_numpy(batch["image"][:2, :1]), torch.from_numpy(batch["vector"][:2, :1]),
-                                     torch.from_numpy(batch["pedestrians"][:2, :1]))  # fmt: skip
+        first = {k: torch.from_numpy(batch[k][:2, :1]) for k in OBSERVATION}
+        logits, values, _ = algo.net(first["image"], first["vector"], first["pedestrians"])
     assert logits[0, 0].argmax() == 2 and logits[1, 0].argmax() == 0  # red: brake; grey: accelerate
     # the critic: each kind of image's mean reward in the batch (its actions are random)
     r = batch["reward"][:, 0]
@@ -97,7 +98,8 @@ def test_the_first_policy_drives_on():
     assert torch.softmax(logits, 0).numpy() == pytest.approx([0.6, 0.25, 0.15], abs=0.05)
 
 
-def _checkpoint(tmp_path: Path, cfg: A2CConfig = A2CConfig(), seed: int = 0) -> Path:
+def _checkpoint(tmp_path: Path, cfg: A2CConfig | None = None, seed: int = 0) -> Path:
+    cfg = cfg or A2CConfig()
     algo = A2C(cfg, seed=seed)
     path = tmp_path / "a2c.pt"
     save_checkpoint(path, algo.policy_state_dict(), {"algorithm": "a2c", "method": "a2c-cadrl-p",

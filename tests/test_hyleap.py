@@ -203,8 +203,8 @@ def test_checkpoint_round_trip_with_weights_only_loading(tmp_path):
 def test_bench_with_hyleap_stores_rows_with_the_checkpoint_hash(tmp_path):
     cfg = HyLEAPConfig()
     weights = tmp_path / "hyleap.pt"
-    save_checkpoint(weights, HyLEAP(cfg).policy_state_dict(), {"algorithm": "hyleap", "method": "hyleap",
-                                                               "config": cfg.to_dict(), "training_time_s": 7.5})  # fmt: skip
+    meta = {"algorithm": "hyleap", "method": "hyleap", "config": cfg.to_dict(), "training_time_s": 7.5}
+    save_checkpoint(weights, HyLEAP(cfg).policy_state_dict(), meta)
     digest = read_meta(weights)["checkpoint_hash"]
     store = tmp_path / "s.sqlite"
     out = subprocess.run(CLI + ["bench", "--methods", f"hyleap:checkpoint={weights};K=30", "--scenarios", "01,04",

@@ -142,7 +142,7 @@ def make_learned(method: str, path: str | None = None, checkpoint: str | None = 
     if method == "hyleap":
         from hylear_sumo.agents.hyleap import HyLEAPAgent
 
-        return HyLEAPAgent(policy, path, options)
+        return HyLEAPAgent(policy.config, policy.net, path, options, loaded=policy)
     if options:
         unknown = ", ".join(sorted(options))
         raise AgentError(f"{method}: unknown option(s) {unknown}: it takes path, checkpoint and weights")

@@ -122,6 +122,11 @@ def register(sub, perf_sub, parser_class) -> None:
     p.add_argument("--checkpoint", type=Path, help="time this policy's decisions (default: the shipped one)")
     add_log_options(p)
     p.set_defaults(func=cmd_perf_learner)
+    h = perf_sub.add_parser("hyleap", help="µs per new node of HyLEAP's learned bounds beside IS-DESPOT's defaults")
+    h.add_argument("--checkpoint", type=Path, required=True, help="HyLEAP weights (best.pt of a train hyleap run)")
+    h.add_argument("--json", action="store_true")
+    add_log_options(h)
+    h.set_defaults(func=cmd_perf_hyleap)
     d = perf_sub.add_parser("decision", help="per-step decision time of methods side by side (same scenes, one core)")
     d.add_argument("--methods", default="ttc,is-despot-p,navsac-p", help="as for bench (default %(default)s)")
     d.add_argument("--rounds", type=_int_range(1, 100), default=1, help="passes over the scenes")
@@ -251,6 +256,18 @@ def cmd_perf_decision(args) -> int:
     with sumo_messages(args):
         result = measure_decisions(args.methods, rounds=args.rounds)
     print(json.dumps(result) if args.json else format_decisions(result))
+    return 0
+
+
+def cmd_perf_hyleap(args) -> int:
+    from hylear_sumo.cli.main import sumo_messages
+    from hylear_sumo.learning.policy import load_policy
+    from hylear_sumo.perf.hyleap import format_hyleap, measure_hyleap
+
+    load_policy(args.checkpoint, "hyleap")  # CheckpointError (one line) before any episode runs
+    with sumo_messages(args):
+        result = measure_hyleap(str(args.checkpoint))
+    print(json.dumps(result) if args.json else format_hyleap(result))
     return 0
 
 

@@ -1,0 +1,92 @@
+"""``hylear-sumo perf hyleap``: what HyLEAP's learned bounds cost per node, beside IS-DESPOT's defaults.
+
+The recorded states of ``perf despot`` (real episodes, the lane path, so that only the speed planner
+is timed) are replayed through ``is-despot-p`` and ``hyleap`` (same K, D and trial cap), interleaved,
+on one core. Each agent's bounds are timed where the search calls them (one call bounds every new
+node of an expansion), so the figures are per new node and per row (scenario) of those nodes; the
+decision's own time (with HyLEAP's context step every 5th state) comes beside them.
+"""
+
+from __future__ import annotations
+
+import platform
+import time
+
+from hylear_sumo.agents import make_agent
+from hylear_sumo.perf.despot import PERF_SCENES, _stats, record_states
+
+
+class _Timed:
+    """A bound with a stopwatch: calls, rows and seconds spent in ``value``."""
+
+    def __init__(self, bound) -> None:
+        self.bound, self.calls, self.rows, self.seconds = bound, 0, 0, 0.0
+
+    def value(self, model, rows, depth):
+        t0 = time.perf_counter()
+        out = self.bound.value(model, rows, depth)
+        self.seconds += time.perf_counter() - t0
+        self.calls += 1
+        self.rows += len(rows)
+        return out
+
+
+def measure_hyleap(checkpoint: str, states: list | None = None, **options) -> dict:
+    states = states if states is not None else record_states()
+    agents = {"is-despot-p": make_agent("is-despot-p", path="lane", **options),
+              "hyleap": make_agent("hyleap", path="lane", checkpoint=str(checkpoint), **options)}  # fmt: skip
+    timers = {}
+    for key, agent in agents.items():
+        agent.despot.lower_bound = lo = _Timed(agent.despot.lower_bound)
+        agent.despot.upper_bound = up = _Timed(agent.despot.upper_bound)
+        timers[key] = (lo, up)
+    ms = {k: [] for k in agents}
+    nodes = {k: 0 for k in agents}
+    searches = {k: 0 for k in agents}
+    contexts = {}
+    clock = time.perf_counter
+    for ctx, obs in states:  # interleaved: both see the same machine
+        for key, agent in agents.items():
+            if contexts.get(key) is not ctx:
+                agent.reset(ctx)
+                contexts[key] = ctx
+            agent._last_decision_step = -(10**9)  # decide on every recorded state
+            t0 = clock()
+            d = agent.act(obs)
+            elapsed = (clock() - t0) * 1e3
+            if "despot_trials" in d.info:
+                ms[key].append(elapsed)
+                nodes[key] += int(d.info["despot_nodes"])
+                searches[key] += 1
+    out = {"states": len(states), "scenes": [s.key for s in PERF_SCENES], "checkpoint": str(checkpoint),
+           "options": agents["hyleap"].describe()["options"], "methods": {}}  # fmt: skip
+    for key in agents:
+        lo, up = timers[key]
+        n = max(nodes[key], 1)
+        out["methods"][key] = {
+            "search": _stats(ms[key]),
+            "nodes_per_search": round(nodes[key] / max(searches[key], 1), 1),
+            "rows_per_node": round(up.rows / n, 1),
+            "upper_us_per_node": round(up.seconds / n * 1e6, 1),
+            "lower_us_per_node": round(lo.seconds / n * 1e6, 1),
+            "bounds_share_of_search": round((up.seconds + lo.seconds) / max(sum(ms[key]) / 1e3, 1e-9), 3),
+        }
+    out["python"] = platform.python_version()
+    out["machine"] = platform.machine()
+    return out
+
+
+def format_hyleap(r: dict) -> str:
+    lines = [f"HyLEAP's learned bounds beside IS-DESPOT's on {r['states']} recorded states ({', '.join(r['scenes'])}), "
+             f"one core; checkpoint {r['checkpoint']}",
+             f"{'method':<12} {'searches':>8} {'p50 ms':>8} {'p95 ms':>8} {'nodes':>7} {'rows/node':>9} "
+             f"{'upper µs/node':>13} {'lower µs/node':>13} {'bounds share':>12}"]  # fmt: skip
+    for key, m in r["methods"].items():
+        s = m["search"]
+        if not s["n"]:
+            lines.append(f"{key:<12} {0:>8}")
+            continue
+        lines.append(f"{key:<12} {s['n']:>8} {s['p50_ms']:>8.2f} {s['p95_ms']:>8.2f} {m['nodes_per_search']:>7.1f} "
+                     f"{m['rows_per_node']:>9.1f} {m['upper_us_per_node']:>13.1f} {m['lower_us_per_node']:>13.1f} "
+                     f"{m['bounds_share_of_search']:>12.2f}")  # fmt: skip
+    return "\n".join(lines)
