@@ -26,6 +26,8 @@ from hylear_sumo.pomdp.learned import (
     LearnedLowerBound,
     LearnedUpperBound,
     MLPHead,
+    NodeEvaluator,
+    learned_bounds,
     node_features,
 )
 from hylear_sumo.pomdp.model import ACCELERATE, BRAKE, MAINTAIN, ModelParams, SpeedModel, rows_for
@@ -89,8 +91,8 @@ def test_a_network_that_values_one_action_makes_the_search_choose_it(favoured):
     params = DespotParams(scenarios=10, depth=1, max_trials=1)
     assert Despot(params).search(model, rows, w).action == ACCELERATE
     head = _head(value_on_prev=favoured)
-    upper = LearnedUpperBound(head)
-    despot = Despot(params, lower=LearnedLowerBound(head, upper, rollout_steps=2), upper=upper)
+    lower, upper = learned_bounds(head, rollout_steps=2)
+    despot = Despot(params, lower=lower, upper=upper)
     result = despot.search(model, rows, w)
     assert result.action == favoured
     assert result.action_lower[favoured] == pytest.approx(max(result.action_lower))
@@ -101,8 +103,8 @@ def test_the_learned_rollout_follows_the_heads_policy_and_ends_with_its_value():
     model = _model(depth=8)
     rows = rows_for(10, 0.0, 8.0, ACCELERATE)
     head = _head(constant=0.2, logits=(0.0, 0.0, 5.0))  # always brake; value 0.2
-    upper = LearnedUpperBound(head)
-    got = LearnedLowerBound(head, upper, rollout_steps=3, profiles=False).value(model, rows, 2)
+    upper = LearnedUpperBound(NodeEvaluator(head))
+    got = LearnedLowerBound(upper, rollout_steps=3, profiles=False).value(model, rows, 2)
     total, disc, cur = np.zeros(10), 1.0, rows
     for j in range(3):  # by hand: three braking steps, then the learned value
         res = model.step(cur, np.full(10, BRAKE), 2 + j)
@@ -111,7 +113,7 @@ def test_the_learned_rollout_follows_the_heads_policy_and_ends_with_its_value():
         cur = res.rows
     expected = total + disc * np.minimum(0.2, model.optimistic_value(cur.s, cur.v))
     assert got == pytest.approx(expected)
-    both = LearnedLowerBound(head, upper, rollout_steps=3, profiles=True).value(model, rows, 2)
+    both = LearnedLowerBound(upper, rollout_steps=3, profiles=True).value(model, rows, 2)
     assert both.shape == (10, 7) and both[:, -1] == pytest.approx(expected)  # 6 open-loop profiles + the rollout
 
 
@@ -120,7 +122,7 @@ def test_an_upper_bound_below_the_lower_bound_is_repaired():
     (u ≥ l at every node), above the optimistic value it is cut to it (counted in clipped_share)."""
     model = _model(depth=4)
     rows = rows_for(10, 0.0, 8.0, ACCELERATE)
-    low = LearnedUpperBound(_head(constant=-5.0))
+    low = LearnedUpperBound(NodeEvaluator(_head(constant=-5.0)))
     assert low.value(model, rows, 0) == pytest.approx(-5.0)
     despot = Despot(DespotParams(scenarios=10, depth=4, max_trials=3), upper=low)
     lo, up = despot._bounds(model, rows, 1)
@@ -128,7 +130,7 @@ def test_an_upper_bound_below_the_lower_bound_is_repaired():
     r = despot.search(model, rows, np.ones(10))
     assert r.root_upper >= r.root_lower - 1e-12
     assert all(u >= lw - 1e-12 for u, lw in zip(r.action_upper, r.action_lower))
-    high = LearnedUpperBound(_head(constant=5.0))
+    high = LearnedUpperBound(NodeEvaluator(_head(constant=5.0)))
     assert high.value(model, rows, 0) == pytest.approx(model.optimistic_value(rows.s, rows.v))
     assert high.clipped_share == 1.0 and low.clipped_share == 0.0
 

@@ -21,7 +21,7 @@ from hylear_sumo.agents.base import Decision, EpisodeContext
 from hylear_sumo.agents.despot import DespotAgent
 from hylear_sumo.observation.encoder import ObservationEncoder, ObservationFeed, ObservationSpec
 from hylear_sumo.pomdp.despot import Despot
-from hylear_sumo.pomdp.learned import LearnedLowerBound, LearnedUpperBound, node_features
+from hylear_sumo.pomdp.learned import learned_bounds, node_features
 from hylear_sumo.pomdp.model import rows_for
 from hylear_sumo.sim.world import WorldState
 
@@ -47,8 +47,7 @@ class HyLEAPAgent(DespotAgent):
         self.head = None
         if net is not None:
             self.head = net.node_head()
-            self.upper = LearnedUpperBound(self.head, cfg.value_margin)
-            lower = LearnedLowerBound(self.head, self.upper, cfg.rollout_steps, cfg.profiles)
+            lower, self.upper = learned_bounds(self.head, cfg.rollout_steps, cfg.profiles, cfg.value_margin)
             self.despot = Despot(self.search_params, lower=lower, upper=self.upper)
 
     def describe(self) -> dict:

@@ -9,6 +9,7 @@ search stays numpy and vectorised over rows (no per-row or per-node Python loop)
 - :func:`node_features`: the model state of rows at a depth, as a fixed-length vector per row (the
   ego's speed, speed cap, distance to go and previous action; the model's pedestrians and the two
   nearest vehicles relative to the ego, in its frame).
+- :class:`NodeEvaluator`: the head on the features of a node batch's rows (the last answer kept).
 - :class:`LearnedUpperBound`: the head's value, **repaired** to be usable as an upper bound: never
   above the optimistic time-to-goal value (a true upper bound of every row), and the search keeps
   every node's upper bound at least its lower bound (``Despot._bounds`` and ``Node``); the share of
@@ -48,16 +49,14 @@ class NodeHead(Protocol):
     def evaluate(self, features: np.ndarray) -> tuple[np.ndarray, np.ndarray]: ...
 
 
-def _actor_block(dx, dy, rx, ry, c, s) -> np.ndarray:
-    """(n, k * 5) actor features from world-frame offsets and relative velocities (n, k), turned into the
-    ego's frame (heading cosines and sines (n, 1))."""
-    fx, fy, rvx, rvy = dx * c + dy * s, dy * c - dx * s, rx * c + ry * s, ry * c - rx * s
-    present = np.ones(dx.shape)
-    out = np.stack([np.clip(fx / POSITION_SCALE, -POSITION_CLIP, POSITION_CLIP),
-                    np.clip(fy / POSITION_SCALE, -POSITION_CLIP, POSITION_CLIP),
-                    np.clip(rvx / VELOCITY_SCALE, -VELOCITY_CLIP, VELOCITY_CLIP),
-                    np.clip(rvy / VELOCITY_SCALE, -VELOCITY_CLIP, VELOCITY_CLIP), present], axis=-1)  # fmt: skip
-    return out.reshape(len(dx), -1)
+#: per-column bounds of the features (the clip of :func:`node_features`)
+_ACTOR_LOW = [-POSITION_CLIP, -POSITION_CLIP, -VELOCITY_CLIP, -VELOCITY_CLIP, 0.0]
+_ACTOR_HIGH = [POSITION_CLIP, POSITION_CLIP, VELOCITY_CLIP, VELOCITY_CLIP, 1.0]
+_SLOTS = FEATURE_PEDESTRIANS + FEATURE_VEHICLES
+FEATURE_LOW = np.array([0.0, 0.0, 0.0] + [0.0] * N_ACTIONS + _ACTOR_LOW * _SLOTS)
+FEATURE_HIGH = np.array([VELOCITY_CLIP, VELOCITY_CLIP, DISTANCE_CLIP] + [1.0] * N_ACTIONS + _ACTOR_HIGH * _SLOTS)
+_ACTOR_SCALE = np.array([1 / POSITION_SCALE, 1 / POSITION_SCALE, 1 / VELOCITY_SCALE, 1 / VELOCITY_SCALE, 1.0])
+_ONE_HOT = np.eye(N_ACTIONS)
 
 
 def node_features(model: SpeedModel, rows: Rows, depth: int, ped_velocity: np.ndarray | None = None) -> np.ndarray:
@@ -65,41 +64,58 @@ def node_features(model: SpeedModel, rows: Rows, depth: int, ped_velocity: np.nd
 
     Pedestrians move with their scenario's intended velocity (the model's hidden state);
     ``ped_velocity`` (P, 2) replaces it by an observed velocity (the real state at the root, for
-    training). Vehicles: the two nearest to the ego at that time, with their known velocity.
+    training). Vehicles: the two nearest to the ego at that time, with their known velocity. Every
+    actor slot is turned into the ego's frame in one pass (a few dozen numpy calls per node batch,
+    whatever its number of rows).
     """
     n = len(rows)
     ex, ey, c, sn = model.ego_pose(rows.s)
     v = rows.v
-    out = np.zeros((n, N_FEATURES), dtype=np.float32)
-    out[:, 0] = v / VELOCITY_SCALE
-    out[:, 1] = np.minimum(model.speed_cap(rows.s), config.SPEED_LIMIT) / VELOCITY_SCALE
-    remaining = model.d_goal - (rows.s - model.s0)
-    out[:, 2] = np.clip(remaining / DISTANCE_SCALE, 0.0, DISTANCE_CLIP)
-    out[np.arange(n), 3 + np.clip(rows.prev, 0, N_ACTIONS - 1)] = 1.0
     j = min(2 * depth, model.n_half - 1)
-    c1, s1 = c[:, None], sn[:, None]
-    evx, evy = (v * c)[:, None], (v * sn)[:, None]
-    col = EGO_FEATURES
+    # world positions and velocities of the actor slots: pedestrians first, then vehicles
+    ax, ay, avx, avy, present = (np.zeros((n, _SLOTS)) for _ in range(5))
     p = min(model.n_peds, FEATURE_PEDESTRIANS)
     if p:
-        dx = model.PX[j, rows.idx, :p] - ex[:, None]
-        dy = model.PY[j, rows.idx, :p] - ey[:, None]
+        ax[:, :p], ay[:, :p] = model.PX[j, rows.idx, :p], model.PY[j, rows.idx, :p]
         if ped_velocity is None:
-            pvx, pvy = model.PVX[rows.idx, :p], model.PVY[rows.idx, :p]
+            avx[:, :p], avy[:, :p] = model.PVX[rows.idx, :p], model.PVY[rows.idx, :p]
         else:
             pv = np.asarray(ped_velocity, dtype=float).reshape(-1, 2)[:p]
-            pvx, pvy = np.broadcast_to(pv[:, 0], (n, p)), np.broadcast_to(pv[:, 1], (n, p))
-        out[:, col : col + p * ACTOR_FEATURES] = _actor_block(dx, dy, pvx - evx, pvy - evy, c1, s1)
-    col += FEATURE_PEDESTRIANS * ACTOR_FEATURES
-    if model.n_veh:
-        dx = model._vx[j][None, :] - ex[:, None]
-        dy = model._vy[j][None, :] - ey[:, None]
-        k = min(model.n_veh, FEATURE_VEHICLES)
-        near = np.argsort(dx * dx + dy * dy, axis=1, kind="stable")[:, :k]
-        dx, dy = np.take_along_axis(dx, near, axis=1), np.take_along_axis(dy, near, axis=1)
-        rx, ry = model._vvx[near] - evx, model._vvy[near] - evy
-        out[:, col : col + k * ACTOR_FEATURES] = _actor_block(dx, dy, rx, ry, c1, s1)
-    return out
+            avx[:, :p], avy[:, :p] = pv[:, 0], pv[:, 1]
+        present[:, :p] = 1.0
+    k = min(model.n_veh, FEATURE_VEHICLES)
+    if k:
+        vx, vy = model._vx[j], model._vy[j]
+        near = np.argsort((vx - ex[:, None]) ** 2 + (vy - ey[:, None]) ** 2, axis=1)[:, :k]
+        q = slice(FEATURE_PEDESTRIANS, FEATURE_PEDESTRIANS + k)
+        ax[:, q], ay[:, q], avx[:, q], avy[:, q] = vx[near], vy[near], model._vvx[near], model._vvy[near]
+        present[:, q] = 1.0
+    c1, s1 = c[:, None], sn[:, None]
+    dx, dy = ax - ex[:, None], ay - ey[:, None]
+    rvx, rvy = avx - (v * c)[:, None], avy - (v * sn)[:, None]
+    actors = np.stack([dx * c1 + dy * s1, dy * c1 - dx * s1, rvx * c1 + rvy * s1, rvy * c1 - rvx * s1, present], -1)
+    actors *= _ACTOR_SCALE * present[..., None]
+    ego = np.column_stack([v / VELOCITY_SCALE, model.speed_cap(rows.s) / VELOCITY_SCALE,
+                           (model.d_goal - (rows.s - model.s0)) / DISTANCE_SCALE])  # fmt: skip
+    out = np.concatenate([ego, _ONE_HOT[rows.prev], actors.reshape(n, -1)], axis=1)
+    return np.clip(out, FEATURE_LOW, FEATURE_HIGH).astype(np.float32)
+
+
+class NodeEvaluator:
+    """The head on rows' features, remembering its last answer: the search asks about the same rows
+    twice (the new nodes' upper bound, then the first step of their rollout)."""
+
+    def __init__(self, head: NodeHead) -> None:
+        self.head = head
+        self._last = (None, None, None, None)
+
+    def __call__(self, model: SpeedModel, rows: Rows, depth: int) -> tuple[np.ndarray, np.ndarray]:
+        m, r, d, out = self._last
+        if model is m and rows is r and depth == d:  # the objects are held here, so no id is reused
+            return out
+        out = self.head.evaluate(node_features(model, rows, depth))
+        self._last = (model, rows, depth, out)
+        return out
 
 
 class LearnedUpperBound:
@@ -108,14 +124,14 @@ class LearnedUpperBound:
     ``margin`` is added to the learned value before the cut (a positive margin keeps the bound more
     optimistic, so the search explores more)."""
 
-    def __init__(self, head: NodeHead, margin: float = 0.0) -> None:
-        self.head = head
+    def __init__(self, evaluator: NodeEvaluator, margin: float = 0.0) -> None:
+        self.evaluator = evaluator
         self.margin = float(margin)
         self.rows = 0
         self.clipped = 0
 
     def value(self, model: SpeedModel, rows: Rows, depth: int) -> np.ndarray:
-        learned, _ = self.head.evaluate(node_features(model, rows, depth))
+        learned, _ = self.evaluator(model, rows, depth)
         learned = np.asarray(learned, dtype=float) + self.margin
         optimistic = model.optimistic_value(rows.s, rows.v)
         self.rows += len(rows)
@@ -130,11 +146,11 @@ class LearnedUpperBound:
 class LearnedPolicy:
     """The head's greedy action per row (the rollouts' default policy)."""
 
-    def __init__(self, head: NodeHead) -> None:
-        self.head = head
+    def __init__(self, evaluator: NodeEvaluator) -> None:
+        self.evaluator = evaluator
 
     def actions(self, model: SpeedModel, rows: Rows, depth: int) -> np.ndarray:
-        _, logits = self.head.evaluate(node_features(model, rows, depth))
+        _, logits = self.evaluator(model, rows, depth)
         return np.asarray(logits).argmax(axis=1)
 
 
@@ -143,8 +159,8 @@ class LearnedLowerBound:
     of the learned policy for ``rollout_steps`` model steps ended with ``leaf`` (the learned upper
     bound); each node takes the best of them, as the search does for any set of alternative policies."""
 
-    def __init__(self, head: NodeHead, leaf: LearnedUpperBound, rollout_steps: int, profiles: bool = True) -> None:
-        self.rollout = RolloutLowerBound(LearnedPolicy(head), leaf=leaf, max_steps=rollout_steps)
+    def __init__(self, leaf: LearnedUpperBound, rollout_steps: int, profiles: bool = True) -> None:
+        self.rollout = RolloutLowerBound(LearnedPolicy(leaf.evaluator), leaf=leaf, max_steps=rollout_steps)
         self.profiles = OpenLoopLowerBound() if profiles else None
 
     def value(self, model: SpeedModel, rows: Rows, depth: int) -> np.ndarray:
@@ -152,6 +168,12 @@ class LearnedLowerBound:
         if self.profiles is None:
             return learned
         return np.concatenate([self.profiles.value(model, rows, depth), learned[:, None]], axis=1)
+
+
+def learned_bounds(head: NodeHead, rollout_steps: int, profiles: bool = True, margin: float = 0.0):
+    """(lower, upper) bounds of a head for :class:`~hylear_sumo.pomdp.despot.Despot`, sharing one evaluator."""
+    upper = LearnedUpperBound(NodeEvaluator(head), margin)
+    return LearnedLowerBound(upper, rollout_steps, profiles), upper
 
 
 class MLPHead:
