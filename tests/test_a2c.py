@@ -193,7 +193,7 @@ def test_kill_9_mid_training_leaves_no_worker_and_resume_goes_on(tmp_path):
                   "--set", "episodes_per_update=1", "--set", "features=32", "--set", "lstm_hidden=16"]  # fmt: skip
     proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, start_new_session=True)
     try:
-        _wait_for_updates(out, 180)
+        _wait_for_updates(out, 400)  # the pool starts and an episode runs first (minutes on a loaded machine)
         workers = _children(proc.pid)
         os.kill(proc.pid, signal.SIGKILL)  # the learner only: its workers must follow it
         proc.wait(timeout=30)

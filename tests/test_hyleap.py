@@ -15,7 +15,15 @@ import torch
 from hylear_sumo.agents import make_agent
 from hylear_sumo.agents.hyleap import HyLEAPAgent
 from hylear_sumo.learning.checkpoint import read_meta, save_checkpoint
-from hylear_sumo.learning.hyleap import HyLEAP, HyLEAPConfig, HyLEAPNet, discounted_returns, pad, play_episode
+from hylear_sumo.learning.hyleap import (
+    HyLEAP,
+    HyLEAPConfig,
+    HyLEAPNet,
+    NodeHeadMLP,
+    discounted_returns,
+    pad,
+    play_episode,
+)
 from hylear_sumo.learning.policy import load_policy
 from hylear_sumo.observation.encoder import VECTOR_SIZE
 from hylear_sumo.planning.paths import PATH_SOURCES
@@ -25,7 +33,6 @@ from hylear_sumo.pomdp.learned import (
     N_FEATURES,
     LearnedLowerBound,
     LearnedUpperBound,
-    MLPHead,
     NodeEvaluator,
     learned_bounds,
     node_features,
@@ -42,7 +49,7 @@ STRAIGHT = Polyline(np.array([[0.0, 0.0], [300.0, 0.0]]))
 
 
 def _head(value_on_prev: int | None = None, value: float = 0.3, constant: float = 0.0,
-          logits=(0.0, 0.0, 0.0)) -> MLPHead:  # fmt: skip
+          logits=(0.0, 0.0, 0.0)) -> NodeHeadMLP:  # fmt: skip
     """A node head with a known output: ``value`` where the row's previous action is ``value_on_prev``
     (plus ``constant`` everywhere), and fixed ``logits``."""
     hidden = 4
@@ -53,7 +60,7 @@ def _head(value_on_prev: int | None = None, value: float = 0.3, constant: float 
     w3 = np.zeros((4, hidden))
     w3[0, 0], w3[0, 1] = value, constant
     w3[1:, 1] = logits
-    return MLPHead(w1f, np.zeros((hidden, 2)), b1, np.eye(hidden), np.zeros(hidden), w3, np.zeros(4))
+    return NodeHeadMLP(w1f, np.zeros((hidden, 2)), b1, np.eye(hidden), np.zeros(hidden), w3, np.zeros(4))
 
 
 def _model(depth: int, v0: float = 8.0, k: int = 10, seed: int = 0) -> SpeedModel:

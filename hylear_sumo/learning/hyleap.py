@@ -9,9 +9,9 @@ The network, in two parts that run at different rates:
 * **node head** (per row of every new node, thousands of times per decision): a 2-layer MLP on the
   context and the node's model state (:func:`hylear_sumo.pomdp.learned.node_features`: the ego's
   speed, cap, distance to go and last action, the model's pedestrians and two nearest vehicles in the
-  ego's frame) giving a value and three action logits. The search runs it in numpy with the context
-  folded into the first layer's bias (:class:`hylear_sumo.pomdp.learned.MLPHead`): a CNN per node
-  would cost about 0.4 ms a row on this CPU, three small matrix products cost microseconds.
+  ego's frame) giving a value and three action logits. The search runs it with the context folded
+  into the first layer's bias (:class:`NodeHeadMLP`): a CNN per node would cost about 0.4 ms a row on
+  this CPU, three small matrix products cost microseconds.
 
 How the search uses it (:mod:`hylear_sumo.pomdp.learned`): a new node's upper bound is the head's
 value, cut to the optimistic time-to-goal value and kept at least the node's lower bound; its lower
@@ -52,7 +52,7 @@ from torch import nn
 from hylear_sumo.learning.networks import ImageVectorTrunk
 from hylear_sumo.observation.encoder import N_ACTIONS, VECTOR_SIZE
 from hylear_sumo.observation.image import LEARNER_IMAGE, ImageSpec
-from hylear_sumo.pomdp.learned import N_FEATURES, MLPHead
+from hylear_sumo.pomdp.learned import N_FEATURES
 
 LOSS_COLUMNS = ("value_loss", "policy_kl", "holdout_value_loss", "holdout_policy_kl", "value_mean")
 SAMPLE_FIELDS = ("image", "vector", "features", "value_target", "policy_target")
@@ -173,6 +173,44 @@ class HyLEAPConfig:
         return cls(**data)
 
 
+class NodeHeadMLP:
+    """The node head as the search runs it: two ReLU layers and a linear output (value, 3 logits) on a
+    node batch's features, the first layer's context part folded into its bias once per decision
+    (:meth:`set_context`), so a batch costs three small matrix products over its rows.
+
+    In torch on the process's one thread, not numpy: numpy's OpenBLAS splits even these small products
+    over both cores and then waits for the other one, which a training or a worker keeps busy; measured
+    in HyLEAP's searches (``perf hyleap``'s states, cProfile), 2.6 ms per call against about 20 µs
+    alone, and 66 against 19 ms per search (docs/learning.md)."""
+
+    def __init__(self, w1f, w1c, b1, w2, b2, w3, b3) -> None:
+        def t(a):
+            return torch.as_tensor(np.ascontiguousarray(a, dtype=np.float32))
+
+        self.w1f, self.w1c, self.b1, self.w2, self.b2, self.w3, self.b3 = map(t, (w1f, w1c, b1, w2, b2, w3, b3))
+        if self.w1f.shape[1] != N_FEATURES:
+            raise ValueError(f"node head expects {self.w1f.shape[1]} features, the model gives {N_FEATURES}")
+        self.w1f_t, self.w2_t, self.w3_t = self.w1f.T.contiguous(), self.w2.T.contiguous(), self.w3.T.contiguous()
+        self.bias1 = self.b1.clone()
+        self.rows = 0
+
+    @torch.inference_mode()
+    def set_context(self, context: np.ndarray | None) -> None:
+        if context is None:
+            self.bias1 = self.b1.clone()
+        else:
+            self.bias1 = torch.addmv(self.b1, self.w1c, torch.as_tensor(np.asarray(context, dtype=np.float32)))
+
+    @torch.inference_mode()
+    def evaluate(self, features: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        self.rows += len(features)
+        x = torch.from_numpy(np.ascontiguousarray(features, dtype=np.float32))
+        h = torch.addmm(self.bias1, x, self.w1f_t).clamp_(min=0.0)
+        h = torch.addmm(self.b2, h, self.w2_t).clamp_(min=0.0)
+        out = torch.addmm(self.b3, h, self.w3_t).numpy()
+        return out[:, 0].astype(float), out[:, 1:]
+
+
 class HyLEAPNet(nn.Module):
     """CNN trunk -> LSTM (the context) and the node head on [context, node features]."""
 
@@ -209,11 +247,11 @@ class HyLEAPNet(nn.Module):
         ctx, state = self.context(image, vector, state)
         return ctx[0, 0].numpy(), state
 
-    def node_head(self) -> MLPHead:
-        """The head as numpy weights for the search (the context part of layer 1 split off)."""
+    def node_head(self) -> NodeHeadMLP:
+        """The head for the search (a copy of its weights; the context part of layer 1 split off)."""
         w1 = self.fc1.weight.detach().numpy()
         c = self.context_size
-        return MLPHead(w1[:, c:], w1[:, :c], self.fc1.bias.detach().numpy(), self.fc2.weight.detach().numpy(),
+        return NodeHeadMLP(w1[:, c:], w1[:, :c], self.fc1.bias.detach().numpy(), self.fc2.weight.detach().numpy(),
                        self.fc2.bias.detach().numpy(), self.out.weight.detach().numpy(),
                        self.out.bias.detach().numpy())  # fmt: skip
 
@@ -473,16 +511,17 @@ def train_hyleap(out: str | Path, run, cfg: HyLEAPConfig = HyLEAPConfig(), *, re
     pool = EpisodePool(cfg.collectors, worker_setup, (cfg.to_dict(), run.path))
     weights = {"version": None, "state": None}
 
-    def planner_weights() -> tuple:
-        """The weights the planner collects with: none in round 0, then the latest network."""
-        if c["rounds_done"] == 0:
+    def planner_weights(network: bool) -> tuple:
+        """The weights the planner drives with: the default bounds, or the latest network."""
+        if not network or algo.updates == 0:
             return "default", None
         if weights["version"] != algo.updates:
             weights["version"], weights["state"] = algo.updates, to_numpy(algo.policy_state_dict()["net"])
         return f"u{algo.updates}", weights["state"]
 
     def job(scene, seed: int, record: bool) -> dict:
-        version, state = planner_weights()
+        """Collection (``record``) plans with the network from round 1 on; validation always does."""
+        version, state = planner_weights(network=not record or c["rounds_done"] > 0)
         return {"scene": scene, "seed": seed, "record": record, "version": version, "weights": state}
 
     def take(result: dict) -> None:
@@ -545,11 +584,15 @@ def train_hyleap(out: str | Path, run, cfg: HyLEAPConfig = HyLEAPConfig(), *, re
             tr.periodic(lambda: None, extra)
     except KeyboardInterrupt:
         tr.stop_reason = "interrupted"
+    in_training = c["phase"] == "train" and c["round"] < cfg.rounds
+    if in_training and tr.stop_reason == "time budget":  # the budget's end is the last round's end
+        c["rounds_done"] += 1
+        c["round"], c["phase"], c["round_episodes"] = c["round"] + 1, "collect", 0
     if c["round"] >= cfg.rounds:
         tr.stop_reason = "rounds done"
     try:
-        # the run ended inside a round: validate the network it has (a finished round was validated)
-        result = tr.finish(validate if c["phase"] == "train" and c["round"] < cfg.rounds else None)
+        # a run that ended in a training phase validates the network it has (a finished round did)
+        result = tr.finish(validate if in_training else None)
     finally:
         for f in in_flight:
             f.cancel()

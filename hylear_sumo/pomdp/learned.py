@@ -3,8 +3,8 @@
 A *node head* maps the model state of every row of a node (one scenario each) to a value and three
 action logits: ``head.evaluate(features) -> (value (n,), logits (n, 3))``. HyLEAP's head is a small
 MLP whose first layer also takes a context computed once per decision from the real observation
-history (:mod:`hylear_sumo.learning.hyleap`); here it is only a function of the rows' features, so the
-search stays numpy and vectorised over rows (no per-row or per-node Python loop).
+history (:class:`hylear_sumo.learning.hyleap.NodeHeadMLP`); here it is only a function of the rows'
+features, so the search stays vectorised over rows (no per-row or per-node Python loop).
 
 - :func:`node_features`: the model state of rows at a depth, as a fixed-length vector per row (the
   ego's speed, speed cap, distance to go and previous action; the model's pedestrians and the two
@@ -174,28 +174,3 @@ def learned_bounds(head: NodeHead, rollout_steps: int, profiles: bool = True, ma
     """(lower, upper) bounds of a head for :class:`~hylear_sumo.pomdp.despot.Despot`, sharing one evaluator."""
     upper = LearnedUpperBound(NodeEvaluator(head), margin)
     return LearnedLowerBound(upper, rollout_steps, profiles), upper
-
-
-class MLPHead:
-    """A node head from numpy weights: two ReLU layers and a linear output (value, 3 logits); the first
-    layer's context part is folded into its bias once per decision (:meth:`set_context`), so a node
-    costs three small matrix products over its rows."""
-
-    def __init__(self, w1f, w1c, b1, w2, b2, w3, b3) -> None:
-        f32 = np.float32
-        self.w1f, self.w1c, self.b1 = (np.asarray(a, dtype=f32) for a in (w1f, w1c, b1))
-        self.w2, self.b2, self.w3, self.b3 = (np.asarray(a, dtype=f32) for a in (w2, b2, w3, b3))
-        if self.w1f.shape[1] != N_FEATURES:
-            raise ValueError(f"node head expects {self.w1f.shape[1]} features, the model gives {N_FEATURES}")
-        self.bias1 = self.b1.copy()
-        self.rows = 0
-
-    def set_context(self, context: np.ndarray | None) -> None:
-        self.bias1 = self.b1 if context is None else (self.w1c @ np.asarray(context, dtype=np.float32) + self.b1)
-
-    def evaluate(self, features: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        self.rows += len(features)
-        h = np.maximum(features @ self.w1f.T + self.bias1, 0.0)
-        h = np.maximum(h @ self.w2.T + self.b2, 0.0)
-        out = h @ self.w3.T + self.b3
-        return out[:, 0].astype(float), out[:, 1:]
