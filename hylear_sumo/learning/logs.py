@@ -104,9 +104,9 @@ def plot_curve(out: Path, title: str) -> Path:
         b3 = b.twinx()
         b3.plot(x, train["recent_return"], color="tab:gray", alpha=0.7, label="return")
         b3.set_ylabel("mean episode return")
+        b.legend(loc="upper left", fontsize=8)
     b.set_xlabel("env steps (thousands)")
     b.set_title("training (exploring)")
-    b.legend(loc="upper left", fontsize=8)
     fig.suptitle(title)
     fig.tight_layout()
     path = out / "curve.png"
