@@ -186,6 +186,7 @@ def _wait_for_updates(out: Path, timeout_s: float) -> None:
     pytest.fail(f"no checkpoint with updates within {timeout_s:.0f} s")
 
 
+@pytest.mark.slow
 def test_kill_9_mid_training_leaves_no_worker_and_resume_goes_on(tmp_path):
     out = tmp_path / "run"
     args = CLI + ["train", "a2c-cadrl-p", "--out", str(out), "--hours", "1", "--checkpoint-every", "0.02",
@@ -220,6 +221,7 @@ def test_kill_9_mid_training_leaves_no_worker_and_resume_goes_on(tmp_path):
     assert again.returncode == 2 and "--resume" in again.stderr
 
 
+@pytest.mark.slow
 def test_bench_stores_rows_with_the_checkpoint_hash(tmp_path):
     method = "a2c-cadrl-p"
     weights = _checkpoint(tmp_path)

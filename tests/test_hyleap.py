@@ -12,8 +12,10 @@ import numpy as np
 import pytest
 import torch
 
+from hylear_sumo.actions import ACCELERATE, BRAKE, MAINTAIN
 from hylear_sumo.agents import make_agent
 from hylear_sumo.agents.hyleap import HyLEAPAgent
+from hylear_sumo.geometry import Polyline
 from hylear_sumo.learning.checkpoint import read_meta, save_checkpoint
 from hylear_sumo.learning.hyleap import (
     HyLEAP,
@@ -37,10 +39,9 @@ from hylear_sumo.pomdp.learned import (
     learned_bounds,
     node_features,
 )
-from hylear_sumo.pomdp.model import ACCELERATE, BRAKE, MAINTAIN, ModelParams, SpeedModel, rows_for
+from hylear_sumo.pomdp.model import ModelParams, SpeedModel, rows_for
 from hylear_sumo.runner.episode import run_episode
 from hylear_sumo.scenarios.scenes import Scene
-from hylear_sumo.sim.geometry import Polyline
 
 CLI = [sys.executable, "-m", "hylear_sumo.cli.main"]
 FAST = {"K": 30, "trials": 4}
@@ -209,6 +210,7 @@ def test_checkpoint_round_trip_with_weights_only_loading(tmp_path):
     assert mine.evaluate(x)[1] == pytest.approx(logits.numpy(), abs=1e-5)
 
 
+@pytest.mark.slow
 def test_bench_with_hyleap_stores_rows_with_the_checkpoint_hash(tmp_path):
     cfg = HyLEAPConfig()
     weights = tmp_path / "hyleap.pt"

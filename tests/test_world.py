@@ -9,11 +9,11 @@ import pytest
 from hylear_sumo import config
 from hylear_sumo.agents import make_agent
 from hylear_sumo.agents.base import Decision
+from hylear_sumo.geometry import Polyline
 from hylear_sumo.runner.episode import run_episode
 from hylear_sumo.scenarios.catalogue import SCENARIOS
 from hylear_sumo.scenarios.scenes import Scene, split_scenes
 from hylear_sumo.sim.ego import EgoKinematics
-from hylear_sumo.sim.geometry import Polyline
 from hylear_sumo.sim.network import committed_matches_fresh_build
 
 
@@ -37,7 +37,7 @@ def test_braking_from_the_limit_stops_in_19_3_m():
     path = Polyline(np.array([[0.0, 0.0], [100.0, 0.0]]))
     ego = EgoKinematics(0.0, 0.0, 0.0, config.SPEED_LIMIT)
     while ego.speed > 0.0:
-        ego.step(config.BRAKE, path)
+        ego.step(config.BRAKE_ACCEL, path)
     assert ego.x == pytest.approx(19.3, abs=0.2)
 
 
@@ -76,11 +76,19 @@ def test_same_scene_and_seed_give_identical_traces(session):
 
 
 def test_constant_crashes_into_the_crossing_pedestrian_and_ttc_does_not(session):
-    scene = Scene("01", ped_speed=2.0, trigger=40.0)
+    scene = Scene("01", ped_speed=2.0, trigger=35.0)
     constant = run_episode(scene, make_agent("constant"), session).metrics
     ttc = run_episode(scene, make_agent("ttc"), session).metrics
     assert constant.crash and constant.crash_with == "ped0" and constant.impact_speed > 10.0
     assert not ttc.crash and ttc.goal
+
+
+def test_a_pedestrian_walking_into_the_side_between_two_samples_is_a_crash(session):
+    """At 2 m/s the pedestrian of 01 walks into the flank of the ttc ego, which passes at 10 m/s: no
+    sample shows an overlap (5 cm clearance at the closest), the swept check finds the contact."""
+    m = run_episode(Scene("01", ped_speed=2.0, trigger=40.0), make_agent("ttc"), session).metrics
+    assert m.crash and m.crash_with == "ped0" and not m.goal
+    assert 0.0 < m.min_ped_distance < 0.1 and m.impact_speed > 5.0
 
 
 def test_constant_reaches_the_goal_when_nobody_crosses(session):
@@ -174,7 +182,7 @@ def test_ego_on_the_sidewalk_is_not_a_crash_but_off_road_is(session):
 
 def _reference_checks(x, y, h, v, xy, vel):
     """The definitions of benchmark.md section 6, written plainly, one pedestrian at a time."""
-    from hylear_sumo.sim.geometry import disc_box_distance, ray_box_entry_time, to_local
+    from hylear_sumo.geometry import disc_box_distance, ray_box_entry_time, to_local
 
     L, W, r = config.EGO_LENGTH, config.EGO_WIDTH, config.PEDESTRIAN_RADIUS
     fx, fy = to_local(xy[:, 0], xy[:, 1], x, y, h)

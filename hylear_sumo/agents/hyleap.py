@@ -17,12 +17,13 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from hylear_sumo.agents.base import Decision, EpisodeContext
+from hylear_sumo.agents.base import AgentError, Decision
 from hylear_sumo.agents.despot import DespotAgent
 from hylear_sumo.observation.encoder import ObservationEncoder, ObservationFeed, ObservationSpec
 from hylear_sumo.pomdp.despot import Despot
 from hylear_sumo.pomdp.learned import learned_bounds, node_features
 from hylear_sumo.pomdp.model import rows_for
+from hylear_sumo.sim.context import EpisodeContext
 from hylear_sumo.sim.world import WorldState
 
 VERSION = "1"
@@ -35,8 +36,6 @@ class HyLEAPAgent(DespotAgent):
 
     def __init__(self, cfg, net, path: str = "astar", options: dict | None = None, *, record: bool = False,
                  loaded=None) -> None:  # fmt: skip
-        from hylear_sumo.agents import AgentError
-
         super().__init__("hyleap", path, {"discount": cfg.gamma, **(options or {})})
         if cfg.context_period % self.options["period"]:
             raise AgentError(f"hyleap: option period must divide the network's context period ({cfg.context_period})")

@@ -436,9 +436,9 @@ class _LastState:
 def play_episode(agent, session, scene, seed: int = 0):
     """``run_episode``'s episode (the same control loop), also returning the final world state (a
     recording agent's last reward): (trace, metrics dict, final state)."""
-    from hylear_sumo.agents.base import EpisodeContext
     from hylear_sumo.metrics.episode import episode_metrics
     from hylear_sumo.runner.episode import Trace, drive
+    from hylear_sumo.sim.context import EpisodeContext
 
     state = session.reset(scene)
     ctx = EpisodeContext(scene=scene, scenario=session.scenario, seed=int(seed), network=session.world.network,

@@ -24,6 +24,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from hylear_sumo import config
+from hylear_sumo.actions import N_ACTIONS
+from hylear_sumo.geometry import Polyline
 from hylear_sumo.observation.image import (
     OBSERVATION_IMAGE,
     BirdsEyeRenderer,
@@ -31,7 +33,6 @@ from hylear_sumo.observation.image import (
     Predictor,
     constant_velocity_prediction,
 )
-from hylear_sumo.sim.geometry import Polyline
 from hylear_sumo.sim.network import RoadMap
 from hylear_sumo.sim.world import WorldState
 
@@ -39,7 +40,6 @@ from hylear_sumo.sim.world import WorldState
 OBSERVATION_PARTS = ("image", "vector")
 #: Parts an observation may hold besides: ``pedestrians``, the CADRL-style features of A2C-CADRL-p.
 EXTRA_PARTS = ("pedestrians",)
-N_ACTIONS = len(config.ACTION_ACCELERATIONS)
 VECTOR_SIZE = 2 + N_ACTIONS
 #: Bounds of the vector part: last reward (a crash at the limit earns -1.1 plus shaping), speed, one-hot.
 VECTOR_LOW = np.array([-2.0, 0.0] + [0.0] * N_ACTIONS, dtype=np.float32)

@@ -27,12 +27,11 @@ import numpy as np
 
 from hylear_sumo import config
 from hylear_sumo.planning.settings import DEFAULT, PlannerConfig
-from hylear_sumo.sim.network import ROAD, SIDEWALK, Network, _fill_polygon, _lane_polygons, build_road_map
+from hylear_sumo.sim.network import ROAD, SIDEWALK, Network, build_road_map, fill_polygon, lane_polygons
 from hylear_sumo.sim.world import WorldState
 
 #: Footprint classes of the static layer (worst class under the ego's width around a cell).
 FP_EGO_LANE, FP_OTHER_ROAD, FP_SIDEWALK, FP_OFFROAD = 0, 1, 2, 3
-VARIANTS = ("normal", "relaxed", "predicted")
 HALF_WIDTH = config.EGO_WIDTH / 2.0
 
 
@@ -101,8 +100,8 @@ def build_static_layer(network: Network, route_lane_ids: tuple[str, ...], cfg: P
     ego = np.zeros_like(classes)
     for lane_id in route_lane_ids:
         lane = network.lane(lane_id)
-        for poly in _lane_polygons(lane.shape, lane.width):
-            _fill_polygon(ego, origin, res, poly, ROAD)
+        for poly in lane_polygons(lane.shape, lane.width):
+            fill_polygon(ego, origin, res, poly, ROAD)
     ego_lane = (ego == ROAD) & (classes == ROAD)
     fp = np.full(classes.shape, FP_OFFROAD, dtype=np.uint8)
     fp[classes == SIDEWALK] = FP_SIDEWALK
@@ -161,10 +160,6 @@ def box_cells(layer: StaticLayer, x: float, y: float, heading: float, half_lengt
     fy = -cx[None, :] * s + cy[:, None] * c
     rr, cc = np.nonzero((np.abs(fx) <= hl) & (np.abs(fy) <= hw))
     return (rr + r0) * nx + (cc + c0)
-
-
-def disc_cells(layer: StaticLayer, x: float, y: float, radius: float) -> np.ndarray:
-    return box_cells(layer, x, y, 0.0, radius, radius)  # a square: conservative for a disc
 
 
 @dataclass(frozen=True)
@@ -240,7 +235,6 @@ class CostMaps:
             pred = normal
         self.maps = {"normal": normal, "relaxed": relaxed, "predicted": pred}
         self.same_as_normal = {"normal": False, "relaxed": False, "predicted": pred is normal}
-        self.blocked_cells = blocked
         self.occupancy = None  # (t_enter, t_exit) flat arrays of the moving vehicles, see add_moving
 
     def add_moving(self, observation: WorldState, cfg: PlannerConfig = DEFAULT) -> None:

@@ -26,7 +26,8 @@ from typing import Protocol
 import numpy as np
 
 from hylear_sumo import config
-from hylear_sumo.pomdp.model import ACCELERATE, BRAKE, MAINTAIN, N_ACTIONS, Rows, SpeedModel
+from hylear_sumo.actions import ACCELERATE, BRAKE, MAINTAIN, N_ACTIONS
+from hylear_sumo.pomdp.model import ModelParams, Rows, SpeedModel, unique_pairs
 
 # --- pluggable parts -----------------------------------------------------------------------------------
 
@@ -168,7 +169,7 @@ def sample_scenarios(
 @dataclass(frozen=True)
 class DespotParams:
     scenarios: int = 100  # K
-    depth: int = 20  # D (model steps)
+    depth: int = ModelParams.depth  # D (model steps), at most the model's own
     lam: float = 0.001  # λ, the regularisation per action node
     xi: float = 0.95  # ξ, target gap fraction for the excess uncertainty
     budget_ms: float = 15.0  # anytime budget per decision
@@ -246,9 +247,7 @@ class Despot:
             return 0
         keys = model.observation_keys(res.rows.take(live), depth)
         # one group per (action, observation)
-        group_key = np.stack([actions[live].astype(np.uint64), keys], axis=1)
-        uniq, inverse = np.unique(group_key, axis=0, return_inverse=True)
-        inverse = inverse.reshape(-1)
+        uniq, inverse = unique_pairs(actions[live].astype(np.uint64), keys)
         child_rows = res.rows.take(live)
         cw = w[live]
         lo, up = self._bounds(model, child_rows, depth + 1)

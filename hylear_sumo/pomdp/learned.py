@@ -26,8 +26,9 @@ from typing import Protocol
 import numpy as np
 
 from hylear_sumo import config
+from hylear_sumo.actions import N_ACTIONS
 from hylear_sumo.pomdp.despot import OpenLoopLowerBound, RolloutLowerBound
-from hylear_sumo.pomdp.model import N_ACTIONS, Rows, SpeedModel
+from hylear_sumo.pomdp.model import Rows, SpeedModel
 
 #: pedestrians and vehicles in a node's features (the model holds at most ModelParams.max_peds = 3)
 FEATURE_PEDESTRIANS = 3
