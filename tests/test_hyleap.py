@@ -23,10 +23,9 @@ from hylear_sumo.learning.hyleap import (
     HyLEAPNet,
     NodeHeadMLP,
     discounted_returns,
-    pad,
-    play_episode,
 )
 from hylear_sumo.learning.policy import load_policy
+from hylear_sumo.learning.train_hyleap import pad, play_episode
 from hylear_sumo.observation.encoder import VECTOR_SIZE
 from hylear_sumo.planning.paths import PATH_SOURCES
 from hylear_sumo.pomdp.despot import Despot, DespotParams
@@ -236,8 +235,8 @@ def test_bench_with_hyleap_stores_rows_with_the_checkpoint_hash(tmp_path):
 
 @pytest.mark.slow
 def test_a_tiny_training_runs_two_rounds_and_plans_with_its_network(tmp_path):
-    from hylear_sumo.learning.hyleap import train_hyleap
     from hylear_sumo.learning.train import RunConfig
+    from hylear_sumo.learning.train_hyleap import train_hyleap
 
     cfg = HyLEAPConfig(rounds=2, episodes_per_round=2, updates_per_round=3, batch_episodes=1, collectors=1,
                        features=32, context_size=16)  # fmt: skip

@@ -33,7 +33,8 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("POMDP", ("pomdp",)),
     (
         "learned models",
-        ("learning.networks", "learning.navsac", "learning.policy", "learning.replay"),
+        ("learning.networks", "learning.navsac", "learning.a2c", "learning.hyleap", "learning.policy",
+         "learning.replay"),
     ),  # fmt: skip
     ("agents", ("agents",)),
     ("envs", ("envs",)),

@@ -134,7 +134,7 @@ def make_learned(method: str, path: str | None = None, checkpoint: str | None = 
     ``checkpoint``: a weights file (default: the shipped one); ``weights``: the expected checkpoint hash
     (the benchmark adds it to the method's identity, so that other weights are another method);
     ``options``: HyLEAP's IS-DESPOT options (as for ``is-despot-p``), none for the others."""
-    from hylear_sumo.agents import AgentError
+    from hylear_sumo.agents.base import AgentError
 
     policy = load_policy(resolve_checkpoint(method, checkpoint), ALGORITHMS[method])
     check_weights(policy, weights)

@@ -233,11 +233,11 @@ def cmd_train_learner(args) -> int:
             h = HyLEARConfig.from_dict(meta["extra_config"]["hylear"]) if args.resume else hylear_settings(args)
             result = train_hylear(out, run, cfg, h, resume=args.resume, progress=not args.no_progress)
         elif args.method == "a2c-cadrl-p":
-            from hylear_sumo.learning.a2c import train_a2c
+            from hylear_sumo.learning.train_a2c import train_a2c
 
             result = train_a2c(out, run, cfg, resume=args.resume, progress=not args.no_progress)
         elif args.method == "hyleap":
-            from hylear_sumo.learning.hyleap import train_hyleap
+            from hylear_sumo.learning.train_hyleap import train_hyleap
 
             result = train_hyleap(out, run, cfg, resume=args.resume, progress=not args.no_progress)
         else:

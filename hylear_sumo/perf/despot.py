@@ -51,7 +51,8 @@ def record_states(scenes=PERF_SCENES, max_per_scene: int = 150) -> list:
     return out
 
 
-def _stats(ms: list[float]) -> dict:
+def latency_stats(ms: list[float]) -> dict:
+    """n, mean, p50, p95 and max of a list of milliseconds (n 0 for none)."""
     a = np.asarray(ms)
     if not a.size:
         return {"n": 0}
@@ -84,7 +85,7 @@ def measure_despot(states: list | None = None, **options) -> dict:
     out = {"states": len(states), "scenes": [s.key for s in PERF_SCENES], "K": desc["K"], "D": desc["D"],
            "budget_ms": desc["budget_ms"], "trial_cap": desc["trials"] or None}  # fmt: skip
     for key, t in timings.items():
-        out[key] = {"search": _stats(t["search"]), "all": _stats(t["search"] + t["skip"]),
+        out[key] = {"search": latency_stats(t["search"]), "all": latency_stats(t["search"] + t["skip"]),
                     "mean_trials": round(float(np.mean(t["trials"])), 2) if t["trials"] else 0.0}  # fmt: skip
     out["python"] = platform.python_version()
     out["machine"] = platform.machine()

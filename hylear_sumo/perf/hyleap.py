@@ -13,7 +13,7 @@ import platform
 import time
 
 from hylear_sumo.agents import make_agent
-from hylear_sumo.perf.despot import PERF_SCENES, _stats, record_states
+from hylear_sumo.perf.despot import PERF_SCENES, latency_stats, record_states
 
 
 class _Timed:
@@ -64,7 +64,7 @@ def measure_hyleap(checkpoint: str, states: list | None = None, **options) -> di
         lo, up = timers[key]
         n = max(nodes[key], 1)
         out["methods"][key] = {
-            "search": _stats(ms[key]),
+            "search": latency_stats(ms[key]),
             "nodes_per_search": round(nodes[key] / max(searches[key], 1), 1),
             "rows_per_node": round(up.rows / n, 1),
             "upper_us_per_node": round(up.seconds / n * 1e6, 1),
