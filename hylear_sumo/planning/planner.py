@@ -262,8 +262,9 @@ class HybridPlanner:
 
     def hold_point(self, observation: WorldState, standing_only: bool = False) -> float:
         """Route arc where the ego should hold when every path is blocked: ``hold_gap`` before the first
-        cell of its lane blocked by a vehicle (only standing ones with ``standing_only``; the goal
-        when nothing blocks it)."""
+        cell of its lane blocked by a vehicle, and its front ``hold_gap_pedestrian`` before the disc of a
+        visible pedestrian in its lane, whichever comes first (the goal when nothing blocks it). With
+        ``standing_only``: standing vehicles only, no pedestrians."""
         e = observation.ego
         a = observation.actors
         g = HALF_WIDTH + self.cfg.margin_vehicle
