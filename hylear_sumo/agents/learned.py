@@ -67,14 +67,18 @@ class PolicyAgent:
             obs = self.encoder.encode()
             if self.observations is not None:
                 self.observations.append(obs)
-            with torch.inference_mode():
-                decided = self.policy.net.greedy(obs)
+            decided = self.choose(obs)
         else:
             decided = self._action
         self._action = decided
         self.feed.acted(decided)
         self._steps += 1
         return Decision(decided, path=plan.path, info=plan.trace_info())
+
+    def choose(self, obs: dict) -> int:
+        """The policy's greedy action on a decision step's observation."""
+        with torch.inference_mode():
+            return self.policy.net.greedy(obs)
 
 
 class RecurrentPolicyAgent(PolicyAgent):
@@ -93,22 +97,11 @@ class RecurrentPolicyAgent(PolicyAgent):
         super().reset(context)
         self.state = None
 
-    def act(self, observation: WorldState) -> Decision:
-        plan = self.paths.plan(observation)
-        self.feed.see(observation, plan.path)
-        if self._steps % self.period == 0:
-            obs = self.encoder.encode()
-            if self.observations is not None:
-                self.observations.append(obs)
-            with torch.inference_mode():
-                logits, _, self.state = self.policy.net.step(obs, self.state)
-            decided = int(logits.argmax())
-        else:
-            decided = self._action
-        self._action = decided
-        self.feed.acted(decided)
-        self._steps += 1
-        return Decision(decided, path=plan.path, info=plan.trace_info())
+    def choose(self, obs: dict) -> int:
+        """The greedy action; the LSTM steps once per decision."""
+        with torch.inference_mode():
+            logits, _, self.state = self.policy.net.step(obs, self.state)
+        return int(logits.argmax())
 
 
 def resolve_checkpoint(method: str, checkpoint: str | Path | None) -> Path:

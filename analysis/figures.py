@@ -1,0 +1,40 @@
+"""The figures of docs/results.md from committed results files, as PNGs (the notebook shows the same ones).
+
+    python analysis/figures.py [--results results/test] [--out docs/figures]
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+from hylear_sumo.metrics.figures import car_speed_curves, crash_heatmaps, scenario_bars  # noqa: E402
+from hylear_sumo.metrics.table import common_scenes, load_episodes, per_scenario  # noqa: E402
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--results", default="results/test", help="results files, folders or globs, comma-separated")
+    parser.add_argument("--out", type=Path, default=Path("docs/figures"))
+    parser.add_argument("--split", default=None)
+    args = parser.parse_args()
+    episodes, left_out = common_scenes(load_episodes(split=args.split, results=args.results.split(",")))
+    methods = sorted(episodes["method_label"].unique())
+    args.out.mkdir(parents=True, exist_ok=True)
+    figures = {"scenario_bars": scenario_bars(per_scenario(episodes)),
+               "crash_heatmaps": crash_heatmaps(episodes, methods),
+               "car_speed": car_speed_curves(episodes, methods)}  # fmt: skip
+    for name, fig in figures.items():
+        if fig is not None:
+            fig.savefig(args.out / f"{name}.png", dpi=80)
+            print(args.out / f"{name}.png")
+    if left_out:
+        print(f"{left_out} episodes on scenes not every method ran left out")
+
+
+if __name__ == "__main__":
+    main()
