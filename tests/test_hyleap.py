@@ -28,7 +28,7 @@ from hylear_sumo.learning.policy import load_policy
 from hylear_sumo.learning.train_hyleap import pad, play_episode
 from hylear_sumo.observation.encoder import VECTOR_SIZE
 from hylear_sumo.planning.paths import PATH_SOURCES
-from hylear_sumo.pomdp.despot import Despot, DespotParams
+from hylear_sumo.pomdp.despot import Despot, DespotParams, OpenLoopLowerBound
 from hylear_sumo.pomdp.learned import (
     EGO_FEATURES,
     N_FEATURES,
@@ -106,22 +106,46 @@ def test_a_network_that_values_one_action_makes_the_search_choose_it(favoured):
     assert result.action_lower[favoured] - result.action_lower[ACCELERATE] == pytest.approx(0.98 * 0.3, abs=0.01)
 
 
+def _braking_rollout(model, rows, steps: int, depth: int):
+    """By hand: ``steps`` braking model steps from ``rows`` at ``depth``: (rewards, discount, end rows)."""
+    total, disc, cur = np.zeros(len(rows)), 1.0, rows
+    for j in range(steps):
+        res = model.step(cur, np.full(len(rows), BRAKE), depth + j)
+        assert not res.terminal.any()
+        total += disc * res.reward
+        disc *= model.gamma
+        cur = res.rows
+    return total, disc, cur
+
+
 def test_the_learned_rollout_follows_the_heads_policy_and_ends_with_its_value():
     model = _model(depth=8)
     rows = rows_for(10, 0.0, 8.0, ACCELERATE)
     head = _head(constant=0.2, logits=(0.0, 0.0, 5.0))  # always brake; value 0.2
     upper = LearnedUpperBound(NodeEvaluator(head))
-    got = LearnedLowerBound(upper, rollout_steps=3, profiles=False).value(model, rows, 2)
-    total, disc, cur = np.zeros(10), 1.0, rows
-    for j in range(3):  # by hand: three braking steps, then the learned value
-        res = model.step(cur, np.full(10, BRAKE), 2 + j)
-        total += disc * res.reward
-        disc *= model.gamma
-        cur = res.rows
+    got = LearnedLowerBound(upper, rollout_steps=3, profiles=False, leaf="value").value(model, rows, 2)
+    total, disc, cur = _braking_rollout(model, rows, 3, 2)  # three braking steps, then the learned value
     expected = total + disc * np.minimum(0.2, model.optimistic_value(cur.s, cur.v))
-    assert got == pytest.approx(expected)
-    both = LearnedLowerBound(upper, rollout_steps=3, profiles=True).value(model, rows, 2)
+    assert got.shape == (10, 1) and got[:, 0] == pytest.approx(expected)
+    both = LearnedLowerBound(upper, rollout_steps=3, profiles=True, leaf="value").value(model, rows, 2)
     assert both.shape == (10, 7) and both[:, -1] == pytest.approx(expected)  # 6 open-loop profiles + the rollout
+
+
+def test_by_default_the_open_loop_profiles_take_over_after_the_learned_rollout():
+    """The default lower bound stays the value of policies: the learned policy for rollout_steps, then
+    each open-loop profile; an optimistic head value (here 5, cut to the time-to-goal value) never
+    enters it."""
+    model = _model(depth=8)
+    rows = rows_for(10, 0.0, 8.0, ACCELERATE)
+    upper = LearnedUpperBound(NodeEvaluator(_head(constant=5.0, logits=(0.0, 0.0, 5.0))))
+    got = LearnedLowerBound(upper, rollout_steps=3, profiles=True).value(model, rows, 2)
+    total, disc, cur = _braking_rollout(model, rows, 3, 2)
+    tails = OpenLoopLowerBound().value(model, cur, 5)  # (10, 6) from where the rollout ended
+    assert got.shape == (10, 12)
+    assert got[:, :6] == pytest.approx(OpenLoopLowerBound().value(model, rows, 2))
+    assert got[:, 6:] == pytest.approx(total[:, None] + disc * tails)
+    with pytest.raises(ValueError, match="rollout leaf"):
+        LearnedLowerBound(upper, rollout_steps=3, leaf="guess")
 
 
 def test_an_upper_bound_below_the_lower_bound_is_repaired():

@@ -26,7 +26,7 @@ from hylear_sumo.pomdp.model import rows_for
 from hylear_sumo.sim.context import EpisodeContext
 from hylear_sumo.sim.world import WorldState
 
-VERSION = "1"
+VERSION = "2"
 
 
 class HyLEAPAgent(DespotAgent):
@@ -46,7 +46,8 @@ class HyLEAPAgent(DespotAgent):
         self.head = None
         if net is not None:
             self.head = net.node_head()
-            lower, self.upper = learned_bounds(self.head, cfg.rollout_steps, cfg.profiles, cfg.value_margin)
+            lower, self.upper = learned_bounds(self.head, cfg.rollout_steps, cfg.profiles, cfg.value_margin,
+                                               cfg.rollout_leaf)
             self.despot = Despot(self.search_params, lower=lower, upper=self.upper)
 
     def describe(self) -> dict:

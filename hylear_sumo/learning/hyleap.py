@@ -15,9 +15,10 @@ The network, in two parts that run at different rates:
 
 How the search uses it (:mod:`hylear_sumo.pomdp.learned`): a new node's upper bound is the head's
 value, cut to the optimistic time-to-goal value and kept at least the node's lower bound; its lower
-bound is the best of IS-DESPOT's open-loop profiles and a rollout of the head's greedy policy for
-``rollout_steps`` model steps ended with the head's value. Without a network (``net=None``) the agent
-is IS-DESPOT-p itself: the same code with the default bounds.
+bound is the best of IS-DESPOT's open-loop profiles and of rollouts of the head's greedy policy for
+``rollout_steps`` model steps, after which each open-loop profile takes over (so it stays a lower
+bound). Without a network (``net=None``) the agent is IS-DESPOT-p itself: the same code with the
+default bounds.
 
 Training, from the planner's own episodes, in ``rounds``: collect episodes with the current planner
 (round 0: the default bounds), then train on everything collected so far, then plan with the new
@@ -85,6 +86,10 @@ class HyLEAPConfig:
     rollout_steps: int = 3
     """Model steps of the learned-policy rollout in a new node's lower bound (then the learned value):
     each costs a model step and a head evaluation over the node's rows (docs/learning.md measures it)."""
+    rollout_leaf: str = "profiles"
+    """What ends the learned rollout in a lower bound: ``profiles`` (IS-DESPOT's open-loop profiles take
+    over, so it stays a lower bound) or ``value`` (the learned value: optimistic where the head is;
+    docs/learning.md, "HyLEAP's lower bound")."""
     profiles: bool = True
     """Whether a node's lower bound also takes IS-DESPOT's open-loop profiles (the best counts)."""
     value_margin: float = 0.0
@@ -128,6 +133,7 @@ class HyLEAPConfig:
             "context_size": self.context_size >= 1,
             "head_hidden": self.head_hidden >= 1,
             "rollout_steps": self.rollout_steps >= 0,
+            "rollout_leaf": self.rollout_leaf in ("profiles", "value"),
             "policy_temperature": self.policy_temperature > 0,
             "learning_rate": self.learning_rate > 0,
             "value_coef": self.value_coef >= 0,

@@ -85,6 +85,8 @@ class RolloutLowerBound:
     """The default policy's discounted return to the horizon, plus the optimistic value at the leaf.
 
     The rows advance together; rows that end (crash, goal) drop out. ``max_steps`` caps the rollout.
+    A ``leaf`` may give several values per row (m, P), one per policy that takes over after the
+    rollout (e.g. the open-loop profiles): the result is then (n, P), one column per such policy.
     """
 
     def __init__(self, policy: DefaultPolicy | None = None, leaf: UpperBound | None = None,
@@ -113,7 +115,12 @@ class RolloutLowerBound:
             cur = res.rows.take(keep)
             disc *= model.gamma
         if len(alive):
-            total[alive] += disc * self.leaf.value(model, cur, depth + steps)
+            tail = self.leaf.value(model, cur, depth + steps)
+            if tail.ndim == 2:
+                out = np.repeat(total[:, None], tail.shape[1], axis=1)
+                out[alive] += disc * tail
+                return out
+            total[alive] += disc * tail
         return total
 
 

@@ -16,7 +16,10 @@ features, so the search stays vectorised over rows (no per-row or per-node Pytho
   rows cut down to the optimistic value is counted in ``clipped_share``.
 - :class:`LearnedPolicy`: the head's greedy action per row, the rollouts' default policy.
 - :class:`LearnedLowerBound`: the best (per node) of IS-DESPOT's open-loop profiles and a rollout of
-  the learned policy for ``rollout_steps`` model steps, ended with the learned value.
+  the learned policy for ``rollout_steps`` model steps, after which the open-loop profiles take over
+  (``leaf="profiles"``, the default: every column is then the value of a policy, so the bound stays a
+  lower bound) or the learned value ends it (``leaf="value"``: no lower bound, the value may be
+  optimistic, and the root's action is chosen by the lower bounds).
 """
 
 from __future__ import annotations
@@ -155,23 +158,34 @@ class LearnedPolicy:
         return np.asarray(logits).argmax(axis=1)
 
 
-class LearnedLowerBound:
-    """Per row, the values of IS-DESPOT's open-loop profiles (unless ``profiles`` is off) and of a rollout
-    of the learned policy for ``rollout_steps`` model steps ended with ``leaf`` (the learned upper
-    bound); each node takes the best of them, as the search does for any set of alternative policies."""
+#: what ends the learned policy's rollout in a lower bound (see the module docstring)
+ROLLOUT_LEAVES = ("profiles", "value")
 
-    def __init__(self, leaf: LearnedUpperBound, rollout_steps: int, profiles: bool = True) -> None:
-        self.rollout = RolloutLowerBound(LearnedPolicy(leaf.evaluator), leaf=leaf, max_steps=rollout_steps)
+
+class LearnedLowerBound:
+    """Per row, the values of IS-DESPOT's open-loop profiles (unless ``profiles`` is off) and of rollouts
+    of the learned policy for ``rollout_steps`` model steps, each continued by one open-loop profile
+    (``leaf="profiles"``) or ended with the learned value (``leaf="value"``); each node takes the best
+    column, as the search does for any set of alternative policies."""
+
+    def __init__(self, upper: LearnedUpperBound, rollout_steps: int, profiles: bool = True,
+                 leaf: str = "profiles") -> None:  # fmt: skip
+        if leaf not in ROLLOUT_LEAVES:
+            raise ValueError(f"rollout leaf must be one of {ROLLOUT_LEAVES}, not {leaf!r}")
+        tail = OpenLoopLowerBound() if leaf == "profiles" else upper
+        self.rollout = RolloutLowerBound(LearnedPolicy(upper.evaluator), leaf=tail, max_steps=rollout_steps)
         self.profiles = OpenLoopLowerBound() if profiles else None
 
     def value(self, model: SpeedModel, rows: Rows, depth: int) -> np.ndarray:
         learned = self.rollout.value(model, rows, depth)
+        learned = learned[:, None] if learned.ndim == 1 else learned
         if self.profiles is None:
             return learned
-        return np.concatenate([self.profiles.value(model, rows, depth), learned[:, None]], axis=1)
+        return np.concatenate([self.profiles.value(model, rows, depth), learned], axis=1)
 
 
-def learned_bounds(head: NodeHead, rollout_steps: int, profiles: bool = True, margin: float = 0.0):
+def learned_bounds(head: NodeHead, rollout_steps: int, profiles: bool = True, margin: float = 0.0,
+                   leaf: str = "profiles"):  # fmt: skip
     """(lower, upper) bounds of a head for :class:`~hylear_sumo.pomdp.despot.Despot`, sharing one evaluator."""
     upper = LearnedUpperBound(NodeEvaluator(head), margin)
-    return LearnedLowerBound(upper, rollout_steps, profiles), upper
+    return LearnedLowerBound(upper, rollout_steps, profiles, leaf), upper
