@@ -234,7 +234,11 @@ def test_paired_claims_on_constructed_methods():
     rows = []
     for i in range(60):
         for method, crash in (("hylear", i < 2), ("is-despot-p", i < 14), ("navsac-p", i % 3 == 0 and i < 3)):
-            rows.append({"method": method, "options": "{}", "method_label": method, "scene_key": f"0{1 + i % 3}/k{i}",
+            # a learned method from its shipped weights is labelled with their hash: claims find it by name
+            learned = method == "navsac-p"
+            rows.append({"method": method, "options": '{"weights":"abc"}' if learned else "{}",
+                         "method_label": "navsac-p:weights=abc" if learned else method,
+                         "scene_key": f"0{1 + i % 3}/k{i}",
                          "scenario": f"0{1 + i % 3}", "seed": 0, "status": "ok", "crash": crash,
                          "near_miss": False, "goal": not crash, "ttg": 10.0, "duration": 10.0, "steps": 200,
                          "jerk": 1.0, "comfort": 2.0 if method == "hylear" else 1.0,

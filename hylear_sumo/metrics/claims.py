@@ -18,6 +18,7 @@ A comparison whose methods have no results is ``not testable``.
 
 from __future__ import annotations
 
+import json
 import math
 from dataclasses import asdict, dataclass
 
@@ -89,8 +90,25 @@ def paired_frame(df: pd.DataFrame, a: str, b: str) -> pd.DataFrame:
     return left.merge(right, on=["scene_key", "seed"], suffixes=("_a", "_b"))
 
 
+def resolve_label(df: pd.DataFrame, method: str) -> str | None:
+    """The row label a claim's method stands for: the label itself; else, for a method name, its only
+    label in ``df``, or the label of its default options (a learned method's shipped weights, whose
+    options name only the weights' hash); None where absent or ambiguous."""
+    labels = df["method_label"]
+    if (labels == method).any():
+        return method
+    own = df[df["method"] == method]
+    names = sorted(set(own["method_label"]))
+    if len(names) == 1:
+        return names[0]
+    default = own["options"].map(lambda o: o == "{}" or set(json.loads(o)) == {"weights"})
+    names = sorted(set(own.loc[default, "method_label"]))
+    return names[0] if len(names) == 1 else None
+
+
 def _matches(df: pd.DataFrame, method: str) -> pd.Series:
-    return (df["method_label"] == method) | ((df["method"] == method) & (df["options"] == "{}"))
+    label = resolve_label(df, method)
+    return df["method_label"] == label if label is not None else pd.Series(False, index=df.index)
 
 
 def _present(df: pd.DataFrame, method: str) -> bool:
@@ -164,8 +182,9 @@ def paper_claims(df: pd.DataFrame, per_scenario: bool = True, table: pd.DataFram
             found += (
                 [_missing(claim, f"{h} vs {s}", missing)] if missing else compare_crashes(df, h, s, claim, per_scenario)
             )
-    others = [m for m in sorted(set(df["method_label"])) if m != HYLEAR]
-    has_hylear = _present(df, HYLEAR)
+    hylear = resolve_label(df, HYLEAR)
+    others = [m for m in sorted(set(df["method_label"])) if m != hylear]
+    has_hylear = hylear is not None
     if table is None:
         table = table1(df)
     t = table.set_index("method")
@@ -174,9 +193,9 @@ def paper_claims(df: pd.DataFrame, per_scenario: bool = True, table: pd.DataFram
         found.append(_missing(claim, HYLEAR, [HYLEAR]))
     else:
         si = t["SI"].astype(int)
-        best_other = si.drop(HYLEAR).max() if len(si) > 1 else None
-        verdict = ("not testable" if best_other is None else "supported" if si[HYLEAR] > best_other
-                   else "contradicted" if si[HYLEAR] < best_other else "not supported (tie)")  # fmt: skip
+        best_other = si.drop(hylear).max() if len(si) > 1 else None
+        verdict = ("not testable" if best_other is None else "supported" if si[hylear] > best_other
+                   else "contradicted" if si[hylear] < best_other else "not supported (tie)")  # fmt: skip
         text = ", ".join(f"{m} {int(v)}" for m, v in si.sort_values(ascending=False).items())
         found.append(Finding(claim, HYLEAR, "all", verdict, None, None, None, None, f"SI (no test): {text}"))
     claim = "HyLEAR has the best comfort"
@@ -186,7 +205,8 @@ def paper_claims(df: pd.DataFrame, per_scenario: bool = True, table: pd.DataFram
             break
         found.append(_compare_values(df, HYLEAR, other, "comfort", True, claim))
     claim = "HyLEAR trains fastest of the learners"
-    learners = {m: t.loc[m, "training_time_s"] for m in LEARNERS if m in t.index}
+    labels = {m: resolve_label(df, m) for m in LEARNERS}
+    learners = {m: t.loc[labels[m], "training_time_s"] for m in LEARNERS if labels[m] in t.index}
     known = {m: v for m, v in learners.items() if v is not None and np.isfinite(v)}
     if HYLEAR not in known or len(known) < 2:
         need = [m for m in LEARNERS if m not in known]
