@@ -251,7 +251,7 @@ def test_paired_claims_on_constructed_methods():
     assert f.loc[(safer, "hylear vs is-despot-p", "all"), "verdict"] == "supported"  # 2 vs 14 of 60
     assert f.loc[(safer, "hylear vs navsac-p", "all"), "verdict"] == "not significant"  # 2 vs 1
     assert f.loc[(safer, "hyleap vs is-despot-p", "all"), "verdict"] == "not testable"
-    assert f.loc[("HyLEAR has the best comfort", "hylear vs navsac-p", "all"), "verdict"] == "supported"
+    assert f.loc[("HyLEAR has the best comfort", "hylear vs navsac-p:weights=abc", "all"), "verdict"] == "supported"
     assert f.loc[("HyLEAR trains fastest of the learners", "hylear", "all"), "verdict"] == "supported"
     assert (
         f.loc[("HyLEAR decides far faster than the planners", "hylear vs is-despot-p", "all"), "verdict"] == "supported"
