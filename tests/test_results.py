@@ -272,3 +272,16 @@ def test_unique_pairs_is_numpys_row_unique():
         ref, inv = np.unique(np.stack([a, b], axis=1), axis=0, return_inverse=True)
         got, got_inv = unique_pairs(a, b)
         assert np.array_equal(got, ref) and np.array_equal(got_inv, inv.reshape(-1)) and got.dtype == ref.dtype
+
+
+def test_the_papers_row_stands_beside_a_learned_method_run_from_its_weights():
+    from hylear_sumo.metrics.paper import beside, paper_method
+
+    assert paper_method("navsac-p:weights=abc") == "navsac-p" and paper_method("is-despot-p") == "is-despot-p"
+    assert paper_method("ttc:path=hybrid") == "ttc:path=hybrid"
+    assert paper_method("hylear:checkpoint=x.pt;weights=abc") == "hylear:checkpoint=x.pt;weights=abc"
+    ours = pd.DataFrame([{"method": "navsac-p:weights=abc", "SI": 3, "crash_pct": 8.0, "near_miss_pct": 3.0,
+                          "ttg": 13.0, "comfort": 2.0, "exec_ms": 1.5}])  # fmt: skip
+    side = beside(ours).set_index("method")
+    assert side.loc["navsac-p:weights=abc", "crash_pct (paper)"] == pytest.approx(21.44)
+    assert "navsac-p" not in side.index and "hylear" in side.index  # matched once; the paper's others stay

@@ -26,17 +26,26 @@ def paper_table() -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def paper_method(label: str) -> str:
+    """The paper's row a label of ours stands for: the method itself, or a learned method run from
+    given weights only (``navsac-p:weights=…``); a label with other options has no paper row."""
+    name, _, options = label.partition(":")
+    return name if not options or (options.startswith("weights=") and ";" not in options) else label
+
+
 def beside(ours: pd.DataFrame) -> pd.DataFrame:
     """Our Table 1 (``metrics.table.table1``) and the paper's, side by side for the methods of either."""
     mine = ours.set_index("method")
     paper = paper_table().set_index("method")
+    matched = {paper_method(m) for m in mine.index} & set(paper.index)
     rows = []
-    for m in list(dict.fromkeys([*mine.index, *paper.index])):
+    for m in list(dict.fromkeys([*mine.index, *(p for p in paper.index if p not in matched)])):
+        key = paper_method(m) if m in mine.index else m
         r = {"method": m}
         for col, ours_col in (("SI", "SI"), ("crash_pct", "crash_pct"), ("near_miss_pct", "near_miss_pct"),
                               ("ttg", "ttg"), ("comfort", "comfort"), ("exec_ms", "exec_ms")):  # fmt: skip
             r[f"{col} (ours)"] = mine.loc[m, ours_col] if m in mine.index else None
-            r[f"{col} (paper)"] = paper.loc[m, col] if m in paper.index else None
+            r[f"{col} (paper)"] = paper.loc[key, col] if key in paper.index else None
         rows.append(r)
     return pd.DataFrame(rows)
 
