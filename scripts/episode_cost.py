@@ -2,12 +2,14 @@
 of the benchmark's perceived risk and the swept crash check in it (docs/benchmarks.md).
 
 constant and ttc on every 5th quick-split scene (103), is-despot-p on the middle scene of each
-scenario (12); one JSON line per method.
+scenario (12); one JSON line per method. Methods named on the command line run instead, each on the
+middle scene of each scenario.
 
-    PYTHONPATH=. python scripts/episode_cost.py
+    PYTHONPATH=. python scripts/episode_cost.py [METHOD ...]
 """
 
 import json
+import sys
 import time
 
 import numpy as np
@@ -43,7 +45,10 @@ quick = split_scenes("quick")
 by = {}
 for sc in quick:
     by.setdefault(sc.scenario, []).append(sc)
-plan = [("constant", quick[::5]), ("ttc", quick[::5]), ("is-despot-p", [g[len(g) // 2] for g in by.values()])]
+middle = [g[len(g) // 2] for g in by.values()]
+plan = [("constant", quick[::5]), ("ttc", quick[::5]), ("is-despot-p", middle)]
+if sys.argv[1:]:
+    plan = [(name, middle) for name in sys.argv[1:]]
 s = Session()
 run_episode(quick[0], make_agent("constant"), s)  # warm the layouts
 for name, scenes in plan:
