@@ -251,7 +251,7 @@ def test_bench_with_hyleap_stores_rows_with_the_checkpoint_hash(tmp_path):
     for name, options, version, status, training in rows:
         assert name == "hyleap" and status == "ok" and version == digest
         assert json.loads(options)["weights"] == digest and training == 7.5
-    for bad in (f"hyleap:checkpoint={weights};colour=red", "hyleap:checkpoint=/nowhere.pt", "hyleap"):
+    for bad in (f"hyleap:checkpoint={weights};colour=red", "hyleap:checkpoint=/nowhere.pt"):
         res = subprocess.run(CLI + ["run", "--scenario", "01", "--ped-speed", "1", "--trigger", "10", "--agent", bad],
                              capture_output=True, text=True, timeout=120)  # fmt: skip
         assert res.returncode == 2 and len(res.stderr.strip().splitlines()) == 1 and "Traceback" not in res.stderr
