@@ -179,6 +179,10 @@ class DespotAgent:
     def act(self, observation: WorldState) -> Decision:
         return self.decide(observation, self.paths.plan(observation))
 
+    def decide_next_step(self) -> None:
+        """Search at the next step whatever the decision period (``perf`` times every recorded state)."""
+        self._last_decision_step = -(10**9)
+
     def decide(self, observation: WorldState, plan) -> Decision:
         """The speed action on ``plan`` (this step's plan of the path source). The decision's model, its
         pedestrians and the search's result stay in ``last_model``, ``last_peds`` and ``last_search``

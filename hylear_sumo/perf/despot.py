@@ -60,27 +60,33 @@ def latency_stats(ms: list[float]) -> dict:
             "p95_ms": round(float(np.percentile(a, 95)), 3), "max_ms": round(float(a.max()), 3)}  # fmt: skip
 
 
+def replay(states: list, agents: dict):
+    """Every recorded (context, observation) through every agent in turn, interleaved so that all see
+    the same machine, each made to decide on every state: yields (key, decision, elapsed ms)."""
+    contexts = {}
+    clock = time.perf_counter
+    for ctx, obs in states:
+        for key, agent in agents.items():
+            if contexts.get(key) is not ctx:
+                agent.reset(ctx)
+                contexts[key] = ctx
+            agent.decide_next_step()
+            t0 = clock()
+            decision = agent.act(obs)
+            yield key, decision, (clock() - t0) * 1e3
+
+
 def measure_despot(states: list | None = None, **options) -> dict:
     states = states if states is not None else record_states()
     agents = {"is": make_agent("is-despot-p", path="lane", **options),
               "no_is": make_agent("is-despot-p", path="lane", **{**options, "is": False})}  # fmt: skip
     timings = {k: {"search": [], "skip": [], "trials": []} for k in agents}
-    contexts = {}
-    clock = time.perf_counter
-    for ctx, obs in states:  # interleaved: both see the same machine
-        for key, agent in agents.items():
-            if contexts.get(key) is not ctx:
-                agent.reset(ctx)
-                contexts[key] = ctx
-            agent._last_decision_step = -(10**9)  # decide on every recorded state
-            t0 = clock()
-            d = agent.act(obs)
-            ms = (clock() - t0) * 1e3
-            if "despot_trials" in d.info:
-                timings[key]["search"].append(ms)
-                timings[key]["trials"].append(d.info["despot_trials"])
-            else:
-                timings[key]["skip"].append(ms)
+    for key, d, ms in replay(states, agents):
+        if "despot_trials" in d.info:
+            timings[key]["search"].append(ms)
+            timings[key]["trials"].append(d.info["despot_trials"])
+        else:
+            timings[key]["skip"].append(ms)
     desc = agents["is"].describe()["options"]
     out = {"states": len(states), "scenes": [s.key for s in PERF_SCENES], "K": desc["K"], "D": desc["D"],
            "budget_ms": desc["budget_ms"], "trial_cap": desc["trials"] or None}  # fmt: skip

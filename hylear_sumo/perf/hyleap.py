@@ -13,7 +13,7 @@ import platform
 import time
 
 from hylear_sumo.agents import make_agent
-from hylear_sumo.perf.despot import PERF_SCENES, latency_stats, record_states
+from hylear_sumo.perf.despot import PERF_SCENES, latency_stats, record_states, replay
 
 
 class _Timed:
@@ -43,21 +43,11 @@ def measure_hyleap(checkpoint: str, states: list | None = None, **options) -> di
     ms = {k: [] for k in agents}
     nodes = {k: 0 for k in agents}
     searches = {k: 0 for k in agents}
-    contexts = {}
-    clock = time.perf_counter
-    for ctx, obs in states:  # interleaved: both see the same machine
-        for key, agent in agents.items():
-            if contexts.get(key) is not ctx:
-                agent.reset(ctx)
-                contexts[key] = ctx
-            agent._last_decision_step = -(10**9)  # decide on every recorded state
-            t0 = clock()
-            d = agent.act(obs)
-            elapsed = (clock() - t0) * 1e3
-            if "despot_trials" in d.info:
-                ms[key].append(elapsed)
-                nodes[key] += int(d.info["despot_nodes"])
-                searches[key] += 1
+    for key, d, elapsed in replay(states, agents):
+        if "despot_trials" in d.info:
+            ms[key].append(elapsed)
+            nodes[key] += int(d.info["despot_nodes"])
+            searches[key] += 1
     out = {"states": len(states), "scenes": [s.key for s in PERF_SCENES], "checkpoint": str(checkpoint),
            "options": agents["hyleap"].describe()["options"], "methods": {}}  # fmt: skip
     for key in agents:
