@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import os
 import signal
-import sqlite3
 import subprocess
 import sys
 import time
@@ -14,6 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+from training_helpers import bench_rows
 
 from hylear_sumo.agents.learned import RecurrentPolicyAgent
 from hylear_sumo.envs import CTSEnv
@@ -226,13 +226,7 @@ def test_bench_stores_rows_with_the_checkpoint_hash(tmp_path):
     method = "a2c-cadrl-p"
     weights = _checkpoint(tmp_path)
     digest = read_meta(weights)["checkpoint_hash"]
-    store = tmp_path / "s.sqlite"
-    out = subprocess.run(CLI + ["bench", "--methods", f"{method}:checkpoint={weights}", "--scenarios", "01,04",
-                                "--max-scenes", "1", "--workers", "1", "--store", str(store), "--no-progress"],
-                         capture_output=True, text=True, timeout=600)  # fmt: skip
-    assert out.returncode == 0, out.stderr[-2000:]
-    with sqlite3.connect(store) as db:
-        rows = db.execute("SELECT method, options, method_version, status, training_time_s FROM episodes").fetchall()
+    rows = bench_rows(f"{method}:checkpoint={weights}", tmp_path / "s.sqlite")
     assert len(rows) == 2
     for name, options, version, status, training in rows:
         assert name == method and status == "ok" and version == digest

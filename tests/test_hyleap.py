@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import json
 import math
-import sqlite3
 import subprocess
 import sys
 
 import numpy as np
 import pytest
 import torch
+from training_helpers import bench_rows
 
 from hylear_sumo.actions import ACCELERATE, BRAKE, MAINTAIN
 from hylear_sumo.agents import make_agent
@@ -240,13 +240,7 @@ def test_bench_with_hyleap_stores_rows_with_the_checkpoint_hash(tmp_path):
     meta = {"algorithm": "hyleap", "method": "hyleap", "config": cfg.to_dict(), "training_time_s": 7.5}
     save_checkpoint(weights, HyLEAP(cfg).policy_state_dict(), meta)
     digest = read_meta(weights)["checkpoint_hash"]
-    store = tmp_path / "s.sqlite"
-    out = subprocess.run(CLI + ["bench", "--methods", f"hyleap:checkpoint={weights};K=30", "--scenarios", "01,04",
-                                "--max-scenes", "1", "--workers", "1", "--store", str(store), "--no-progress"],
-                         capture_output=True, text=True, timeout=600)  # fmt: skip
-    assert out.returncode == 0, out.stderr[-2000:]
-    with sqlite3.connect(store) as db:
-        rows = db.execute("SELECT method, options, method_version, status, training_time_s FROM episodes").fetchall()
+    rows = bench_rows(f"hyleap:checkpoint={weights};K=30", tmp_path / "s.sqlite")
     assert len(rows) == 2
     for name, options, version, status, training in rows:
         assert name == "hyleap" and status == "ok" and version == digest

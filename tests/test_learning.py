@@ -6,7 +6,6 @@ import hashlib
 import json
 import os
 import signal
-import sqlite3
 import subprocess
 import sys
 from dataclasses import dataclass
@@ -16,7 +15,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 import torch
-from training_helpers import small_training_args, wait_for_checkpoint_with_updates
+from training_helpers import bench_rows, small_training_args, wait_for_checkpoint_with_updates
 
 from hylear_sumo.actions import ACCELERATE, BRAKE
 from hylear_sumo.agents.learned import PolicyAgent
@@ -279,12 +278,7 @@ def test_bench_with_a_learned_method_stores_rows_that_carry_the_checkpoint_hash(
     weights = _policy_file(tmp_path, favour=ACCELERATE)
     digest = read_meta(weights)["checkpoint_hash"]
     store = tmp_path / "s.sqlite"
-    out = subprocess.run(CLI + ["bench", "--methods", f"{method}:checkpoint={weights}", "--scenarios", "01,04",
-                                "--max-scenes", "1", "--workers", "1", "--store", str(store), "--no-progress"],
-                         capture_output=True, text=True, timeout=300)  # fmt: skip
-    assert out.returncode == 0, out.stderr[-2000:]
-    with sqlite3.connect(store) as db:
-        rows = db.execute("SELECT method, options, method_version, status, training_time_s FROM episodes").fetchall()
+    rows = bench_rows(f"{method}:checkpoint={weights}", store)
     assert len(rows) == 2
     for name, options, version, status, training in rows:
         assert name == method and status == "ok" and version == digest

@@ -29,3 +29,19 @@ def wait_for_checkpoint_with_updates(out, timeout_s: float) -> None:
             pass
         time.sleep(0.5)
     pytest.fail(f"no checkpoint with updates within {timeout_s:.0f} s")
+
+
+def bench_rows(methods: str, store, scenarios: str = "01,04", *extra: str) -> list[tuple]:
+    """``bench`` of ``methods`` on one scene of each of ``scenarios`` (one worker) into ``store``; the
+    stored (method, options, method_version, status, training_time_s) rows. Fails the test on a
+    non-zero exit."""
+    import sqlite3
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "hylear_sumo.cli.main", "bench", "--methods", methods,
+                          "--scenarios", scenarios, "--max-scenes", "1", "--workers", "1", "--store", str(store),
+                          "--no-progress", *extra], capture_output=True, text=True, timeout=600)  # fmt: skip
+    assert out.returncode == 0, out.stderr[-2000:]
+    with sqlite3.connect(store) as db:
+        return db.execute("SELECT method, options, method_version, status, training_time_s FROM episodes").fetchall()
