@@ -27,35 +27,26 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import asdict, dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 import torch
 import torch.nn.functional as F
 from torch import nn
 
-from hylear_sumo.learning.networks import ImageVectorTrunk
+from hylear_sumo.learning.networks import ImageConfig, ImageVectorTrunk
 from hylear_sumo.observation.encoder import CADRL_PEDESTRIANS, N_ACTIONS, PEDESTRIAN_FEATURES, VECTOR_SIZE
-from hylear_sumo.observation.image import LEARNER_IMAGE, ImageSpec
 
 OBSERVATION = ("image", "vector", "pedestrians")
 LOSS_COLUMNS = ("policy_loss", "value_loss", "entropy", "advantage_abs", "value_mean", "grad_norm")
 
 
 @dataclass(frozen=True)
-class A2CConfig:
+class A2CConfig(ImageConfig):
     """Every hyperparameter of A2C-CADRL-p (docs/learning.md says why)."""
 
-    image_height: int = LEARNER_IMAGE.height
-    """Observation image height, px (the learners' 48 x 48 crop at 0.8 m/px)."""
-    image_width: int = LEARNER_IMAGE.width
-    """Observation image width, px."""
-    image_resolution: float = LEARNER_IMAGE.resolution
-    """Metres per pixel of the observation image."""
-    image_ego_row: int = LEARNER_IMAGE.ego_row
-    """Image row of the ego's centre."""
-    image_ped_radius: float = LEARNER_IMAGE.ped_draw_radius
-    """Smallest radius a pedestrian is drawn with, m."""
+    KIND = "A2C hyperparameters"
+
     decision_period: int = 5
     """Simulation steps (0.05 s each) per decision: 0.25 s, as NavSAC-p."""
     gamma: float = 0.98
@@ -106,32 +97,10 @@ class A2CConfig:
             "image_height": self.image_height >= 36,
             "image_width": self.image_width >= 36,
         }
-        bad = [k for k, ok in checks.items() if not ok]
-        if bad:
-            raise ValueError(f"A2CConfig: out of range: {', '.join(f'{k}={getattr(self, k)!r}' for k in bad)}")
+        self.check_ranges(checks)
         p = self.initial_probabilities
         if len(p) != N_ACTIONS or min(p) <= 0 or not math.isclose(sum(p), 1.0, abs_tol=1e-6):
             raise ValueError(f"A2CConfig: initial_probabilities must be {N_ACTIONS} positive probabilities, got {p}")
-
-    @property
-    def image(self) -> ImageSpec:
-        return ImageSpec(height=self.image_height, width=self.image_width, resolution=self.image_resolution,
-                         ego_row=self.image_ego_row, ped_draw_radius=self.image_ped_radius)  # fmt: skip
-
-    def to_dict(self) -> dict:
-        d = asdict(self)
-        d["initial_probabilities"] = list(self.initial_probabilities)
-        return d
-
-    @classmethod
-    def from_dict(cls, data: dict) -> A2CConfig:
-        unknown = sorted(set(data) - {f.name for f in fields(cls)})
-        if unknown:
-            raise ValueError(f"unknown A2C hyperparameters: {', '.join(unknown)}")
-        d = dict(data)
-        if "initial_probabilities" in d:
-            d["initial_probabilities"] = tuple(d["initial_probabilities"])
-        return cls(**d)
 
 
 class A2CNet(nn.Module):

@@ -40,16 +40,15 @@ Episodes are collected, and validation episodes driven, in ``collectors`` worker
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 import torch
 import torch.nn.functional as F
 from torch import nn
 
-from hylear_sumo.learning.networks import ImageVectorTrunk
+from hylear_sumo.learning.networks import ImageConfig, ImageVectorTrunk
 from hylear_sumo.observation.encoder import N_ACTIONS, VECTOR_SIZE
-from hylear_sumo.observation.image import LEARNER_IMAGE, ImageSpec
 from hylear_sumo.pomdp.learned import N_FEATURES
 
 LOSS_COLUMNS = ("value_loss", "policy_kl", "holdout_value_loss", "holdout_policy_kl", "value_mean")
@@ -59,19 +58,11 @@ HOLDOUT_PERIOD = 50
 
 
 @dataclass(frozen=True)
-class HyLEAPConfig:
+class HyLEAPConfig(ImageConfig):
     """Every setting of HyLEAP's network and training (docs/learning.md says why)."""
 
-    image_height: int = LEARNER_IMAGE.height
-    """Observation image height, px (the learners' 48 x 48 crop at 0.8 m/px)."""
-    image_width: int = LEARNER_IMAGE.width
-    """Observation image width, px."""
-    image_resolution: float = LEARNER_IMAGE.resolution
-    """Metres per pixel of the observation image."""
-    image_ego_row: int = LEARNER_IMAGE.ego_row
-    """Image row of the ego's centre."""
-    image_ped_radius: float = LEARNER_IMAGE.ped_draw_radius
-    """Smallest radius a pedestrian is drawn with, m."""
+    KIND = "HyLEAP settings"
+
     context_period: int = 5
     """Simulation steps between two context updates (and training samples): 5 = the model's 0.25 s
     step. The planner itself decides every step, as is-despot-p."""
@@ -151,29 +142,12 @@ class HyLEAPConfig:
             "image_height": self.image_height >= 36,
             "image_width": self.image_width >= 36,
         }
-        bad = [k for k, ok in checks.items() if not ok]
-        if bad:
-            raise ValueError(f"HyLEAPConfig: out of range: {', '.join(f'{k}={getattr(self, k)!r}' for k in bad)}")
-
-    @property
-    def image(self) -> ImageSpec:
-        return ImageSpec(height=self.image_height, width=self.image_width, resolution=self.image_resolution,
-                         ego_row=self.image_ego_row, ped_draw_radius=self.image_ped_radius)  # fmt: skip
+        self.check_ranges(checks)
 
     @property
     def decision_period(self) -> int:
         """Steps per training sample (the learned methods' common name for it)."""
         return self.context_period
-
-    def to_dict(self) -> dict:
-        return asdict(self)
-
-    @classmethod
-    def from_dict(cls, data: dict) -> HyLEAPConfig:
-        unknown = sorted(set(data) - {f.name for f in fields(cls)})
-        if unknown:
-            raise ValueError(f"unknown HyLEAP settings: {', '.join(unknown)}")
-        return cls(**data)
 
 
 class NodeHeadMLP:

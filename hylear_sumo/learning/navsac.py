@@ -21,32 +21,23 @@ from __future__ import annotations
 
 import copy
 import math
-from dataclasses import asdict, dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 import torch
 import torch.nn.functional as F
 from torch import nn
 
-from hylear_sumo.learning.networks import Head, ImageVectorTrunk
+from hylear_sumo.learning.networks import Head, ImageConfig, ImageVectorTrunk
 from hylear_sumo.observation.encoder import N_ACTIONS, VECTOR_SIZE
-from hylear_sumo.observation.image import LEARNER_IMAGE, ImageSpec
 
 
 @dataclass(frozen=True)
-class NavSACConfig:
+class NavSACConfig(ImageConfig):
     """Every hyperparameter of NavSAC. Defaults are this project's (docs/learning.md says why)."""
 
-    image_height: int = LEARNER_IMAGE.height
-    """Observation image height, px (the learners' 48 x 48 crop at 0.8 m/px)."""
-    image_width: int = LEARNER_IMAGE.width
-    """Observation image width, px."""
-    image_resolution: float = LEARNER_IMAGE.resolution
-    """Metres per pixel of the observation image."""
-    image_ego_row: int = LEARNER_IMAGE.ego_row
-    """Image row of the ego's centre (rows above it show the road ahead)."""
-    image_ped_radius: float = LEARNER_IMAGE.ped_draw_radius
-    """Smallest radius a pedestrian is drawn with, m."""
+    KIND = "NavSAC hyperparameters"
+
     decision_period: int = 5
     """Simulation steps (0.05 s each) per decision: 5 = 0.25 s, IS-DESPOT's model step."""
     gamma: float = 0.98
@@ -109,33 +100,10 @@ class NavSACConfig:
             "imitation_weight": self.imitation_weight >= 0,
             "threads": self.threads >= 1,
         }
-        bad = [k for k, ok in checks.items() if not ok]
-        if bad:
-            raise ValueError(f"NavSACConfig: out of range: {', '.join(f'{k}={getattr(self, k)!r}' for k in bad)}")
+        self.check_ranges(checks)
         p = self.warmup_probabilities
         if len(p) != N_ACTIONS or min(p) < 0 or not math.isclose(sum(p), 1.0, abs_tol=1e-6):
             raise ValueError(f"NavSACConfig: warmup_probabilities must be {N_ACTIONS} probabilities, got {p}")
-
-    @property
-    def image(self) -> ImageSpec:
-        return ImageSpec(height=self.image_height, width=self.image_width, resolution=self.image_resolution,
-                         ego_row=self.image_ego_row, ped_draw_radius=self.image_ped_radius)  # fmt: skip
-
-    def to_dict(self) -> dict:
-        d = asdict(self)
-        d["warmup_probabilities"] = list(self.warmup_probabilities)
-        return d
-
-    @classmethod
-    def from_dict(cls, data: dict) -> NavSACConfig:
-        known = {f.name for f in fields(cls)}
-        unknown = sorted(set(data) - known)
-        if unknown:
-            raise ValueError(f"unknown NavSAC hyperparameters: {', '.join(unknown)}")
-        d = dict(data)
-        if "warmup_probabilities" in d:
-            d["warmup_probabilities"] = tuple(d["warmup_probabilities"])
-        return cls(**d)
 
 
 class NavSACPolicy(nn.Module):
