@@ -18,9 +18,14 @@ The losses, over the valid steps of a batch of whole episodes (means over steps)
 * critic         ``½ (G_t − V(s_t))²``, weighted by ``value_coef``;
 * entropy bonus  ``−entropy_coef · H(π(· | h_t))``.
 
-Rollouts: whole episodes, collected in ``collectors`` processes (:mod:`~hylear_sumo.learning.workers`)
-with the current weights, ``episodes_per_update`` of them per update (synchronous A2C: every episode
-of an update comes from the weights being updated).
+Rollouts (synchronous A2C, Mnih et al. 2016): each of ``collectors`` processes
+(:mod:`~hylear_sumo.learning.workers`) drives its own episode and hands over the next
+``rollout_decisions`` decisions of it (fewer where the episode ends) with the weights being updated;
+one update per round, over every collector's segment; the episodes go on across updates, the LSTM
+from the state it had at the segment's start (zero at an episode's start), a segment's last
+observation bootstraps its returns as a truncation does. ``rollout_decisions = 0`` is the first
+design, kept for comparison: ``episodes_per_update`` whole episodes per update (one update per about
+280 decisions; it did not learn to brake in 0.5 h, docs/learning.md).
 """
 
 from __future__ import annotations
@@ -72,8 +77,11 @@ class A2CConfig(ImageConfig):
     """The actor's output bias starts at the log of these (accelerate / maintain / brake): a uniform
     policy's mean acceleration is negative, so the first episodes would stand at the start and never
     meet a pedestrian (NavSAC's warm-up lesson, docs/learning.md)."""
+    rollout_decisions: int = 16
+    """Decisions of every collector's episode per update (the n of the n-step return by default); 0:
+    whole episodes instead, ``episodes_per_update`` of them."""
     episodes_per_update: int = 4
-    """Whole episodes per update, all collected with the weights being updated."""
+    """Whole episodes per update, where ``rollout_decisions`` is 0."""
     collectors: int = 2
     """Processes that collect the episodes (each its own libsumo)."""
     threads: int = 1
@@ -91,6 +99,7 @@ class A2CConfig(ImageConfig):
             "features": self.features >= 1,
             "pedestrian_hidden": self.pedestrian_hidden >= 1,
             "lstm_hidden": self.lstm_hidden >= 1,
+            "rollout_decisions": self.rollout_decisions >= 0,
             "episodes_per_update": self.episodes_per_update >= 1,
             "collectors": self.collectors >= 1,
             "threads": self.threads >= 1,
@@ -184,12 +193,16 @@ class A2C:
         self.updates = 0
 
     def update(self, batch: dict) -> dict[str, float]:
-        """One update on a padded batch of whole episodes (:func:`pad_episodes`)."""
+        """One update on a padded batch of episodes or segments (:func:`pad_episodes`); a batch with
+        ``h0`` and ``c0`` (B, lstm_hidden) starts the LSTM from them (segments), else from zero."""
         cfg = self.cfg
         image, vector = torch.from_numpy(batch["image"]), torch.from_numpy(batch["vector"])
         peds = torch.from_numpy(batch["pedestrians"])
         action, lengths = torch.from_numpy(batch["action"]), torch.from_numpy(batch["length"])
-        logits, values, _ = self.net(image, vector, peds)  # (B, T + 1, 3), (B, T + 1)
+        state = None
+        if "h0" in batch:
+            state = (torch.from_numpy(batch["h0"])[None], torch.from_numpy(batch["c0"])[None])
+        logits, values, _ = self.net(image, vector, peds, state)  # (B, T + 1, 3), (B, T + 1)
         t = action.shape[1]
         g, advantage = returns_and_advantages(batch["reward"], values.detach(), lengths, batch["terminal"], cfg.gamma,
                                               cfg.n_steps)  # fmt: skip
@@ -228,8 +241,9 @@ class A2C:
 
 
 def pad_episodes(episodes: Sequence[dict]) -> dict:
-    """A batch of whole episodes, padded to the longest: observations (B, T + 1, ...) with the final
-    observation at index T_b, actions and rewards (B, T), length (B,), terminal (B,)."""
+    """A batch of whole episodes or segments, padded to the longest: observations (B, T + 1, ...) with
+    the final observation at index T_b, actions and rewards (B, T), length (B,), terminal (B,); and the
+    LSTM states ``h0``, ``c0`` (B, H) at their starts where the segments carry them."""
     t = max(len(e["action"]) for e in episodes)
     b = len(episodes)
 
@@ -243,7 +257,8 @@ def pad_episodes(episodes: Sequence[dict]) -> dict:
     return {"image": pad("image", t + 1), "vector": pad("vector", t + 1), "pedestrians": pad("pedestrians", t + 1),
             "action": pad("action", t), "reward": pad("reward", t),
             "length": np.array([len(e["action"]) for e in episodes], dtype=np.int64),
-            "terminal": np.array([e["terminal"] for e in episodes], dtype=bool)}  # fmt: skip
+            "terminal": np.array([e["terminal"] for e in episodes], dtype=bool),
+            **({k: np.stack([e[k] for e in episodes]) for k in ("h0", "c0") if k in episodes[0]})}  # fmt: skip
 
 
 # --- acting ------------------------------------------------------------------------------------------------

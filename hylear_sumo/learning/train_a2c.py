@@ -1,6 +1,10 @@
-"""A2C-CADRL-p's training loop: whole episodes collected in worker processes with the weights being
-updated, then one update of :class:`~hylear_sumo.learning.a2c.A2C` per batch (the algorithm, its
-network and its losses are in :mod:`hylear_sumo.learning.a2c`)."""
+"""A2C-CADRL-p's training loop: every worker process drives its own episode and hands over segments of
+it with the weights being updated, one update of :class:`~hylear_sumo.learning.a2c.A2C` per round over
+every worker's segment (or, with ``rollout_decisions = 0``, whole episodes); the algorithm, its network
+and its losses are in :mod:`hylear_sumo.learning.a2c`.
+
+A validation episode resets the worker's simulation, so the training episodes in progress are dropped
+then (their segments have already been learned from; they do not count as episodes)."""
 
 from __future__ import annotations
 
@@ -22,19 +26,69 @@ def worker_setup(cfg_dict: dict, path: str) -> dict:
     cfg = A2CConfig.from_dict(cfg_dict)
     env = CTSEnv(split="train", path=path, observation=OBSERVATION, image=cfg.image,
                  decision_period=cfg.decision_period)  # fmt: skip
-    return {"cfg": cfg, "env": env, "net": A2CNet(cfg).eval(), "version": None}
+    return {"cfg": cfg, "env": env, "net": A2CNet(cfg).eval(), "version": None, "episode": None}
+
+
+def _load_weights(worker: dict, job: dict) -> None:
+    from hylear_sumo.learning.workers import from_numpy
+
+    if job["version"] != worker["version"]:
+        worker["net"].load_state_dict(from_numpy(job["weights"]))
+        worker["version"] = job["version"]
+
+
+def worker_segment(worker: dict, job: dict) -> dict:
+    """The next ``job["decisions"]`` decisions (sampled actions) of the worker's episode, fewer where it
+    ends; with ``job["new"]`` a new episode of ``job["scene"]`` first, its LSTM state zero. Returns the
+    arrays of :func:`pad_episodes` with the LSTM state at the segment's start (``h0``, ``c0``), and the
+    episode's metrics and return where it ended."""
+    t0 = time.monotonic()
+    _load_weights(worker, job)
+    env, net = worker["env"], worker["net"]
+    if job["new"]:
+        obs, _ = env.reset(seed=int(job["seed"]), options={"scene": job["scene"]})
+        zeros = torch.zeros(1, 1, worker["cfg"].lstm_hidden)
+        worker["episode"] = {"obs": obs, "state": (zeros, zeros.clone()), "return": 0.0, "step": 0,
+                             "scenario": job["scene"].scenario,
+                             "gen": torch.Generator().manual_seed(int(job["seed"]))}  # fmt: skip
+    episode = worker["episode"]
+    if episode is None:
+        raise RuntimeError("worker_segment: no episode in progress (a validation ended it); send new=True")
+    obs, state = episode["obs"], episode["state"]
+    h0, c0 = state[0][0, 0].numpy().copy(), state[1][0, 0].numpy().copy()
+    seen, actions, rewards, plan_ms = [obs], [], [], 0.0
+    terminated = truncated = False
+    for _ in range(int(job["decisions"])):
+        logits, _, state = net.step(obs, state)
+        action = int(torch.multinomial(F.softmax(logits, dim=0), 1, generator=episode["gen"]))
+        obs, reward, terminated, truncated, info = env.step(action)
+        plan_ms += env.step_plan_ms
+        actions.append(action)
+        rewards.append(reward)
+        seen.append(obs)
+        if terminated or truncated:
+            break
+    steps = int(info["step"]) - episode["step"]
+    episode.update(obs=obs, state=state, step=int(info["step"]))
+    episode["return"] += float(sum(rewards))
+    ended = terminated or truncated
+    out = {**{k: np.stack([o[k] for o in seen]) for k in OBSERVATION}, "h0": h0, "c0": c0,
+           "action": np.asarray(actions, dtype=np.int64), "reward": np.asarray(rewards, dtype=np.float32),
+           "terminal": bool(terminated), "ended": ended, "env_steps": steps, "wall_s": time.monotonic() - t0,
+           "planner_s": plan_ms / 1e3, "scenario": episode["scenario"]}  # fmt: skip
+    if ended:
+        out.update(metrics=info["metrics"], episode_return=episode["return"])
+        worker["episode"] = None
+    return out
 
 
 def worker_episode(worker: dict, job: dict) -> dict:
     """One whole episode of ``job["scene"]`` with the job's weights: sampled actions (greedy ones with
     ``job["greedy"]``), the LSTM state zero at the start. Returns the arrays of :func:`pad_episodes`,
     the metrics and the time spent."""
-    from hylear_sumo.learning.workers import from_numpy
-
     t0 = time.monotonic()
-    if job["version"] != worker["version"]:
-        worker["net"].load_state_dict(from_numpy(job["weights"]))
-        worker["version"] = job["version"]
+    _load_weights(worker, job)
+    worker["episode"] = None  # the reset below ends any training episode in progress
     env, net = worker["env"], worker["net"]
     gen = torch.Generator().manual_seed(int(job["seed"]))
     obs, _ = env.reset(seed=int(job["seed"]), options={"scene": job["scene"]})
@@ -77,33 +131,70 @@ def train_a2c(out: str | Path, run, cfg: A2CConfig | None = None, *, resume: boo
     scenes = split_scenes(run.split)
     if eval_scenes is None:
         eval_scenes = validation_scenes(run.eval_per_scenario)
-    pool = EpisodePool(cfg.collectors, worker_setup, (cfg.to_dict(), run.path))
+    # one pool per collector: a segment must go to the worker whose episode it continues
+    pools = [EpisodePool(1, worker_setup, (cfg.to_dict(), run.path)) for _ in range(cfg.collectors)]
 
-    def jobs(scene_list, greedy: bool, first_seed: int) -> list[dict]:
-        weights = to_numpy(algo.policy_state_dict()["net"])
-        return [{"scene": s, "seed": first_seed + i, "greedy": greedy, "weights": weights, "version": algo.updates}
-                for i, s in enumerate(scene_list)]  # fmt: skip
+    def weights() -> dict:
+        return to_numpy(algo.policy_state_dict()["net"])
+
+    def on_all(fn, jobs: list[dict]) -> list:
+        """``jobs`` spread over the collectors in turn; the answers in the jobs' order."""
+        futures = [pools[i % len(pools)].submit(fn, job) for i, job in enumerate(jobs)]
+        return [f.result() for f in futures]
+
+    live = [False] * cfg.collectors  # does collector w have an episode in progress?
 
     def validate() -> None:
         t0 = time.monotonic()
-        results = pool.map(worker_episode, jobs(eval_scenes, True, 10**9))
+        w = weights()
+        results = on_all(worker_episode, [{"scene": s, "seed": 10**9 + i, "greedy": True, "weights": w,
+                                           "version": algo.updates} for i, s in enumerate(eval_scenes)])  # fmt: skip
+        live[:] = [False] * cfg.collectors
         tr.record_validation(summarise([(r["scenario"], r["metrics"]) for r in results]), time.monotonic() - t0)
+
+    def draw() -> object:
+        return scenes[int(tr.rng.integers(len(scenes)))]
+
+    def segment_round() -> list[dict]:
+        """One segment of every collector's episode (a new episode where the last one ended)."""
+        w = weights()
+        jobs = []
+        for i in range(cfg.collectors):
+            job = {"decisions": cfg.rollout_decisions, "weights": w, "version": algo.updates, "new": not live[i]}
+            if not live[i]:
+                job.update(scene=draw(), seed=run.seed * 1_000_003 + c["updates"] * cfg.collectors + i)
+            jobs.append(job)
+        futures = [pools[i].submit(worker_segment, job) for i, job in enumerate(jobs)]
+        segments = [f.result() for f in futures]
+        for i, seg in enumerate(segments):
+            live[i] = not seg["ended"]
+            if seg["ended"]:
+                tr.episode_ended(seg["episode_return"], seg["metrics"]["crash"], seg["metrics"]["goal"])
+        return segments
+
+    def episode_round() -> list[dict]:
+        """``episodes_per_update`` whole episodes (the first design)."""
+        w = weights()
+        first, n = run.seed * 1_000_003 + c["episodes"], cfg.episodes_per_update
+        episodes = on_all(worker_episode, [{"scene": draw(), "seed": first + i, "greedy": False, "weights": w,
+                                            "version": algo.updates} for i in range(n)])  # fmt: skip
+        for e in episodes:
+            tr.episode_ended(e["return"], e["metrics"]["crash"], e["metrics"]["goal"])
+        return episodes
 
     wall = planner = 0.0
     try:
         while not tr.done():
             t0 = time.monotonic()
-            drawn = [scenes[int(tr.rng.integers(len(scenes)))] for _ in range(cfg.episodes_per_update)]
-            episodes = pool.map(worker_episode, jobs(drawn, False, run.seed * 1_000_003 + c["episodes"]))
+            batch = segment_round() if cfg.rollout_decisions > 0 else episode_round()
             c["time_env_s"] += time.monotonic() - t0
-            for e in episodes:
+            for e in batch:
                 c["env_steps"] += e["env_steps"]
                 c["decisions"] += len(e["action"])
-                tr.episode_ended(e["return"], e["metrics"]["crash"], e["metrics"]["goal"])
                 wall += e["wall_s"]
                 planner += e["planner_s"]
-            tr.update(1, lambda episodes=episodes: pad_episodes(episodes))
-            extra = {"episode_len": round(float(np.mean([len(e["action"]) for e in episodes])), 1),
+            tr.update(1, lambda batch=batch: pad_episodes(batch))
+            extra = {"segment_len": round(float(np.mean([len(e["action"]) for e in batch])), 1),
                      "collector_planner_share": round(planner / max(wall, 1e-9), 3)}  # fmt: skip
             tr.periodic(validate, extra)
     except KeyboardInterrupt:
@@ -111,5 +202,6 @@ def train_a2c(out: str | Path, run, cfg: A2CConfig | None = None, *, resume: boo
     try:
         result = tr.finish(validate)
     finally:
-        pool.close()
+        for pool in pools:
+            pool.close()
     return result
