@@ -27,6 +27,7 @@ from hylear_sumo.learning.a2c import (
 )
 from hylear_sumo.learning.checkpoint import load_state, read_meta, save_checkpoint
 from hylear_sumo.learning.policy import load_policy
+from hylear_sumo.learning.train_a2c import worker_segment, worker_setup
 from hylear_sumo.observation.encoder import CADRL_PEDESTRIANS, VECTOR_SIZE
 from hylear_sumo.runner.episode import run_episode
 from hylear_sumo.scenarios.scenes import Scene
@@ -155,6 +156,54 @@ def test_the_agent_sees_what_the_env_shows_and_its_lstm_starts_afresh_each_episo
     assert len(x) > 5 and x[0] > 0 and x[-1] < x[0]  # seen ahead of the ego first, then nearer (or passed)
 
 
+def _segments(worker: dict, scene: Scene, seed: int, decisions: int) -> list[dict]:
+    """One whole episode of ``scene`` as segments of ``decisions`` decisions."""
+    out = [worker_segment(worker, {"new": True, "scene": scene, "seed": seed, "decisions": decisions,
+                                   "weights": None, "version": worker["version"]})]  # fmt: skip
+    while not out[-1]["ended"]:
+        out.append(worker_segment(worker, {"new": False, "decisions": decisions, "weights": None,
+                                           "version": worker["version"]}))  # fmt: skip
+    return out
+
+
+def test_segments_continue_their_episode_and_the_lstm_starts_at_zero_each_episode():
+    cfg = SMALL
+    worker = worker_setup(cfg.to_dict(), "astar")
+    worker["version"] = 0  # the worker's own (seeded) weights act: no job carries weights
+    torch.manual_seed(5)
+    worker["net"] = A2CNet(cfg).eval()
+    scene = Scene("01", ped_speed=1.5, trigger=25.0)
+    try:
+        short = _segments(worker, scene, seed=7, decisions=4)
+        long = _segments(worker, scene, seed=7, decisions=9)
+    finally:
+        worker["env"].close()
+    assert len(short) > 3 and all(len(s["action"]) == 4 for s in short[:-1]) and 1 <= len(short[-1]["action"]) <= 4
+    # the cut does not change the episode: the same sampled actions, rewards and observations
+    for key in ("action", "reward"):
+        assert np.array_equal(np.concatenate([s[key] for s in short]), np.concatenate([s[key] for s in long]))
+    assert short[-1]["episode_return"] == pytest.approx(float(np.concatenate([s["reward"] for s in short]).sum()))
+    timing = ("exec_ms", "exec_ms_p50", "exec_ms_p95")
+    assert short[-1]["terminal"] == long[-1]["terminal"]
+    assert {k: v for k, v in short[-1]["metrics"].items() if k not in timing} == {
+        k: v for k, v in long[-1]["metrics"].items() if k not in timing}
+    # each segment starts where the last one ended, the LSTM from the state it reached there
+    assert not short[0]["h0"].any() and not short[0]["c0"].any()  # zero at the episode's start
+    stack = {k: torch.from_numpy(np.concatenate([s[k][:-1] for s in short[:2]]))[None] for k in OBSERVATION}
+    with torch.no_grad():
+        _, _, (h, c) = worker["net"](stack["image"], stack["vector"], stack["pedestrians"])
+    for a, b in zip(short, short[1:]):
+        for k in OBSERVATION:
+            assert np.array_equal(a[k][-1], b[k][0])
+    assert short[2]["h0"] == pytest.approx(h[0, 0].numpy(), abs=1e-5)
+    assert short[2]["c0"] == pytest.approx(c[0, 0].numpy(), abs=1e-5) and short[2]["h0"].any()
+    assert not long[0]["h0"].any()  # the second episode started afresh
+    # an update from the segments' start states runs (the batch carries them)
+    batch = pad_episodes(short[:3])
+    assert batch["h0"].shape == (3, cfg.lstm_hidden)
+    assert np.isfinite(list(A2C(cfg).update(batch).values())).all()
+
+
 def _children(pid: int) -> list[int]:
     out = []
     for stat in Path("/proc").glob("[0-9]*/stat"):
@@ -191,7 +240,7 @@ def test_kill_9_mid_training_leaves_no_worker_and_resume_goes_on(tmp_path):
     out = tmp_path / "run"
     args = CLI + ["train", "a2c-cadrl-p", "--out", str(out), "--hours", "1", "--checkpoint-every", "0.02",
                   "--eval-every", "600", "--eval-per-scenario", "1", "--no-progress", "--collectors", "1",
-                  "--set", "episodes_per_update=1", "--set", "features=32", "--set", "lstm_hidden=16"]  # fmt: skip
+                  "--set", "rollout_decisions=8", "--set", "features=32", "--set", "lstm_hidden=16"]  # fmt: skip
     proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, start_new_session=True)
     try:
         _wait_for_updates(out, 400)  # the pool starts and an episode runs first (minutes on a loaded machine)

@@ -59,8 +59,10 @@ class A2CConfig(ImageConfig):
     n_steps: int = 16
     """n of the n-step return: 16 decisions = 4 s, about the time from seeing a crossing pedestrian
     to meeting it."""
-    entropy_coef: float = 0.01
-    """Weight of the entropy bonus."""
+    entropy_coef: float = 0.001
+    """Weight of the entropy bonus: small, as the reward is (about 1e-3 a step but at the episode's end).
+    Atari's 0.01 (rewards of ±1 a step) kept the policy near uniform here: the entropy rose from 0.90
+    to about 1.0 of ln 3 in 0.2 h and the greedy policy never braked (docs/learning.md)."""
     value_coef: float = 0.5
     """Weight of the critic's loss."""
     learning_rate: float = 3e-4
