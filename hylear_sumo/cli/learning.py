@@ -17,7 +17,7 @@ TRAINABLE = {
     "navsac-p": "NavSAC by its own exploration on the single hybrid A* path (train split, all scenarios)",
     "hylear": "NavSAC by interposed learning from IS-DESPOT on the hybrid planner's path (collector + learner)",
     "a2c-cadrl-p": "A2C with an LSTM on the image and CADRL pedestrian features, on the single hybrid A* path "
-    "(whole episodes collected in parallel processes)",
+    "(each collector process drives its own episode, one update per 16-decision segment of each)",
     "hyleap": "HyLEAP: IS-DESPOT's learned upper bound and rollout policy, from the planner's own episodes in rounds "
     "of collect -> train (single hybrid A* path)",
 }
