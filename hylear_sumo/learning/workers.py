@@ -3,10 +3,11 @@
 On this 2-core machine a step-synchronous vector env is slower than one process
 (shared/spec/cpu-learning.md), so A2C-CADRL-p and HyLEAP hand *whole rollouts* to worker processes: a
 job is one episode, or (A2C-CADRL-p) the next segment of the episode the worker drives, with the
-weights to act with as numpy arrays; the answer its arrays. Each worker is ``spawn``ed with its own libsumo, keeps what ``setup`` built (its simulation,
-its agents) between jobs, uses one torch thread, writes SUMO's messages to the SUMO log, ignores
-SIGINT (the learner handles Ctrl-C and ends the pool), and dies with the learner (Linux's
-parent-death signal), so a kill -9 of the learner leaves no worker behind.
+weights to act with as numpy arrays; the answer its arrays. Each worker is ``spawn``ed with its own
+libsumo, keeps what ``setup`` built (its simulation, its agents) between jobs, uses one torch thread,
+writes SUMO's messages to the SUMO log, ignores SIGINT (the learner handles Ctrl-C and ends the pool),
+and dies with the learner (Linux's parent-death signal), so a kill -9 of the learner leaves no worker
+behind.
 """
 
 from __future__ import annotations
