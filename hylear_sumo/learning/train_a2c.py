@@ -37,6 +37,29 @@ def _load_weights(worker: dict, job: dict) -> None:
         worker["version"] = job["version"]
 
 
+def _drive(env, net, obs: dict, state, gen: torch.Generator | None, decisions: int | None = None) -> dict:
+    """Decisions from ``obs`` and LSTM ``state`` until the episode ends or after ``decisions`` of them:
+    actions sampled with ``gen``, greedy without. Returns the observations seen (``obs`` first), the
+    actions and rewards, the LSTM state after them, whether the episode terminated or ended (terminated
+    or truncated), the last step's ``info`` and the planner's time."""
+    seen, actions, rewards, plan_ms = [obs], [], [], 0.0
+    while decisions is None or len(actions) < decisions:
+        logits, _, state = net.step(obs, state)
+        if gen is None:
+            action = int(logits.argmax())
+        else:
+            action = int(torch.multinomial(F.softmax(logits, dim=0), 1, generator=gen))
+        obs, reward, terminated, truncated, info = env.step(action)
+        plan_ms += env.step_plan_ms
+        actions.append(action)
+        rewards.append(reward)
+        seen.append(obs)
+        if terminated or truncated:
+            break
+    return {"seen": seen, "action": actions, "reward": rewards, "state": state, "terminal": bool(terminated),
+            "ended": bool(terminated or truncated), "info": info, "planner_s": plan_ms / 1e3}  # fmt: skip
+
+
 def worker_segment(worker: dict, job: dict) -> dict:
     """The next ``job["decisions"]`` decisions (sampled actions) of the worker's episode, fewer where it
     ends; with ``job["new"]`` a new episode of ``job["scene"]`` first, its LSTM state zero. Returns the
@@ -56,28 +79,16 @@ def worker_segment(worker: dict, job: dict) -> dict:
         raise RuntimeError("worker_segment: no episode in progress (a validation ended it); send new=True")
     obs, state = episode["obs"], episode["state"]
     h0, c0 = state[0][0, 0].numpy().copy(), state[1][0, 0].numpy().copy()
-    seen, actions, rewards, plan_ms = [obs], [], [], 0.0
-    terminated = truncated = False
-    for _ in range(int(job["decisions"])):
-        logits, _, state = net.step(obs, state)
-        action = int(torch.multinomial(F.softmax(logits, dim=0), 1, generator=episode["gen"]))
-        obs, reward, terminated, truncated, info = env.step(action)
-        plan_ms += env.step_plan_ms
-        actions.append(action)
-        rewards.append(reward)
-        seen.append(obs)
-        if terminated or truncated:
-            break
-    steps = int(info["step"]) - episode["step"]
-    episode.update(obs=obs, state=state, step=int(info["step"]))
-    episode["return"] += float(sum(rewards))
-    ended = terminated or truncated
-    out = {**{k: np.stack([o[k] for o in seen]) for k in OBSERVATION}, "h0": h0, "c0": c0,
-           "action": np.asarray(actions, dtype=np.int64), "reward": np.asarray(rewards, dtype=np.float32),
-           "terminal": bool(terminated), "ended": ended, "env_steps": steps, "wall_s": time.monotonic() - t0,
-           "planner_s": plan_ms / 1e3, "scenario": episode["scenario"]}  # fmt: skip
-    if ended:
-        out.update(metrics=info["metrics"], episode_return=episode["return"])
+    d = _drive(env, net, obs, state, episode["gen"], job["decisions"])
+    step = int(d["info"]["step"])
+    out = {**{k: np.stack([o[k] for o in d["seen"]]) for k in OBSERVATION}, "h0": h0, "c0": c0,
+           "action": np.asarray(d["action"], dtype=np.int64), "reward": np.asarray(d["reward"], dtype=np.float32),
+           "terminal": d["terminal"], "ended": d["ended"], "env_steps": step - episode["step"],
+           "wall_s": time.monotonic() - t0, "planner_s": d["planner_s"], "scenario": episode["scenario"]}  # fmt: skip
+    episode.update(obs=d["seen"][-1], state=d["state"], step=step)
+    episode["return"] += float(sum(d["reward"]))
+    if d["ended"]:
+        out.update(metrics=d["info"]["metrics"], episode_return=episode["return"])
         worker["episode"] = None
     return out
 
@@ -92,27 +103,13 @@ def worker_episode(worker: dict, job: dict) -> dict:
     env, net = worker["env"], worker["net"]
     gen = torch.Generator().manual_seed(int(job["seed"]))
     obs, _ = env.reset(seed=int(job["seed"]), options={"scene": job["scene"]})
-    seen, actions, rewards, state = [obs], [], [], None
-    plan_ms = 0.0
-    while True:
-        logits, _, state = net.step(obs, state)
-        if job["greedy"]:
-            action = int(logits.argmax())
-        else:
-            action = int(torch.multinomial(F.softmax(logits, dim=0), 1, generator=gen))
-        obs, reward, terminated, truncated, info = env.step(action)
-        plan_ms += env.step_plan_ms
-        actions.append(action)
-        rewards.append(reward)
-        seen.append(obs)
-        if terminated or truncated:
-            break
-    out = {"metrics": info["metrics"], "scenario": job["scene"].scenario, "env_steps": int(info["step"]),
-           "terminal": bool(terminated), "return": float(sum(rewards)), "wall_s": time.monotonic() - t0,
-           "planner_s": plan_ms / 1e3}  # fmt: skip
+    d = _drive(env, net, obs, None, None if job["greedy"] else gen)
+    out = {"metrics": d["info"]["metrics"], "scenario": job["scene"].scenario, "env_steps": int(d["info"]["step"]),
+           "terminal": d["terminal"], "return": float(sum(d["reward"])), "wall_s": time.monotonic() - t0,
+           "planner_s": d["planner_s"]}  # fmt: skip
     if not job["greedy"]:
-        out.update({k: np.stack([o[k] for o in seen]) for k in OBSERVATION})
-        out.update(action=np.asarray(actions, dtype=np.int64), reward=np.asarray(rewards, dtype=np.float32))
+        out.update({k: np.stack([o[k] for o in d["seen"]]) for k in OBSERVATION})
+        out.update(action=np.asarray(d["action"], dtype=np.int64), reward=np.asarray(d["reward"], dtype=np.float32))
     return out
 
 
@@ -164,8 +161,7 @@ def train_a2c(out: str | Path, run, cfg: A2CConfig | None = None, *, resume: boo
             if not live[i]:
                 job.update(scene=draw(), seed=run.seed * 1_000_003 + c["updates"] * cfg.collectors + i)
             jobs.append(job)
-        futures = [pools[i].submit(worker_segment, job) for i, job in enumerate(jobs)]
-        segments = [f.result() for f in futures]
+        segments = on_all(worker_segment, jobs)  # job i to collector i
         for i, seg in enumerate(segments):
             live[i] = not seg["ended"]
             if seg["ended"]:
