@@ -12,8 +12,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-from hylear_sumo.metrics.figures import car_speed_curves, crash_heatmaps, scenario_bars  # noqa: E402
-from hylear_sumo.metrics.table import common_scenes, load_episodes, per_scenario  # noqa: E402
+from hylear_sumo.reporting.figures import car_speed_curves, crash_heatmaps, scenario_bars  # noqa: E402
+from hylear_sumo.reporting.table import common_scenes, load_episodes, per_scenario  # noqa: E402
 
 
 def main() -> None:

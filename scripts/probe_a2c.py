@@ -16,8 +16,8 @@ import torch.nn.functional as F
 from hylear_sumo.envs import CTSEnv
 from hylear_sumo.learning.a2c import OBSERVATION
 from hylear_sumo.learning.policy import DEFAULT_CHECKPOINTS, load_policy
-from hylear_sumo.learning.train import validation_scenes
 from hylear_sumo.observation.encoder import CADRL_POSITION_SCALE
+from hylear_sumo.training.run import validation_scenes
 
 
 def main() -> None:

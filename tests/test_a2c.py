@@ -16,6 +16,7 @@ import torch
 from training_helpers import bench_rows
 
 from hylear_sumo.agents.learned import RecurrentPolicyAgent
+from hylear_sumo.checkpoint import load_state, read_meta, save_checkpoint
 from hylear_sumo.envs import CTSEnv
 from hylear_sumo.learning.a2c import (
     A2C,
@@ -25,13 +26,12 @@ from hylear_sumo.learning.a2c import (
     pad_episodes,
     returns_and_advantages,
 )
-from hylear_sumo.learning.checkpoint import load_state, read_meta, save_checkpoint
 from hylear_sumo.learning.policy import load_policy
-from hylear_sumo.learning.train_a2c import worker_segment, worker_setup
 from hylear_sumo.observation.encoder import CADRL_PEDESTRIANS, VECTOR_SIZE
 from hylear_sumo.runner.episode import run_episode
 from hylear_sumo.scenarios.scenes import Scene
 from hylear_sumo.sim.session import Session
+from hylear_sumo.training.train_a2c import worker_segment, worker_setup
 
 CLI = [sys.executable, "-m", "hylear_sumo.cli.main"]
 SMALL = A2CConfig(image_height=36, image_width=36, image_ego_row=30, features=32, pedestrian_hidden=8, lstm_hidden=16)

@@ -102,9 +102,9 @@ def no_work(monkeypatch):
     def refuse(*args, **kwargs):
         raise AssertionError("work started for a bad input")
 
-    from hylear_sumo.learning import train
     from hylear_sumo.runner.executors import LocalExecutor, RayExecutor
     from hylear_sumo.sim import session
+    from hylear_sumo.training import train_navsac as train
 
     monkeypatch.setattr(session.libsumo, "start", refuse)
     monkeypatch.setattr(session.libsumo.simulation, "load", refuse)

@@ -16,7 +16,7 @@ from gymnasium.utils.env_checker import check_env
 from hylear_sumo import config
 from hylear_sumo.agents import make_agent
 from hylear_sumo.envs import ENV_ID, CTSEnv, SharedSimulationError, make_vector_env
-from hylear_sumo.envs.observation import (
+from hylear_sumo.observation.image import (
     COLOUR_EGO,
     COLOUR_PEDESTRIAN,
     COLOUR_ROAD,
@@ -24,7 +24,7 @@ from hylear_sumo.envs.observation import (
     OBSERVATION_IMAGE,
     BirdsEyeRenderer,
 )
-from hylear_sumo.envs.reward import REWARD, step_reward
+from hylear_sumo.observation.reward import REWARD, step_reward
 from hylear_sumo.planning.paths import PathSourceError
 from hylear_sumo.runner.episode import run_episode
 from hylear_sumo.scenarios.catalogue import ScenarioError

@@ -15,8 +15,8 @@ from training_helpers import bench_rows
 from hylear_sumo.actions import ACCELERATE, BRAKE, MAINTAIN
 from hylear_sumo.agents import make_agent
 from hylear_sumo.agents.hyleap import HyLEAPAgent
+from hylear_sumo.checkpoint import read_meta, save_checkpoint
 from hylear_sumo.geometry import Polyline
-from hylear_sumo.learning.checkpoint import read_meta, save_checkpoint
 from hylear_sumo.learning.hyleap import (
     HyLEAP,
     HyLEAPConfig,
@@ -25,7 +25,6 @@ from hylear_sumo.learning.hyleap import (
     discounted_returns,
 )
 from hylear_sumo.learning.policy import load_policy
-from hylear_sumo.learning.train_hyleap import pad, play_episode
 from hylear_sumo.observation.encoder import VECTOR_SIZE
 from hylear_sumo.planning.paths import PATH_SOURCES
 from hylear_sumo.pomdp.despot import Despot, DespotParams, OpenLoopLowerBound
@@ -41,6 +40,7 @@ from hylear_sumo.pomdp.learned import (
 from hylear_sumo.pomdp.model import ModelParams, SpeedModel, rows_for
 from hylear_sumo.runner.episode import run_episode
 from hylear_sumo.scenarios.scenes import Scene
+from hylear_sumo.training.train_hyleap import pad, play_episode
 
 CLI = [sys.executable, "-m", "hylear_sumo.cli.main"]
 FAST = {"K": 30, "trials": 4}
@@ -253,8 +253,8 @@ def test_bench_with_hyleap_stores_rows_with_the_checkpoint_hash(tmp_path):
 
 @pytest.mark.slow
 def test_a_tiny_training_runs_two_rounds_and_plans_with_its_network(tmp_path):
-    from hylear_sumo.learning.train import RunConfig
-    from hylear_sumo.learning.train_hyleap import train_hyleap
+    from hylear_sumo.training.run import RunConfig
+    from hylear_sumo.training.train_hyleap import train_hyleap
 
     cfg = HyLEAPConfig(rounds=2, episodes_per_round=2, updates_per_round=3, batch_episodes=1, collectors=1,
                        features=32, context_size=16)  # fmt: skip

@@ -12,8 +12,12 @@ import numpy as np
 import pytest
 from training_helpers import small_training_args, wait_for_checkpoint_with_updates
 
-from hylear_sumo.learning.checkpoint import read_meta
-from hylear_sumo.learning.hylear import (
+from hylear_sumo.checkpoint import read_meta
+from hylear_sumo.learning.navsac import NavSACConfig
+from hylear_sumo.learning.replay import ReplayBuffer
+from hylear_sumo.observation.encoder import VECTOR_SIZE
+from hylear_sumo.scenarios.scenes import Scene
+from hylear_sumo.training.train_hylear import (
     ORIGINAL_MIX,
     GivenPlan,
     HyLEARConfig,
@@ -22,10 +26,6 @@ from hylear_sumo.learning.hylear import (
     choose_action,
     stratified_sample,
 )
-from hylear_sumo.learning.navsac import NavSACConfig
-from hylear_sumo.learning.replay import ReplayBuffer
-from hylear_sumo.observation.encoder import VECTOR_SIZE
-from hylear_sumo.scenarios.scenes import Scene
 
 CLI = [sys.executable, "-m", "hylear_sumo.cli.main"]
 

@@ -15,33 +15,31 @@ from pathlib import Path
 
 PACKAGE = Path(__file__).resolve().parents[1] / "hylear_sumo"
 
-#: Lowest first. A module belongs to the layer of the longest prefix that names it or a package above it.
-#: The learning package spans two layers: the networks, the policies and their checkpoints, which the
-#: agents load, lie below the agents; the training loops, which drive the envs and the planners, above
-#: the runner. The checkpoint format (``learning.checkpoint``, config only) is on the ground floor: the
-#: planning layer's trained predictor (m2p3) is loaded through it too. Table 1 from a results store
-#: (``metrics.table``) reads the runner's store, and the claims and the paper comparison read Table 1:
-#: they report. The benchmark's perceived risk (``metrics.perceived_risk``) is the planner's risk field
-#: along the driven path, so the measures lie above the planning layer; the POMDP's reward is the env's
-#: (``observation.reward``), so the POMDP lies above the measures.
-LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
-    ("ground floor", ("config", "geometry", "actions", "gym_registration", "_gym_hook", "learning.checkpoint")),
-    ("scenarios", ("scenarios",)),
-    ("simulation", ("sim",)),
-    ("planning", ("planning",)),
-    ("measures", ("metrics", "observation")),
-    ("POMDP", ("pomdp",)),
-    (
-        "learned models",
-        ("learning.networks", "learning.navsac", "learning.a2c", "learning.hyleap", "learning.policy",
-         "learning.replay"),
-    ),  # fmt: skip
-    ("agents", ("agents",)),
-    ("envs", ("envs",)),
-    ("runner", ("runner",)),
-    ("training", ("learning",)),
-    ("reporting", ("metrics.table", "metrics.claims", "metrics.paper", "perf", "viz")),
-    ("command line", ("cli",)),
+#: Lowest first, one package a layer; the ground floor is the package's own top-level modules (config,
+#: geometry, actions, the checkpoint format, the gym registration). A module belongs to the layer of the
+#: package that holds it. The benchmark's perceived risk (``metrics.perceived_risk``) is the planner's
+#: risk field along the driven path, so the measures lie above the planning layer; the POMDP's reward is
+#: the observation's (``observation.reward``), so the POMDP lies above the observation. The learned models
+#: (``learning``), which the agents load, lie below the agents; the training loops (``training``), which
+#: drive the envs, the planners and the runner's episodes, above the runner; Table 1, the claims, the
+#: paper's table and the figures (``reporting``) read the runner's store.
+LAYERS: tuple[tuple[str, str], ...] = (
+    ("ground floor", ""),
+    ("scenarios", "scenarios"),
+    ("simulation", "sim"),
+    ("planning", "planning"),
+    ("measures", "metrics"),
+    ("observation", "observation"),
+    ("POMDP", "pomdp"),
+    ("learned models", "learning"),
+    ("agents", "agents"),
+    ("envs", "envs"),
+    ("runner", "runner"),
+    ("training", "training"),
+    ("reporting", "reporting"),
+    ("performance", "perf"),
+    ("visualisation", "viz"),
+    ("command line", "cli"),
 )
 
 
@@ -56,6 +54,8 @@ def _modules() -> dict[str, Path]:
 
 
 MODULES = _modules()
+#: the subpackages of hylear_sumo (each a layer of its own)
+PACKAGES = {m for m, p in MODULES.items() if p.name == "__init__.py" and m.count(".") == 1}
 
 
 def _target(name: str) -> str | None:
@@ -88,16 +88,13 @@ def _imports(module: str, path: Path) -> list[tuple[str, str, int]]:
 
 
 def _layer(module: str) -> int:
-    best, layer = -1, None
-    for i, (_, prefixes) in enumerate(LAYERS):
-        for p in prefixes:
-            full = f"hylear_sumo.{p}"
-            if (module == full or module.startswith(full + ".")) and len(full) > best:
-                best, layer = len(full), i
-    if layer is None and module == "hylear_sumo":
-        return 0
-    assert layer is not None, f"{module} is in no layer: add its package to LAYERS in {__file__}"
-    return layer
+    parts = module.split(".")
+    if len(parts) == 1 or (len(parts) == 2 and module not in PACKAGES):
+        return 0  # the package itself or one of its top-level modules
+    for i, (_, package) in enumerate(LAYERS):
+        if package and parts[1] == package:
+            return i
+    raise AssertionError(f"{module} is in no layer: add its package to LAYERS in {__file__}")
 
 
 EDGES = {
@@ -161,5 +158,12 @@ def test_the_rules_catch_what_they_should():
     edges = {t for t, _, _ in EDGES["hylear_sumo.cli.main"]}
     assert "hylear_sumo.cli.bench" in edges  # inside cmd_demo
     assert "hylear_sumo.config" in edges  # from hylear_sumo import config
-    policy, agent, training = "hylear_sumo.learning.policy", "hylear_sumo.agents.learned", "hylear_sumo.learning.train"
+    policy, agent, training = "hylear_sumo.learning.policy", "hylear_sumo.agents.learned", "hylear_sumo.training.run"
     assert _layer(policy) < _layer(agent) < _layer(training)
+    assert _layer("hylear_sumo.checkpoint") == _layer("hylear_sumo.config") == 0
+    assert _layer("hylear_sumo.runner.results") < _layer("hylear_sumo.reporting.table")
+
+
+def test_each_package_is_one_layer():
+    """A newcomer tells a layer from its folder: every subpackage is a layer and every layer a subpackage."""
+    assert {f"hylear_sumo.{p}" for _, p in LAYERS if p} == PACKAGES

@@ -19,16 +19,17 @@ from training_helpers import bench_rows, small_training_args, wait_for_checkpoin
 
 from hylear_sumo.actions import ACCELERATE, BRAKE
 from hylear_sumo.agents.learned import PolicyAgent
+from hylear_sumo.checkpoint import CheckpointError, load_state, read_meta, save_checkpoint
 from hylear_sumo.envs import CTSEnv
-from hylear_sumo.learning.checkpoint import CheckpointError, load_state, read_meta, save_checkpoint
 from hylear_sumo.learning.navsac import NavSAC, NavSACConfig
 from hylear_sumo.learning.policy import load_policy
 from hylear_sumo.learning.replay import ReplayBuffer
-from hylear_sumo.learning.train import RunConfig, train_navsac
 from hylear_sumo.observation.encoder import VECTOR_SIZE
 from hylear_sumo.runner.episode import run_episode
 from hylear_sumo.scenarios.scenes import Scene
 from hylear_sumo.sim.session import Session
+from hylear_sumo.training.run import RunConfig
+from hylear_sumo.training.train_navsac import train_navsac
 
 CLI = [sys.executable, "-m", "hylear_sumo.cli.main"]
 

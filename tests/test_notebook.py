@@ -8,8 +8,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from hylear_sumo.metrics.coverage import part_scenes
 from hylear_sumo.runner.results import write_results
+from hylear_sumo.scenarios.coverage import part_scenes
 from hylear_sumo.scenarios.scenes import split_scenes
 
 nbformat = pytest.importorskip("nbformat")

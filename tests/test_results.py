@@ -11,14 +11,14 @@ import pytest
 from hylear_sumo.agents import make_agent
 from hylear_sumo.cli.main import main
 from hylear_sumo.metrics import perceived_risk as pr
-from hylear_sumo.metrics.claims import binomial_two_sided, compare_crashes, mcnemar, paper_claims, sign_test
-from hylear_sumo.metrics.coverage import coverage, part_scenes
-from hylear_sumo.metrics.table import load_episodes, render
 from hylear_sumo.planning import risk as riskmod
 from hylear_sumo.planning.settings import DEFAULT
+from hylear_sumo.reporting.claims import binomial_two_sided, compare_crashes, mcnemar, paper_claims, sign_test
+from hylear_sumo.reporting.table import load_episodes, render
 from hylear_sumo.runner.episode import run_episode
 from hylear_sumo.runner.results import ResultsError, export_results, read_results, typed_frame
 from hylear_sumo.runner.store import Store
+from hylear_sumo.scenarios.coverage import coverage, part_scenes
 from hylear_sumo.scenarios.scenes import Scene, split_scenes
 from hylear_sumo.sim import safety
 from hylear_sumo.sim.world import PEDESTRIAN, VEHICLE, Actors
@@ -275,7 +275,7 @@ def test_unique_pairs_is_numpys_row_unique():
 
 
 def test_the_papers_row_stands_beside_a_learned_method_run_from_its_weights():
-    from hylear_sumo.metrics.paper import beside, paper_method
+    from hylear_sumo.reporting.paper import beside, paper_method
 
     assert paper_method("navsac-p:weights=abc") == "navsac-p" and paper_method("is-despot-p") == "is-despot-p"
     assert paper_method("ttc:path=hybrid") == "ttc:path=hybrid"

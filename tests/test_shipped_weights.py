@@ -8,7 +8,7 @@ import json
 import pytest
 from training_helpers import bench_rows
 
-from hylear_sumo.learning.checkpoint import read_meta
+from hylear_sumo.checkpoint import read_meta
 from hylear_sumo.learning.policy import DEFAULT_CHECKPOINTS
 
 

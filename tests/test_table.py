@@ -8,7 +8,7 @@ import math
 import pytest
 
 from hylear_sumo.cli.main import main
-from hylear_sumo.metrics.table import (
+from hylear_sumo.reporting.table import (
     TableError,
     effective_n,
     load_episodes,

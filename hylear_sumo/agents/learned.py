@@ -145,7 +145,7 @@ def make_learned(method: str, path: str | None = None, checkpoint: str | None = 
 
 
 def check_weights(policy: LoadedPolicy, weights: str | None) -> None:
-    from hylear_sumo.learning.checkpoint import CheckpointError
+    from hylear_sumo.checkpoint import CheckpointError
 
     if weights is not None and str(weights) != policy.checkpoint_hash:
         raise CheckpointError(f"{policy.path}: its hash is {policy.checkpoint_hash}, not the {weights} asked for")

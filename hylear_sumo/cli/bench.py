@@ -102,7 +102,7 @@ def _replay_out(text: str) -> Path:
 
 
 def _part(text: str) -> tuple[int, int]:
-    from hylear_sumo.metrics.coverage import PartError, parse_part
+    from hylear_sumo.scenarios.coverage import PartError, parse_part
 
     try:
         return parse_part(text)
@@ -123,7 +123,7 @@ def _add_source(p) -> None:
 
 def _episodes(args):
     """The episodes that ``table`` and ``claims`` read: from ``--results`` or ``--store``."""
-    from hylear_sumo.metrics.table import TableError, load_episodes
+    from hylear_sumo.reporting.table import TableError, load_episodes
     from hylear_sumo.runner.results import ResultsError
     from hylear_sumo.runner.store import StoreError
 
@@ -140,7 +140,7 @@ def select_scenes(split: str, scenarios: str | None = None, max_scenes: int | No
                   part: tuple[int, int] | None = None):  # fmt: skip
     """Scenes of ``split`` (optionally some scenarios, the stratified ``part`` (i, n), at most
     ``max_scenes`` evenly spaced per scenario)."""
-    from hylear_sumo.metrics.coverage import part_scenes
+    from hylear_sumo.scenarios.coverage import part_scenes
     from hylear_sumo.scenarios.scenes import split_scenes
 
     wanted = [s.strip() for s in scenarios.split(",") if s.strip()] if scenarios else None
@@ -163,7 +163,7 @@ def select_scenes(split: str, scenarios: str | None = None, max_scenes: int | No
 
 
 def cmd_bench(args) -> int:
-    from hylear_sumo.metrics.table import per_scenario, render
+    from hylear_sumo.reporting.table import per_scenario, render
     from hylear_sumo.runner.batch import BatchConfig, batch_frame, run_batch
     from hylear_sumo.runner.methods import MethodError, parse_methods
     from hylear_sumo.runner.store import StoreError
@@ -204,8 +204,8 @@ def cmd_bench(args) -> int:
 
 
 def cmd_table(args) -> int:
-    from hylear_sumo.metrics.coverage import coverage
-    from hylear_sumo.metrics.table import TableError, render
+    from hylear_sumo.reporting.table import TableError, render
+    from hylear_sumo.scenarios.coverage import coverage
 
     df = _episodes(args)
     try:
@@ -245,8 +245,8 @@ def cmd_export(args) -> int:
 def cmd_claims(args) -> int:
     import pandas as pd
 
-    from hylear_sumo.metrics.claims import compare_crashes, paper_claims, render_findings
-    from hylear_sumo.metrics.table import TableError
+    from hylear_sumo.reporting.claims import compare_crashes, paper_claims, render_findings
+    from hylear_sumo.reporting.table import TableError
 
     df = _episodes(args)
     per = not args.no_per_scenario
@@ -294,7 +294,7 @@ def run_demo(per_scenario: int, workers: int = 2, log_file: Path | None = None, 
              methods: str | None = None) -> int:  # fmt: skip
     """``hylear-sumo demo``: a few quick-split scenes per scenario for ``methods``, then Table 1."""
     methods = methods or DEMO_METHODS
-    from hylear_sumo.metrics.table import load_episodes, render
+    from hylear_sumo.reporting.table import load_episodes, render
     from hylear_sumo.runner.batch import BatchConfig, run_batch
     from hylear_sumo.runner.methods import parse_methods
     from hylear_sumo.sim.logs import default_log_file

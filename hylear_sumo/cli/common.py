@@ -59,7 +59,7 @@ def sumo_messages(args):
 
 def same_scene_sets(df) -> bool:
     """Whether every method of a batch frame ran the same scenes (then Table 1 is fair)."""
-    from hylear_sumo.metrics.table import TableError, check_scene_sets
+    from hylear_sumo.reporting.table import TableError, check_scene_sets
 
     try:
         check_scene_sets(df)

@@ -70,7 +70,7 @@ def hylear_settings(args):
     """The HyLEAR settings of ``train hylear``'s options."""
     from dataclasses import replace
 
-    from hylear_sumo.learning.hylear import ORIGINAL_MIX, HyLEARConfig, MixSchedule
+    from hylear_sumo.training.train_hylear import ORIGINAL_MIX, HyLEARConfig, MixSchedule
 
     mix = ORIGINAL_MIX if args.mix == "original" else MixSchedule()
     if args.anneal_steps is not None:
@@ -178,10 +178,11 @@ def _interrupt(signum, frame) -> None:
 
 
 def cmd_train_learner(args) -> int:
+    from hylear_sumo.checkpoint import CheckpointError, read_meta
     from hylear_sumo.cli.common import UsageError, sumo_messages
-    from hylear_sumo.learning.checkpoint import CheckpointError, read_meta
-    from hylear_sumo.learning.hylear import HyLEARConfig
-    from hylear_sumo.learning.train import RunConfig, train_navsac
+    from hylear_sumo.training.run import RunConfig
+    from hylear_sumo.training.train_hylear import HyLEARConfig
+    from hylear_sumo.training.train_navsac import train_navsac
 
     cls = config_class(args.method)
     out = args.out or Path("runs") / f"{args.method}-s{args.seed}"
@@ -228,16 +229,16 @@ def cmd_train_learner(args) -> int:
     signal.signal(signal.SIGINT, _interrupt)
     with sumo_messages(args):
         if args.method == "hylear":
-            from hylear_sumo.learning.hylear import train_hylear
+            from hylear_sumo.training.train_hylear import train_hylear
 
             h = HyLEARConfig.from_dict(meta["extra_config"]["hylear"]) if args.resume else hylear_settings(args)
             result = train_hylear(out, run, cfg, h, resume=args.resume, progress=not args.no_progress)
         elif args.method == "a2c-cadrl-p":
-            from hylear_sumo.learning.train_a2c import train_a2c
+            from hylear_sumo.training.train_a2c import train_a2c
 
             result = train_a2c(out, run, cfg, resume=args.resume, progress=not args.no_progress)
         elif args.method == "hyleap":
-            from hylear_sumo.learning.train_hyleap import train_hyleap
+            from hylear_sumo.training.train_hyleap import train_hyleap
 
             result = train_hyleap(out, run, cfg, resume=args.resume, progress=not args.no_progress)
         else:

@@ -192,7 +192,7 @@ def cts_gui(enabled: bool, binary: str | None = None):
 
 # --- bench --suite live -----------------------------------------------------------------------------------
 def cmd_bench_live(args) -> int:
-    from hylear_sumo.metrics.table import per_scenario, render
+    from hylear_sumo.reporting.table import per_scenario, render
     from hylear_sumo.runner.batch import BatchConfig, batch_frame, run_batch
     from hylear_sumo.runner.live import LIVE_SPLIT, live_scenes
     from hylear_sumo.runner.methods import MethodError, parse_methods

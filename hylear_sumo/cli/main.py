@@ -226,9 +226,9 @@ def _one_line(exc: BaseException) -> str:
 def main(argv: list[str] | None = None) -> int:
     from hylear_sumo.agents import AgentError
     from hylear_sumo.agents.options import OptionError
-    from hylear_sumo.learning.checkpoint import CheckpointError
-    from hylear_sumo.metrics.table import TableError
+    from hylear_sumo.checkpoint import CheckpointError
     from hylear_sumo.planning.paths import PathSourceError
+    from hylear_sumo.reporting.table import TableError
     from hylear_sumo.runner.executors import ExecutorError
     from hylear_sumo.runner.methods import MethodError
     from hylear_sumo.runner.store import StoreError

@@ -35,7 +35,7 @@ batch of whole episodes:
   is optimal) the target is the taken action.
 
 Episodes are collected, and validation episodes driven, in ``collectors`` worker processes
-(:mod:`~hylear_sumo.learning.workers`); the learner trains in this process.
+(:mod:`~hylear_sumo.training.workers`); the learner trains in this process.
 """
 
 from __future__ import annotations
@@ -314,7 +314,7 @@ class HyLEAP:
 
 # --- acting ------------------------------------------------------------------------------------------------
 def load_acting(meta: dict, state: dict, path) -> tuple[HyLEAPConfig, HyLEAPNet]:
-    from hylear_sumo.learning.checkpoint import CheckpointError, load_into
+    from hylear_sumo.checkpoint import CheckpointError, load_into
 
     try:
         cfg = HyLEAPConfig.from_dict(meta["config"])

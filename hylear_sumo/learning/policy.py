@@ -7,7 +7,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from hylear_sumo import config
-from hylear_sumo.learning.checkpoint import CheckpointError, load_into, load_state, read_meta
+from hylear_sumo.checkpoint import CheckpointError, load_into, load_state, read_meta
 
 #: The shipped weights of each learned method (committed with their training log and curve).
 WEIGHTS_DIR = config.PACKAGE_DIR / "learning" / "weights"

@@ -28,9 +28,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from hylear_sumo import config
+from hylear_sumo.geometry import Polyline
 from hylear_sumo.planning import risk as riskmod
 from hylear_sumo.planning.settings import DEFAULT, PlannerConfig
-from hylear_sumo.sim.geometry import Polyline
 from hylear_sumo.sim.world import Actors
 
 #: Entries (rows x objects x path samples) of one padded block of rows scored together: bounds its

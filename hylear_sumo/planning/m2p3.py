@@ -230,7 +230,7 @@ def _read(path: Path, keys: tuple[str, ...]) -> dict:
     naming the file) for one that is missing, truncated, corrupt or of something else."""
     import torch
 
-    from hylear_sumo.learning.checkpoint import CheckpointError
+    from hylear_sumo.checkpoint import CheckpointError
 
     if not Path(path).is_file():
         raise CheckpointError(f"{path}: no such weights file")
@@ -246,7 +246,7 @@ def _read(path: Path, keys: tuple[str, ...]) -> dict:
 
 
 def _fit(module, state, path: Path, what: str) -> None:
-    from hylear_sumo.learning.checkpoint import CheckpointError
+    from hylear_sumo.checkpoint import CheckpointError
 
     try:
         module.load_state_dict(state)
@@ -256,7 +256,7 @@ def _fit(module, state, path: Path, what: str) -> None:
 
 
 def _resume(ckpt: Path, model, opt) -> tuple[int, list[float]]:
-    from hylear_sumo.learning.checkpoint import CheckpointError
+    from hylear_sumo.checkpoint import CheckpointError
 
     state = _read(ckpt, ("model", "opt", "epoch", "losses"))
     _fit(model, state["model"], ckpt, "model (another --hidden?)")
@@ -277,7 +277,7 @@ def check_resume(out: Path) -> None:
 
 def load(path: Path = DEFAULT_WEIGHTS):
     """The M2P3 model of weights file ``path`` (``CheckpointError``, one line, if it is not one)."""
-    from hylear_sumo.learning.checkpoint import CheckpointError
+    from hylear_sumo.checkpoint import CheckpointError
 
     state = _read(Path(path), ("model",))
     try:

@@ -162,7 +162,7 @@ def _with_identity(spec: MethodSpec, agents: dict) -> MethodSpec:
     identity = getattr(agents[spec.name][0], "identity_options", None)
     if identity is None:
         return spec
-    from hylear_sumo.learning.checkpoint import CheckpointError
+    from hylear_sumo.checkpoint import CheckpointError
 
     try:
         extra = identity(**spec.options)

@@ -6,7 +6,7 @@ survives that machine and is committed (docs/results.md). ``export_results`` wri
 identity (method, options, label, version, training time), scene (scenario, key, parameters, seed) and
 every metric of ``store.METRIC_COLUMNS``; zstd-compressed, rows sorted, so the same episodes give
 the same file. ``read_results`` reads a set of them back as the frame ``Store.episodes()`` gives, so
-``metrics.table`` treats both alike.
+``reporting.table`` treats both alike.
 """
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 
 Measured on CARLA-CTS1 on an NVIDIA DGX-1; means over its scenarios. Not comparable number for
 number (another simulator, another scene grid, comfort from the planned path's risk, exec on a GPU
-server): the comparison is of the ranking of the methods, which the claims (``metrics.claims``) test.
+server): the comparison is of the ranking of the methods, which the claims (``reporting.claims``) test.
 """
 
 from __future__ import annotations
@@ -52,7 +52,7 @@ def beside(ours: pd.DataFrame) -> pd.DataFrame:
 
 def render_beside(ours: pd.DataFrame) -> str:
     """:func:`beside` as a Markdown table (ours / paper in each cell)."""
-    from hylear_sumo.metrics.table import fmt_number, markdown_table
+    from hylear_sumo.reporting.table import fmt_number, markdown_table
 
     side = beside(ours)
     names = (("SI", 0), ("crash_pct", 2), ("near_miss_pct", 2), ("ttg", 2), ("comfort", 2), ("exec_ms", 2))

@@ -1,13 +1,14 @@
-"""Training NavSAC on the benchmark: the loop, its progress bar, logs, validation and checkpoints.
+"""The bookkeeping every learner's training loop shares: the run's folder, counters, logs, validation,
+checkpoints and time budget (:class:`TrainingRun`), and the benchmark's validation scenes and score.
 
-``hylear-sumo train navsac-p`` runs :func:`train_navsac` on the train split (every scenario), the
-ego steering along the single hybrid A* path (path source ``astar``). The run's folder holds:
+A run's folder holds:
 
 * ``last.pt`` / ``last.json``: everything to resume (networks, optimisers, counters, RNG states),
   written every ``checkpoint_every_s`` seconds and at the end, with ``buffer.npz`` (the replay
-  buffer) beside it; ``--resume`` continues from there, so a kill -9 loses at most that much work;
-* ``best.pt`` / ``best.json``: the acting part (trunk + policy head) of the best validation so far,
-  the file that ships and that ``navsac-p:checkpoint=PATH`` loads;
+  buffer, for a learner that has one) beside it; ``--resume`` continues from there, so a kill -9 loses
+  at most that much work;
+* ``best.pt`` / ``best.json``: the acting part of the best validation so far, the file that ships and
+  that ``METHOD:checkpoint=PATH`` loads;
 * ``train.csv``, ``eval.csv``, ``tb/`` (TensorBoard) and ``curve.png``.
 
 Validation: every ``eval_every_s`` seconds the greedy policy drives a fixed subset of the validation
@@ -27,12 +28,9 @@ from pathlib import Path
 import numpy as np
 
 from hylear_sumo import config
-from hylear_sumo.learning.checkpoint import CheckpointError, load_state, read_meta, save_checkpoint
-from hylear_sumo.learning.logs import TrainingLog, plot_curve
-from hylear_sumo.learning.navsac import NavSAC, NavSACConfig
-from hylear_sumo.learning.replay import ReplayBuffer
-from hylear_sumo.observation.encoder import VECTOR_SIZE
+from hylear_sumo.checkpoint import CheckpointError, load_state, read_meta, save_checkpoint
 from hylear_sumo.scenarios.scenes import Scene, split_scenes
+from hylear_sumo.training.logs import TrainingLog, plot_curve
 
 
 @dataclass(frozen=True)
@@ -74,7 +72,6 @@ class RunConfig:
 
 
 DEFAULT_RUN = RunConfig()
-DEFAULT_NAVSAC = NavSACConfig()
 
 
 def validation_scenes(per_scenario: int, split: str = "validation", seed: int = 0) -> list[Scene]:
@@ -91,7 +88,7 @@ def validation_scenes(per_scenario: int, split: str = "validation", seed: int = 
     return out
 
 
-def make_cts_env(run: RunConfig, cfg: NavSACConfig, scenes: Sequence[Scene] | None = None):
+def make_cts_env(run: RunConfig, cfg, scenes: Sequence[Scene] | None = None):
     from hylear_sumo.envs import CTSEnv
 
     return CTSEnv(split=run.split, scenes=scenes, path=run.path, image=cfg.image, decision_period=cfg.decision_period)
@@ -166,10 +163,6 @@ class _Progress:
 COUNTERS = {"env_steps": 0, "decisions": 0, "updates": 0, "episodes": 0, "training_time_s": 0.0,
             "time_update_s": 0.0, "time_env_s": 0.0, "time_plan_s": 0.0, "time_act_s": 0.0, "time_eval_s": 0.0,
             "best_score": -math.inf, "last_eval_at_s": 0.0, "weights_version": 0}  # fmt: skip
-#: the losses' columns of train.csv (NaN before the first update), as NavSAC.update returns them
-LOSS_COLUMNS = ("q_loss", "v_loss", "policy_loss", "imitation_loss", "alpha", "entropy", "q_mean")
-#: the default buffer of :class:`TrainingRun` (NavSAC's replay buffer)
-_NAVSAC_BUFFER = object()
 #: per-session time counters (the shares in train.csv are of this session's time)
 _TIMES = ("time_update_s", "time_env_s", "time_plan_s", "time_act_s", "time_eval_s")
 
@@ -179,22 +172,21 @@ class TrainingRun:
     folder (checkpoints, logs, curve), validation, the progress display and the time budget."""
 
     def __init__(self, out: str | Path, run: RunConfig, cfg, *, algorithm: str, resume: bool, progress: bool,
-                 extra_config: dict | None = None, algo=None, buffer=_NAVSAC_BUFFER,
-                 loss_columns: Sequence[str] = LOSS_COLUMNS, counters: dict | None = None) -> None:  # fmt: skip
-        """``cfg``: the algorithm's config dataclass (``to_dict`` / ``from_dict``); ``algo``: the learner
-        (default a NavSAC of ``cfg``) with ``update(batch) -> losses``, ``state_dict``,
-        ``load_state_dict`` and ``policy_state_dict`` (what ``best.pt`` holds); ``buffer``: a replay
-        buffer saved with the checkpoint (default NavSAC's; None for none); ``counters``: the learner's
-        own counters beside :data:`COUNTERS`, kept in the checkpoint and restored on resume."""
+                 algo, buffer, loss_columns: Sequence[str], extra_config: dict | None = None,
+                 counters: dict | None = None) -> None:  # fmt: skip
+        """``cfg``: the algorithm's config dataclass (``to_dict`` / ``from_dict``); ``algo``: the learner,
+        with ``update(batch) -> losses``, ``state_dict``, ``load_state_dict`` and ``policy_state_dict``
+        (what ``best.pt`` holds); ``buffer``: its replay buffer, saved with the checkpoint (None for
+        none); ``loss_columns``: the losses ``algo.update`` returns, train.csv's columns (NaN before the
+        first update); ``counters``: the learner's own counters beside :data:`COUNTERS`, kept in the
+        checkpoint and restored on resume."""
         self.out = out = Path(out)
         out.mkdir(parents=True, exist_ok=True)
         self.last = out / "last.pt"
         self.run, self.cfg, self.algorithm = run, cfg, algorithm
         self.extra_config = extra_config or {}
         self.counters = {**COUNTERS, **(counters or {})}
-        self.algo = algo if algo is not None else NavSAC(cfg, seed=run.seed)
-        if buffer is _NAVSAC_BUFFER:
-            buffer = ReplayBuffer(cfg.buffer_size, cfg.image.shape, VECTOR_SIZE, seed=run.seed)
+        self.algo = algo
         self.buffer = buffer
         self.rng = np.random.default_rng(run.seed + 1)
         self.validation: dict | None = None
@@ -366,74 +358,3 @@ class TrainingRun:
         self.checkpoint()
         self.log.close()
         return {**self.counters, "validation": self.validation, "stopped": self.stop_reason}
-
-
-def train_navsac(
-    out: str | Path,
-    run: RunConfig = DEFAULT_RUN,
-    cfg: NavSACConfig = DEFAULT_NAVSAC,
-    *,
-    resume: bool = False,
-    progress: bool = True,
-    make_env: Callable[[], object] | None = None,
-    eval_scenes: Sequence | None = None,
-) -> dict:
-    """Train (or resume) a NavSAC run in folder ``out``; returns the final counters and validation.
-
-    ``make_env`` and ``eval_scenes`` replace the benchmark's env and validation scenes (tests use a
-    small task); an env must follow the Gymnasium API, return ``info["metrics"]`` with crash,
-    near_miss and goal at an episode's end, and accept ``reset(options={"scene": s})``.
-    """
-    tr = TrainingRun(out, run, cfg, algorithm="navsac", resume=resume, progress=progress)
-    c, algo, buffer = tr.counters, tr.algo, tr.buffer
-    env = make_env() if make_env is not None else make_cts_env(run, cfg)
-    if eval_scenes is None:
-        eval_scenes = validation_scenes(run.eval_per_scenario)
-
-    def new_episode(offset: int = 0):
-        return env.reset(seed=run.seed * 1_000_003 + c["episodes"] + offset)[0]
-
-    def validate() -> None:
-        nonlocal obs, ep_return, ep_step
-        tr.validate(env, eval_scenes)
-        obs, ep_return, ep_step = new_episode(500_000), 0.0, 0  # validation used the env: a fresh episode
-
-    obs, ep_return, ep_step = new_episode(), 0.0, 0
-    update_debt = 0.0
-    clock = time.monotonic
-    try:
-        while not tr.done():
-            t0 = clock()
-            if c["decisions"] < cfg.warmup_decisions:
-                action = int(tr.rng.choice(len(cfg.warmup_probabilities), p=cfg.warmup_probabilities))
-            else:
-                action = algo.act(obs)
-            t1 = clock()
-            next_obs, reward, terminated, truncated, info = env.step(action)
-            t2 = clock()
-            c["time_act_s"] += t1 - t0
-            c["time_env_s"] += t2 - t1
-            c["time_plan_s"] += getattr(env, "step_plan_ms", 0.0) / 1e3
-            buffer.add(obs, action, reward, next_obs, terminated)
-            step = int(info.get("step", ep_step + 1))
-            c["decisions"] += 1
-            c["env_steps"] += step - ep_step
-            ep_step = step
-            ep_return += reward
-            obs = next_obs
-            if terminated or truncated:
-                tr.episode_ended(ep_return, info.get("crash"), info.get("goal"))
-                obs, ep_return, ep_step = new_episode(), 0.0, 0
-            if c["decisions"] >= cfg.warmup_decisions and len(buffer) >= cfg.batch_size:
-                update_debt += cfg.updates_per_decision
-                n = int(update_debt)
-                update_debt -= n
-                tr.update(n)
-            tr.periodic(validate)
-    except KeyboardInterrupt:
-        tr.stop_reason = "interrupted"
-    result = tr.finish(lambda: tr.validate(env, eval_scenes))
-    close = getattr(env, "close", None)
-    if callable(close):
-        close()
-    return result

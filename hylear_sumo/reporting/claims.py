@@ -172,7 +172,7 @@ def paper_claims(df: pd.DataFrame, per_scenario: bool = True, table: pd.DataFram
 
     ``table`` is :func:`metrics.table.table1` of ``df`` (computed when not given) for SI and training.
     """
-    from hylear_sumo.metrics.table import table1
+    from hylear_sumo.reporting.table import table1
 
     found: list[Finding] = []
     claim = "the hybrids are safer than the single methods"

@@ -37,8 +37,9 @@ import torch
 from hylear_sumo import config
 from hylear_sumo.actions import BRAKE
 from hylear_sumo.learning.navsac import NavSACConfig, NavSACPolicy
-from hylear_sumo.learning.train import DEFAULT_NAVSAC, RunConfig, TrainingRun, make_cts_env, validation_scenes
 from hylear_sumo.observation.encoder import N_ACTIONS, ObservationEncoder, ObservationFeed, ObservationSpec
+from hylear_sumo.training.run import RunConfig, make_cts_env, validation_scenes
+from hylear_sumo.training.train_navsac import DEFAULT_NAVSAC, navsac_run
 
 
 @dataclass(frozen=True)
@@ -343,8 +344,7 @@ def train_hylear(out: str | Path, run: RunConfig, cfg: NavSACConfig = DEFAULT_NA
     """Train (or resume) HyLEAR in folder ``out``: collectors in their own processes, the learner here."""
     import multiprocessing as mp
 
-    tr = TrainingRun(out, run, cfg, algorithm="navsac", resume=resume, progress=progress,
-                     extra_config={"hylear": hcfg.to_dict()})  # fmt: skip
+    tr = navsac_run(out, run, cfg, resume=resume, progress=progress, extra_config={"hylear": hcfg.to_dict()})
     c, algo, buffer = tr.counters, tr.algo, tr.buffer
     ctx = mp.get_context("spawn")
     out_q = ctx.Queue(maxsize=8)

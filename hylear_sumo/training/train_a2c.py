@@ -30,7 +30,7 @@ def worker_setup(cfg_dict: dict, path: str) -> dict:
 
 
 def _load_weights(worker: dict, job: dict) -> None:
-    from hylear_sumo.learning.workers import from_numpy
+    from hylear_sumo.training.workers import from_numpy
 
     if job["version"] != worker["version"]:
         worker["net"].load_state_dict(from_numpy(job["weights"]))
@@ -117,9 +117,9 @@ def train_a2c(out: str | Path, run, cfg: A2CConfig | None = None, *, resume: boo
               eval_scenes=None) -> dict:  # fmt: skip
     """Train (or resume) A2C-CADRL-p in folder ``out``; returns the final counters and validation."""
     cfg = cfg if cfg is not None else A2CConfig()
-    from hylear_sumo.learning.train import TrainingRun, summarise, validation_scenes
-    from hylear_sumo.learning.workers import EpisodePool, to_numpy
     from hylear_sumo.scenarios.scenes import split_scenes
+    from hylear_sumo.training.run import TrainingRun, summarise, validation_scenes
+    from hylear_sumo.training.workers import EpisodePool, to_numpy
 
     algo = A2C(cfg, seed=run.seed)
     tr = TrainingRun(out, run, cfg, algorithm="a2c", resume=resume, progress=progress, algo=algo, buffer=None,

@@ -130,7 +130,7 @@ def worker_episode(worker: dict, job: dict) -> dict:
     """One episode of HyLEAP on ``job["scene"]`` with the job's weights (None: the default bounds);
     returns the episode's metrics and, when ``job["record"]``, its training samples."""
     from hylear_sumo.agents.hyleap import HyLEAPAgent
-    from hylear_sumo.learning.workers import from_numpy
+    from hylear_sumo.training.workers import from_numpy
 
     t0 = time.monotonic()
     cfg, version = worker["cfg"], job["version"]
@@ -161,9 +161,9 @@ def train_hyleap(out: str | Path, run, cfg: HyLEAPConfig | None = None, *, resum
                  progress: bool = True, eval_scenes=None) -> dict:  # fmt: skip
     """Train (or resume) HyLEAP in folder ``out`` in rounds of collect -> train; see the module docstring."""
     cfg = cfg if cfg is not None else HyLEAPConfig()
-    from hylear_sumo.learning.train import TrainingRun, summarise, validation_scenes
-    from hylear_sumo.learning.workers import EpisodePool, to_numpy
     from hylear_sumo.scenarios.scenes import split_scenes
+    from hylear_sumo.training.run import TrainingRun, summarise, validation_scenes
+    from hylear_sumo.training.workers import EpisodePool, to_numpy
 
     algo = HyLEAP(cfg, seed=run.seed)
     tr = TrainingRun(out, run, cfg, algorithm="hyleap", resume=resume, progress=progress, algo=algo, buffer=None,
