@@ -1,6 +1,6 @@
 """The figures of docs/results.md from committed results files, as PNGs (the notebook shows the same ones).
 
-    python analysis/figures.py [--results results/test] [--out docs/figures]
+python analysis/figures.py [--results results/test] [--out docs/figures]
 """
 
 from __future__ import annotations
@@ -25,9 +25,11 @@ def main() -> None:
     episodes, left_out = common_scenes(load_episodes(split=args.split, results=args.results.split(",")))
     methods = sorted(episodes["method_label"].unique())
     args.out.mkdir(parents=True, exist_ok=True)
-    figures = {"scenario_bars": scenario_bars(per_scenario(episodes)),
-               "crash_heatmaps": crash_heatmaps(episodes, methods),
-               "car_speed": car_speed_curves(episodes, methods)}  # fmt: skip
+    figures = {
+        "scenario_bars": scenario_bars(per_scenario(episodes)),
+        "crash_heatmaps": crash_heatmaps(episodes, methods),
+        "car_speed": car_speed_curves(episodes, methods),
+    }
     for name, fig in figures.items():
         if fig is not None:
             fig.savefig(args.out / f"{name}.png", dpi=80)

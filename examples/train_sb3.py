@@ -55,11 +55,28 @@ def main(argv=None) -> int:
     venv = SubprocVecEnv(fns, start_method="spawn") if args.n_envs > 1 else DummyVecEnv(fns)
     venv.seed(args.seed)
     if args.algo == "ppo":
-        model = PPO("MultiInputPolicy", venv, n_steps=max(256 // args.n_envs, 32), batch_size=128, n_epochs=4,
-                    seed=args.seed, device="cpu", verbose=0)  # fmt: skip
+        model = PPO(
+            "MultiInputPolicy",
+            venv,
+            n_steps=max(256 // args.n_envs, 32),
+            batch_size=128,
+            n_epochs=4,
+            seed=args.seed,
+            device="cpu",
+            verbose=0,
+        )
     else:
-        model = DQN("MultiInputPolicy", venv, buffer_size=min(50_000, max(args.steps, 1000)), learning_starts=500,
-                    train_freq=4, target_update_interval=1000, seed=args.seed, device="cpu", verbose=0)  # fmt: skip
+        model = DQN(
+            "MultiInputPolicy",
+            venv,
+            buffer_size=min(50_000, max(args.steps, 1000)),
+            learning_starts=500,
+            train_freq=4,
+            target_update_interval=1000,
+            seed=args.seed,
+            device="cpu",
+            verbose=0,
+        )
     t0 = time.perf_counter()
     model.learn(total_timesteps=args.steps)
     train_s = time.perf_counter() - t0
@@ -77,25 +94,43 @@ def main(argv=None) -> int:
             obs, _, terminated, truncated, info = env.step(int(action))
             done = terminated or truncated
         m = info["metrics"]
-        rows.append({"scene": info["scene_key"], "crash": m["crash"], "near_miss": m["near_miss"], "goal": m["goal"],
-                     "ttg": m["ttg"]})  # fmt: skip
+        rows.append(
+            {
+                "scene": info["scene_key"],
+                "crash": m["crash"],
+                "near_miss": m["near_miss"],
+                "goal": m["goal"],
+                "ttg": m["ttg"],
+            }
+        )
         obs, info = env.reset()
     env.close()
     crash = float(np.mean([r["crash"] for r in rows]))
     near = float(np.mean([r["near_miss"] for r in rows]))
     goal = float(np.mean([r["goal"] for r in rows]))
     ttgs = [r["ttg"] for r in rows if r["ttg"] is not None]
-    result = {"algo": args.algo, "train_steps": args.steps, "train_s": round(train_s, 1),
-              "eval_episodes": len(rows), "eval_split": args.eval_split, "crash_pct": round(100 * crash, 1),
-              "near_miss_pct": round(100 * near, 1), "goal_pct": round(100 * goal, 1),
-              "ttg_s": round(float(np.mean(ttgs)), 2) if ttgs else None}  # fmt: skip
+    result = {
+        "algo": args.algo,
+        "train_steps": args.steps,
+        "train_s": round(train_s, 1),
+        "eval_episodes": len(rows),
+        "eval_split": args.eval_split,
+        "crash_pct": round(100 * crash, 1),
+        "near_miss_pct": round(100 * near, 1),
+        "goal_pct": round(100 * goal, 1),
+        "ttg_s": round(float(np.mean(ttgs)), 2) if ttgs else None,
+    }
     if args.json:
         print(json.dumps(result))
     else:
-        print(f"{args.algo.upper()} trained {args.steps} steps in {train_s:.0f} s; "
-              f"evaluated on {len(rows)} {args.eval_split} scenes:")  # fmt: skip
-        print(f"  crash {result['crash_pct']:.1f} %  near-miss {result['near_miss_pct']:.1f} %  "
-              f"goal {result['goal_pct']:.1f} %  TTG {result['ttg_s']} s")  # fmt: skip
+        print(
+            f"{args.algo.upper()} trained {args.steps} steps in {train_s:.0f} s; "
+            f"evaluated on {len(rows)} {args.eval_split} scenes:"
+        )
+        print(
+            f"  crash {result['crash_pct']:.1f} %  near-miss {result['near_miss_pct']:.1f} %  "
+            f"goal {result['goal_pct']:.1f} %  TTG {result['ttg_s']} s"
+        )
     return 0
 
 

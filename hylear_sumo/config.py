@@ -142,8 +142,14 @@ LIVE_ACTION_STEP_LENGTH = 0.5
 #: collision report is kept as a cross-check (the footprint checks decide) but without its junction
 #: checks (a fifth of SUMO's step with 1,000 road users), collisions only warn (SUMO would teleport the
 #: colliders), teleports after SUMO's default jam time.
-LIVE_SUMO_OPTIONS = ("--no-step-log", "true", "--collision.action", "warn",
-                     "--default.action-step-length", str(LIVE_ACTION_STEP_LENGTH))
+LIVE_SUMO_OPTIONS = (
+    "--no-step-log",
+    "true",
+    "--collision.action",
+    "warn",
+    "--default.action-step-length",
+    str(LIVE_ACTION_STEP_LENGTH),
+)
 #: The live bench: episodes of the shipped town, seeds 0 .. N-1 by default.
 LIVE_BENCH_EPISODES = 10
 #: perf live: the number of SUMO-driven actors of each measurement, the town's size (junctions per side,

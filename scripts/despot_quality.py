@@ -40,8 +40,12 @@ def run(args) -> None:
     # resumable: a scene that was started but never finished (SUMO died under it) is not retried
     attempts = Path(args.out + ".attempts")
     tried = set(attempts.read_text().split("\n")) if attempts.exists() else set()
-    with native_stderr_to(Path(args.out + ".sumo.log")), Session() as session, out.open("a") as f, \
-            attempts.open("a") as log:  # fmt: skip
+    with (
+        native_stderr_to(Path(args.out + ".sumo.log")),
+        Session() as session,
+        out.open("a") as f,
+        attempts.open("a") as log,
+    ):
         for spec in args.agents.split(","):
             name, _, opt_text = spec.partition(":")
             options = dict(kv.split("=", 1) for kv in opt_text.split(";") if kv)
@@ -53,10 +57,21 @@ def run(args) -> None:
                 agent = make_agent(name, **options)
                 t0 = time.perf_counter()
                 m = run_episode(scene, agent, session, seed=args.seed).metrics
-                row = {"method": spec, "scene": scene.key, "scenario": scene.scenario, "crash": m.crash,
-                       "near_miss": m.near_miss, "goal": m.goal, "ttg": m.ttg, "duration": m.duration,
-                       "jerk": m.jerk, "exec_ms": m.exec_ms, "exec_ms_p50": m.exec_ms_p50,
-                       "exec_ms_p95": m.exec_ms_p95, "wall_s": time.perf_counter() - t0}  # fmt: skip
+                row = {
+                    "method": spec,
+                    "scene": scene.key,
+                    "scenario": scene.scenario,
+                    "crash": m.crash,
+                    "near_miss": m.near_miss,
+                    "goal": m.goal,
+                    "ttg": m.ttg,
+                    "duration": m.duration,
+                    "jerk": m.jerk,
+                    "exec_ms": m.exec_ms,
+                    "exec_ms_p50": m.exec_ms_p50,
+                    "exec_ms_p95": m.exec_ms_p95,
+                    "wall_s": time.perf_counter() - t0,
+                }
                 f.write(json.dumps(row) + "\n")
                 f.flush()
 
@@ -69,19 +84,36 @@ def summary(paths: list[str]) -> str:
     common = set.intersection(*(set(g["scene"]) for _, g in df.groupby("method")))
     df = df[df["scene"].isin(common)]
     per = df.groupby(["method", "scenario"]).agg(
-        n=("crash", "size"), crash=("crash", "mean"), near_miss=("near_miss", "mean"), goal=("goal", "mean"),
-        ttg=("ttg", "mean"), jerk=("jerk", "mean"), exec_ms=("exec_ms", "mean"), exec_p95=("exec_ms_p95", "mean"),
-    )  # fmt: skip
+        n=("crash", "size"),
+        crash=("crash", "mean"),
+        near_miss=("near_miss", "mean"),
+        goal=("goal", "mean"),
+        ttg=("ttg", "mean"),
+        jerk=("jerk", "mean"),
+        exec_ms=("exec_ms", "mean"),
+        exec_p95=("exec_ms_p95", "mean"),
+    )
     per["crash"] *= 100
     per["near_miss"] *= 100
     per["goal"] *= 100
     per["safe"] = (per["crash"] < config.SI_CRASH_LIMIT) & (per["near_miss"] < config.SI_NEAR_MISS_LIMIT)
     rows = []
     for method, g in per.groupby(level=0):
-        rows.append({"method": method, "SI": int(g["safe"].sum()), "scenarios": len(g), "scenes": int(g["n"].sum()),
-                     "crash %": g["crash"].mean(), "near-miss %": g["near_miss"].mean(), "goal %": g["goal"].mean(),
-                     "TTG s": g["ttg"].mean(), "jerk": g["jerk"].mean(), "exec ms": g["exec_ms"].mean(),
-                     "exec p95 ms": g["exec_p95"].mean()})  # fmt: skip
+        rows.append(
+            {
+                "method": method,
+                "SI": int(g["safe"].sum()),
+                "scenarios": len(g),
+                "scenes": int(g["n"].sum()),
+                "crash %": g["crash"].mean(),
+                "near-miss %": g["near_miss"].mean(),
+                "goal %": g["goal"].mean(),
+                "TTG s": g["ttg"].mean(),
+                "jerk": g["jerk"].mean(),
+                "exec ms": g["exec_ms"].mean(),
+                "exec p95 ms": g["exec_p95"].mean(),
+            }
+        )
     table = pd.DataFrame(rows).set_index("method")
     fmt = lambda x: "-" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.2f}"  # noqa: E731
     lines = ["| method | " + " | ".join(table.columns) + " |", "|---" * (len(table.columns) + 1) + "|"]

@@ -65,24 +65,33 @@ def main() -> None:
                 rec = RewardRecorder(make_agent(name, path="astar"))
                 res = run_episode(scene, rec, session)
                 # the last step's reward: the episode ended there, so act() never saw its outcome
-                last = -(res.trace.speed_before[-1] / REWARD.crash_speed_scale + REWARD.crash_offset) if \
-                    res.metrics.crash else (REWARD.goal if res.metrics.goal else 0.0)
+                last = (
+                    -(res.trace.speed_before[-1] / REWARD.crash_speed_scale + REWARD.crash_offset)
+                    if res.metrics.crash
+                    else (REWARD.goal if res.metrics.goal else 0.0)
+                )
                 rewards = rec.rewards + [last - 0.0]
                 if (name == "ttc" and res.metrics.goal) or (name == "constant" and res.metrics.crash):
                     sink.append(rewards)
                     if name == "ttc":
                         ttg.append(res.metrics.ttg)
-    print(f"{len(goal_runs)} ttc episodes to the goal (mean time to goal {np.mean(ttg):.1f} s), "
-          f"{len(crash_runs)} constant episodes that crash, of {len(scenes)} train scenes each")
-    print(f"{'k':>3} {'γ/decision':>10} {'γ/step':>7} {'horizon s':>9} {'V goal':>8} {'V crash':>8} "
-          f"{'V stand':>8} {'goal-stand':>10} {'goal-crash':>10}")
+    print(
+        f"{len(goal_runs)} ttc episodes to the goal (mean time to goal {np.mean(ttg):.1f} s), "
+        f"{len(crash_runs)} constant episodes that crash, of {len(scenes)} train scenes each"
+    )
+    print(
+        f"{'k':>3} {'γ/decision':>10} {'γ/step':>7} {'horizon s':>9} {'V goal':>8} {'V crash':>8} "
+        f"{'V stand':>8} {'goal-stand':>10} {'goal-crash':>10}"
+    )
     for k, g in CHOICES:
         vg = np.mean([discounted(r, k, g) for r in goal_runs])
         vc = np.mean([discounted(r, k, g) for r in crash_runs])
         vs = -REWARD.progress_scale * k / (1 - g)
         horizon = 0.05 * k / (1 - g)
-        print(f"{k:>3} {g:>10.3f} {g ** (1 / k):>7.4f} {horizon:>9.1f} {vg:>8.3f} {vc:>8.3f} {vs:>8.3f} "
-              f"{vg - vs:>10.3f} {vg - vc:>10.3f}")
+        print(
+            f"{k:>3} {g:>10.3f} {g ** (1 / k):>7.4f} {horizon:>9.1f} {vg:>8.3f} {vc:>8.3f} {vs:>8.3f} "
+            f"{vg - vs:>10.3f} {vg - vc:>10.3f}"
+        )
 
 
 if __name__ == "__main__":

@@ -30,8 +30,13 @@ def main() -> None:
     policy = load_policy(args.weights or DEFAULT_CHECKPOINTS["a2c-cadrl-p"], "a2c")
     wanted = set(args.scenarios.split(","))
     scenes = [s for s in validation_scenes(args.per_scenario) if s.scenario in wanted]
-    env = CTSEnv(scenes=scenes, path="astar", observation=OBSERVATION, image=policy.config.image,
-                 decision_period=policy.config.decision_period)  # fmt: skip
+    env = CTSEnv(
+        scenes=scenes,
+        path="astar",
+        observation=OBSERVATION,
+        image=policy.config.image,
+        decision_period=policy.config.decision_period,
+    )
     for scene in scenes:
         obs, _ = env.reset(seed=0, options={"scene": scene})
         state, rows = None, []
@@ -39,9 +44,11 @@ def main() -> None:
             logits, value, state = policy.net.step(obs, state)
             p = F.softmax(logits, 0).numpy()
             ped = obs["pedestrians"][0]
-            rows.append(f"v {obs['vector'][1] * 13.89:5.1f}  ped {'seen' if ped[5] else '-   '} "
-                        f"x {ped[0] * CADRL_POSITION_SCALE:5.1f} y {ped[1] * CADRL_POSITION_SCALE:5.1f}  "
-                        f"pi {p[0]:.2f} {p[1]:.2f} {p[2]:.2f}  V {value:+.2f}")  # fmt: skip
+            rows.append(
+                f"v {obs['vector'][1] * 13.89:5.1f}  ped {'seen' if ped[5] else '-   '} "
+                f"x {ped[0] * CADRL_POSITION_SCALE:5.1f} y {ped[1] * CADRL_POSITION_SCALE:5.1f}  "
+                f"pi {p[0]:.2f} {p[1]:.2f} {p[2]:.2f}  V {value:+.2f}"
+            )
             obs, _, terminated, truncated, info = env.step(int(p.argmax()))
             if terminated or truncated:
                 break

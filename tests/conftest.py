@@ -12,4 +12,3 @@ def session():
     s = Session()
     yield s
     s.close()
-

@@ -67,10 +67,16 @@ def _toy_episodes(rng, n: int, cfg: A2CConfig) -> list[dict]:
             img[:, : h // 2] = (255, 0, 0)
         action = int(rng.integers(3))
         right = 2 if red else 0
-        out.append({"image": img, "vector": np.zeros((2, VECTOR_SIZE), np.float32),
-                    "pedestrians": np.zeros((2, CADRL_PEDESTRIANS, 6), np.float32),
-                    "action": np.array([action]), "reward": np.array([1.0 if action == right else -1.0], np.float32),
-                    "terminal": True})  # fmt: skip
+        out.append(
+            {
+                "image": img,
+                "vector": np.zeros((2, VECTOR_SIZE), np.float32),
+                "pedestrians": np.zeros((2, CADRL_PEDESTRIANS, 6), np.float32),
+                "action": np.array([action]),
+                "reward": np.array([1.0 if action == right else -1.0], np.float32),
+                "terminal": True,
+            }
+        )
     return out
 
 
@@ -93,8 +99,11 @@ def test_the_losses_learn_a_toy_batch_whose_answer_is_known():
 
 def test_the_first_policy_drives_on():
     net = A2CNet(A2CConfig())
-    obs = {"image": np.zeros(A2CConfig().image.shape, np.uint8), "vector": np.zeros(VECTOR_SIZE, np.float32),
-           "pedestrians": np.zeros((CADRL_PEDESTRIANS, 6), np.float32)}  # fmt: skip
+    obs = {
+        "image": np.zeros(A2CConfig().image.shape, np.uint8),
+        "vector": np.zeros(VECTOR_SIZE, np.float32),
+        "pedestrians": np.zeros((CADRL_PEDESTRIANS, 6), np.float32),
+    }
     logits, _, _ = net.step(obs)
     assert torch.softmax(logits, 0).numpy() == pytest.approx([0.6, 0.25, 0.15], abs=0.05)
 
@@ -103,8 +112,11 @@ def _checkpoint(tmp_path: Path, cfg: A2CConfig | None = None, seed: int = 0) -> 
     cfg = cfg or A2CConfig()
     algo = A2C(cfg, seed=seed)
     path = tmp_path / "a2c.pt"
-    save_checkpoint(path, algo.policy_state_dict(), {"algorithm": "a2c", "method": "a2c-cadrl-p",
-                                                     "config": cfg.to_dict(), "training_time_s": 7.5})  # fmt: skip
+    save_checkpoint(
+        path,
+        algo.policy_state_dict(),
+        {"algorithm": "a2c", "method": "a2c-cadrl-p", "config": cfg.to_dict(), "training_time_s": 7.5},
+    )
     return path
 
 
@@ -158,11 +170,25 @@ def test_the_agent_sees_what_the_env_shows_and_its_lstm_starts_afresh_each_episo
 
 def _segments(worker: dict, scene: Scene, seed: int, decisions: int) -> list[dict]:
     """One whole episode of ``scene`` as segments of ``decisions`` decisions."""
-    out = [worker_segment(worker, {"new": True, "scene": scene, "seed": seed, "decisions": decisions,
-                                   "weights": None, "version": worker["version"]})]  # fmt: skip
+    out = [
+        worker_segment(
+            worker,
+            {
+                "new": True,
+                "scene": scene,
+                "seed": seed,
+                "decisions": decisions,
+                "weights": None,
+                "version": worker["version"],
+            },
+        )
+    ]
     while not out[-1]["ended"]:
-        out.append(worker_segment(worker, {"new": False, "decisions": decisions, "weights": None,
-                                           "version": worker["version"]}))  # fmt: skip
+        out.append(
+            worker_segment(
+                worker, {"new": False, "decisions": decisions, "weights": None, "version": worker["version"]}
+            )
+        )
     return out
 
 
@@ -186,7 +212,8 @@ def test_segments_continue_their_episode_and_the_lstm_starts_at_zero_each_episod
     timing = ("exec_ms", "exec_ms_p50", "exec_ms_p95")
     assert short[-1]["terminal"] == long[-1]["terminal"]
     assert {k: v for k, v in short[-1]["metrics"].items() if k not in timing} == {
-        k: v for k, v in long[-1]["metrics"].items() if k not in timing}
+        k: v for k, v in long[-1]["metrics"].items() if k not in timing
+    }
     # each segment starts where the last one ended, the LSTM from the state it reached there
     assert not short[0]["h0"].any() and not short[0]["c0"].any()  # zero at the episode's start
     stack = {k: torch.from_numpy(np.concatenate([s[k][:-1] for s in short[:2]]))[None] for k in OBSERVATION}
@@ -238,9 +265,29 @@ def _wait_for_updates(out: Path, timeout_s: float) -> None:
 @pytest.mark.slow
 def test_kill_9_mid_training_leaves_no_worker_and_resume_goes_on(tmp_path):
     out = tmp_path / "run"
-    args = CLI + ["train", "a2c-cadrl-p", "--out", str(out), "--hours", "1", "--checkpoint-every", "0.02",
-                  "--eval-every", "600", "--eval-per-scenario", "1", "--no-progress", "--collectors", "1",
-                  "--set", "rollout_decisions=8", "--set", "features=32", "--set", "lstm_hidden=16"]  # fmt: skip
+    args = CLI + [
+        "train",
+        "a2c-cadrl-p",
+        "--out",
+        str(out),
+        "--hours",
+        "1",
+        "--checkpoint-every",
+        "0.02",
+        "--eval-every",
+        "600",
+        "--eval-per-scenario",
+        "1",
+        "--no-progress",
+        "--collectors",
+        "1",
+        "--set",
+        "rollout_decisions=8",
+        "--set",
+        "features=32",
+        "--set",
+        "lstm_hidden=16",
+    ]
     proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, start_new_session=True)
     try:
         _wait_for_updates(out, 400)  # the pool starts and an episode runs first (minutes on a loaded machine)
@@ -257,8 +304,9 @@ def test_kill_9_mid_training_leaves_no_worker_and_resume_goes_on(tmp_path):
         except ProcessLookupError:
             pass
     before = read_meta(out / "last.pt", "a2c")
-    res = subprocess.run(args + ["--resume", "--max-steps", str(before["env_steps"] + 1)], capture_output=True,
-                         text=True, timeout=400)  # fmt: skip
+    res = subprocess.run(
+        args + ["--resume", "--max-steps", str(before["env_steps"] + 1)], capture_output=True, text=True, timeout=400
+    )
     assert res.returncode == 0, res.stderr[-2000:]
     after = read_meta(out / "last.pt", "a2c")
     assert after["env_steps"] > before["env_steps"] and after["updates"] > before["updates"]
@@ -280,7 +328,21 @@ def test_bench_stores_rows_with_the_checkpoint_hash(tmp_path):
     for name, options, version, status, training in rows:
         assert name == method and status == "ok" and version == digest
         assert json.loads(options)["weights"] == digest and training == 7.5
-    bad = subprocess.run(CLI + ["run", "--scenario", "01", "--ped-speed", "1", "--trigger", "10", "--agent",
-                                f"{method}:checkpoint={weights};colour=red"], capture_output=True, text=True,
-                         timeout=120)  # fmt: skip
+    bad = subprocess.run(
+        CLI
+        + [
+            "run",
+            "--scenario",
+            "01",
+            "--ped-speed",
+            "1",
+            "--trigger",
+            "10",
+            "--agent",
+            f"{method}:checkpoint={weights};colour=red",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert bad.returncode == 2 and len(bad.stderr.strip().splitlines()) == 1 and "Traceback" not in bad.stderr

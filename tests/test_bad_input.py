@@ -29,9 +29,23 @@ CLI = [sys.executable, "-m", "hylear_sumo.cli.main"]
 
 
 def _row(i: int, **extra) -> dict:
-    row = {"run_id": 1, "method": "constant", "options": "{}", "method_label": "constant", "scenario": "01",
-           "scene_key": f"01/v1.00/t{i:d}.00", "ped_speed": 1.0, "trigger": float(i), "seed": 0, "status": "ok",
-           "finished_at": 0.0, "crash": False, "near_miss": False, "goal": True, "steps": 3}  # fmt: skip
+    row = {
+        "run_id": 1,
+        "method": "constant",
+        "options": "{}",
+        "method_label": "constant",
+        "scenario": "01",
+        "scene_key": f"01/v1.00/t{i:d}.00",
+        "ped_speed": 1.0,
+        "trigger": float(i),
+        "seed": 0,
+        "status": "ok",
+        "finished_at": 0.0,
+        "crash": False,
+        "near_miss": False,
+        "goal": True,
+        "steps": 3,
+    }
     row.update(extra)
     return row
 
@@ -89,8 +103,9 @@ def _snapshot(files: dict[str, Path]) -> dict:
         conn = sqlite3.connect(f"file:{files[key]}?mode=ro", uri=True)
         out[key] = list(conn.iterdump())
         conn.close()
-    out["folder"] = sorted(str(p.relative_to(files["root"])) for p in files["root"].rglob("*")
-                           if not p.name.endswith(("-wal", "-shm")))  # fmt: skip
+    out["folder"] = sorted(
+        str(p.relative_to(files["root"])) for p in files["root"].rglob("*") if not p.name.endswith(("-wal", "-shm"))
+    )
     out["text"] = files["text"].read_bytes()
     return out
 
@@ -241,9 +256,16 @@ CASES = [
 
 def _argv(line: str, files: dict[str, Path]) -> list[str]:
     root = files["root"]
-    names = {"GOOD": files["good"], "FOREIGN": files["foreign"], "TEXT": files["text"], "TRUNC": files["truncated"],
-             "DIR": root, "FILE": root / "a-file", "NODIR": root / "no-such-dir",
-             "PACKAGED": m2p3.DEFAULT_WEIGHTS}  # fmt: skip
+    names = {
+        "GOOD": files["good"],
+        "FOREIGN": files["foreign"],
+        "TEXT": files["text"],
+        "TRUNC": files["truncated"],
+        "DIR": root,
+        "FILE": root / "a-file",
+        "NODIR": root / "no-such-dir",
+        "PACKAGED": m2p3.DEFAULT_WEIGHTS,
+    }
     out = []
     for word in line.split():
         for key, value in names.items():
@@ -314,8 +336,21 @@ def test_a_store_locked_by_another_writer_waits_then_says_so(files, no_work, mon
     holder.execute("BEGIN IMMEDIATE")
     try:
         t0 = time.monotonic()
-        code = main(["bench", "--methods", "constant", "--scenarios", "01", "--max-scenes", "1", "--store", str(path),
-                     "--log", str(tmp_path / "sumo.log")])  # fmt: skip
+        code = main(
+            [
+                "bench",
+                "--methods",
+                "constant",
+                "--scenarios",
+                "01",
+                "--max-scenes",
+                "1",
+                "--store",
+                str(path),
+                "--log",
+                str(tmp_path / "sumo.log"),
+            ]
+        )
         waited = time.monotonic() - t0
     finally:
         holder.execute("ROLLBACK")
@@ -332,8 +367,25 @@ def test_an_unreachable_ray_cluster_fails_fast_and_records_no_run(files, capsys,
     shutil.copy(files["good"], path)
     with socket_listening_nowhere() as address:
         t0 = time.monotonic()
-        code = main(["bench", "--methods", "constant", "--scenarios", "01", "--max-scenes", "1", "--store", str(path),
-                     "--executor", "ray", "--address", address, "--log", str(tmp_path / "sumo.log")])  # fmt: skip
+        code = main(
+            [
+                "bench",
+                "--methods",
+                "constant",
+                "--scenarios",
+                "01",
+                "--max-scenes",
+                "1",
+                "--store",
+                str(path),
+                "--executor",
+                "ray",
+                "--address",
+                address,
+                "--log",
+                str(tmp_path / "sumo.log"),
+            ]
+        )
         took = time.monotonic() - t0
     err = capsys.readouterr().err.strip().splitlines()
     assert code == 2 and len(err) == 1 and f"cannot reach the Ray cluster at {address}" in err[0], err
@@ -361,10 +413,29 @@ def test_sigterm_ends_a_batch_promptly_and_leaves_it_unfinished(tmp_path):
     """SIGTERM as Ctrl-C: the busy worker is killed, the store closed, exit 143 in a few seconds; the run
     keeps finished_at NULL (docs/results-store.md), and a rerun of the same batch would resume it."""
     store, asleep = tmp_path / "term.sqlite", tmp_path / "asleep"
-    env = {**os.environ, "HYLEAR_SUMO_PLUGINS": "plugin_agents", "HYLEAR_SUMO_TEST_ASLEEP": str(asleep),
-           "PYTHONPATH": os.pathsep.join([str(TESTS), os.environ.get("PYTHONPATH", "")])}  # fmt: skip
-    args = [*CLI, "bench", "--methods", "sleepy", "--scenarios", "02", "--max-scenes", "1", "--workers", "1",
-            "--store", str(store), "--no-progress", "--log", str(tmp_path / "sumo.log")]  # fmt: skip
+    env = {
+        **os.environ,
+        "HYLEAR_SUMO_PLUGINS": "plugin_agents",
+        "HYLEAR_SUMO_TEST_ASLEEP": str(asleep),
+        "PYTHONPATH": os.pathsep.join([str(TESTS), os.environ.get("PYTHONPATH", "")]),
+    }
+    args = [
+        *CLI,
+        "bench",
+        "--methods",
+        "sleepy",
+        "--scenarios",
+        "02",
+        "--max-scenes",
+        "1",
+        "--workers",
+        "1",
+        "--store",
+        str(store),
+        "--no-progress",
+        "--log",
+        str(tmp_path / "sumo.log"),
+    ]
     proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and proc.poll() is None and not asleep.exists():
@@ -383,9 +454,18 @@ def test_sigterm_ends_a_batch_promptly_and_leaves_it_unfinished(tmp_path):
 def _can_mount_read_only(tmp_path: Path) -> bool:
     if not shutil.which("unshare"):
         return False
-    probe = subprocess.run(["unshare", "-rm", "sh", "-c", f"mount --bind {tmp_path} {tmp_path} && "
-                            f"mount -o remount,bind,ro {tmp_path} {tmp_path} && ! touch {tmp_path}/x"],
-                           capture_output=True, timeout=30)  # fmt: skip
+    probe = subprocess.run(
+        [
+            "unshare",
+            "-rm",
+            "sh",
+            "-c",
+            f"mount --bind {tmp_path} {tmp_path} && "
+            f"mount -o remount,bind,ro {tmp_path} {tmp_path} && ! touch {tmp_path}/x",
+        ],
+        capture_output=True,
+        timeout=30,
+    )
     return probe.returncode == 0
 
 
@@ -398,12 +478,13 @@ def test_a_store_on_a_read_only_medium_can_be_read_by_table_and_replay(files, tm
         pytest.skip("cannot mount a read-only folder here (no unshare or no user namespaces)")
     out_png = tmp_path / "r.png"
     cli = " ".join(CLI)
-    script = (f"mount --bind {medium} {medium} && mount -o remount,bind,ro {medium} {medium} && "
-              f"{cli} table --store {medium}/good.sqlite && "
-              f"{cli} replay --store {medium}/good.sqlite --episode 1 --out {out_png}")  # fmt: skip
+    script = (
+        f"mount --bind {medium} {medium} && mount -o remount,bind,ro {medium} {medium} && "
+        f"{cli} table --store {medium}/good.sqlite && "
+        f"{cli} replay --store {medium}/good.sqlite --episode 1 --out {out_png}"
+    )
     env = {**os.environ, "XDG_STATE_HOME": str(tmp_path / "state")}
-    done = subprocess.run(["unshare", "-rm", "sh", "-c", script], capture_output=True, text=True, timeout=120,
-                          env=env)  # fmt: skip
+    done = subprocess.run(["unshare", "-rm", "sh", "-c", script], capture_output=True, text=True, timeout=120, env=env)
     assert done.returncode == 0, done.stderr[-2000:]
     assert "| constant" in done.stdout and "stored trace" in done.stdout
     assert out_png.stat().st_size > 0

@@ -40,8 +40,24 @@ def _rows(store):
 
 def test_resume_after_kill_9_gives_every_episode_once(tmp_path):
     store = tmp_path / "kill.sqlite"
-    args = [*BENCH, "--methods", "constant,ttc", "--split", "quick", "--scenarios", "01,02", "--max-scenes", "10",
-            "--workers", "2", "--store", str(store), "--no-progress", "--log", str(tmp_path / "sumo.log")]  # fmt: skip
+    args = [
+        *BENCH,
+        "--methods",
+        "constant,ttc",
+        "--split",
+        "quick",
+        "--scenarios",
+        "01,02",
+        "--max-scenes",
+        "10",
+        "--workers",
+        "2",
+        "--store",
+        str(store),
+        "--no-progress",
+        "--log",
+        str(tmp_path / "sumo.log"),
+    ]
     expected = 2 * 2 * 10
     proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     deadline = time.monotonic() + 120
@@ -80,8 +96,14 @@ def test_failing_hanging_and_crashing_episodes_are_stored_as_errors(tmp_path, mo
     monkeypatch.setenv("HYLEAR_SUMO_PLUGINS", "plugin_agents")
     monkeypatch.syspath_prepend(str(TESTS))
     scenes = select_scenes("quick", "01,02", max_scenes=1)
-    cfg = BatchConfig(methods=parse_methods("failing,sleepy,segfault"), scenes=scenes, store=tmp_path / "e.sqlite",
-                      workers=2, timeout_s=4.0, log_file=tmp_path / "sumo.log")  # fmt: skip
+    cfg = BatchConfig(
+        methods=parse_methods("failing,sleepy,segfault"),
+        scenes=scenes,
+        store=tmp_path / "e.sqlite",
+        workers=2,
+        timeout_s=4.0,
+        log_file=tmp_path / "sumo.log",
+    )
     summary = run_batch(cfg, progress=False)
     assert summary.done == 6 and summary.errors == 3
     rows = _rows(cfg.store)

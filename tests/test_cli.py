@@ -30,8 +30,23 @@ def test_scenarios_lists_twelve():
 
 def test_run_json_trace_and_fcd(tmp_path):
     trace, fcd = tmp_path / "t.csv", tmp_path / "f.xml"
-    out = _cli("run", "--scenario", "01", "--ped-speed", "2.0", "--trigger", "40", "--agent", "constant",
-               "--json", "--trace", str(trace), "--fcd", str(fcd), tmp_path=tmp_path)  # fmt: skip
+    out = _cli(
+        "run",
+        "--scenario",
+        "01",
+        "--ped-speed",
+        "2.0",
+        "--trigger",
+        "40",
+        "--agent",
+        "constant",
+        "--json",
+        "--trace",
+        str(trace),
+        "--fcd",
+        str(fcd),
+        tmp_path=tmp_path,
+    )
     assert out.returncode == 0, out.stderr
     assert out.stderr == ""  # SUMO's warnings went to the log file
     result = json.loads(out.stdout)
@@ -84,8 +99,9 @@ def test_bad_input_gives_one_line_and_code_2(args, capsys):
 def test_bad_input_exits_2_from_the_shell():
     out = _cli("run", "--scenario", "13", "--ped-speed", "1", "--trigger", "10")
     assert out.returncode == 2 and out.stdout == ""
-    assert out.stderr.strip().splitlines() == ["hylear-sumo: error: unknown scenario '13': choose one of "
-                                               "01, 02, 03, 04, 05, 06, 07, 08, 09, 10, 11, 12"]  # fmt: skip
+    assert out.stderr.strip().splitlines() == [
+        "hylear-sumo: error: unknown scenario '13': choose one of 01, 02, 03, 04, 05, 06, 07, 08, 09, 10, 11, 12"
+    ]
 
 
 def test_demo_with_an_unknown_method_gives_one_line(capsys):

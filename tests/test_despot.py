@@ -106,8 +106,14 @@ def _toy(heading_noise=0.0):
     path = Polyline(np.array([[0.0, 0.0], [300.0, 0.0]]))
     params = ModelParams(heading_noise=heading_noise)
     p = np.array([0.98, 0.02])
-    prior = PedestrianPrior(x=32.0, y=5.0, directions=np.array([0.0, -math.pi / 2]), speeds=np.array([0.0, 1.5]),
-                            weights=p, critical=np.array([False, True]))  # fmt: skip
+    prior = PedestrianPrior(
+        x=32.0,
+        y=5.0,
+        directions=np.array([0.0, -math.pi / 2]),
+        speeds=np.array([0.0, 1.5]),
+        weights=p,
+        critical=np.array([False, True]),
+    )
     return path, params, prior
 
 
@@ -127,8 +133,9 @@ def test_importance_sampling_finds_the_rare_event():
     vals = []
     for h in (0, 1):
         model = SpeedModel(params, path, 0.0, d_goal=200.0, route_length=200.0, n_scenarios=1)
-        model.set_pedestrians(np.array([[prior.x]]), np.array([[prior.y]]), prior.directions[[h]][None],
-                              prior.speeds[[h]][None])  # fmt: skip
+        model.set_pedestrians(
+            np.array([[prior.x]]), np.array([[prior.y]]), prior.directions[[h]][None], prior.speeds[[h]][None]
+        )
         vals.append(model.profile_values(rows_for(1, 0.0, 10.0, 0), 0, (0,))[0, 0])
     assert vals[1] < 0 < vals[0]  # crossing means a crash at full power
     truth = 0.98 * vals[0] + 0.02 * vals[1]
@@ -147,8 +154,14 @@ def test_importance_sampling_finds_the_rare_event():
 def test_search_prefers_braking_for_a_pedestrian_in_the_lane():
     path = Polyline(np.array([[0.0, 0.0], [300.0, 0.0]]))
     params = ModelParams()
-    prior = PedestrianPrior(x=25.0, y=0.0, directions=np.array([0.0]), speeds=np.array([0.0]), weights=np.array([1.0]),
-                            critical=np.array([True]))  # fmt: skip
+    prior = PedestrianPrior(
+        x=25.0,
+        y=0.0,
+        directions=np.array([0.0]),
+        speeds=np.array([0.0]),
+        weights=np.array([1.0]),
+        critical=np.array([True]),
+    )
     rng = np.random.default_rng(0)
     model = SpeedModel(params, path, 0.0, d_goal=200.0, route_length=200.0, n_scenarios=10, rng=rng)
     w = sample_scenarios([prior], model, rng, importance=True, alpha=0.5)
@@ -223,8 +236,16 @@ def test_the_model_knows_the_speed_band_and_the_turn_governor():
 
     path = Polyline(np.array([[0.0, 0.0], [300.0, 0.0]]))
     band = config.BAND_10
-    model = SpeedModel(ModelParams(action_failure=0.0), path, 0.0, d_goal=200.0, route_length=200.0, n_scenarios=1,
-                       speed_band=band, curve_speed=lambda s: np.where(s > 50.0, 7.0, 13.89))  # fmt: skip
+    model = SpeedModel(
+        ModelParams(action_failure=0.0),
+        path,
+        0.0,
+        d_goal=200.0,
+        route_length=200.0,
+        n_scenarios=1,
+        speed_band=band,
+        curve_speed=lambda s: np.where(s > 50.0, 7.0, 13.89),
+    )
     rows = rows_for(1, 0.0, 8.0, 1)
     for d in range(8):
         rows = model.step(rows, np.array([2]), d).rows

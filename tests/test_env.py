@@ -213,12 +213,16 @@ def _crafted_actors(xy, heading, kinds) -> Actors:
     n = len(kinds)
     ped = np.array(kinds) == PEDESTRIAN
     return Actors(
-        ids=tuple(f"a{i}" for i in range(n)), roles=tuple("pedestrian" if p else "parked" for p in ped),
-        kind=np.array(kinds, dtype=np.int8), xy=np.array(xy, dtype=float), heading=np.array(heading, dtype=float),
-        velocity=np.zeros((n, 2)), length=np.where(ped, 0.5, config.CAR_LENGTH),
+        ids=tuple(f"a{i}" for i in range(n)),
+        roles=tuple("pedestrian" if p else "parked" for p in ped),
+        kind=np.array(kinds, dtype=np.int8),
+        xy=np.array(xy, dtype=float),
+        heading=np.array(heading, dtype=float),
+        velocity=np.zeros((n, 2)),
+        length=np.where(ped, 0.5, config.CAR_LENGTH),
         width=np.where(ped, 0.5, config.CAR_WIDTH),
         visible=np.ones(n, dtype=bool),
-    )  # fmt: skip
+    )
 
 
 @pytest.mark.parametrize("heading", [0.0, 0.6, math.pi])
@@ -282,8 +286,17 @@ def test_render_returns_rgb_frames():
 
 # --- the reward ---------------------------------------------------------------------------------------------
 def _reward(**kw):
-    base = dict(crash=False, goal=False, impact_speed=0.0, d_goal=50.0, route_length=100.0, on_sidewalk=False,
-                action=1, previous_action=1, speed_before=5.0)  # fmt: skip
+    base = dict(
+        crash=False,
+        goal=False,
+        impact_speed=0.0,
+        d_goal=50.0,
+        route_length=100.0,
+        on_sidewalk=False,
+        action=1,
+        previous_action=1,
+        speed_before=5.0,
+    )
     base.update(kw)
     return step_reward(**base)
 

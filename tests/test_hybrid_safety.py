@@ -45,8 +45,12 @@ def _scene_at(obs, ego_s: float, ego_speed: float, ped_xy, ped_velocity, t: floa
     i = a.ids.index("ped0")
     xy, vel, vis = a.xy.copy(), a.velocity.copy(), a.visible.copy()
     xy[i], vel[i], vis[i] = ped_xy, ped_velocity, True
-    return replace(obs, time=t, ego=replace(obs.ego, x=x, y=y, heading=h, s=ego_s, lat=0.0, speed=ego_speed),
-                   actors=replace(a, xy=xy, velocity=vel, visible=vis))  # fmt: skip
+    return replace(
+        obs,
+        time=t,
+        ego=replace(obs.ego, x=x, y=y, heading=h, s=ego_s, lat=0.0, speed=ego_speed),
+        actors=replace(a, xy=xy, velocity=vel, visible=vis),
+    )
 
 
 def _walked(planner, obs, ego_s, ego_speed, ped_xy0, ped_velocity, steps: int = 20):
@@ -137,7 +141,6 @@ REGRESSION_SCENES = [
 
 
 @pytest.mark.parametrize("scenario,speed,trigger", REGRESSION_SCENES)
-def test_is_despot_on_the_hybrid_path_does_not_crash_where_the_astar_path_does_not(session, scenario, speed,
-                                                                                    trigger):  # fmt: skip
+def test_is_despot_on_the_hybrid_path_does_not_crash_where_the_astar_path_does_not(session, scenario, speed, trigger):
     r = run_episode(Scene(scenario, ped_speed=speed, trigger=trigger), make_agent("is-despot"), session)
     assert not r.metrics.crash

@@ -48,8 +48,9 @@ PATH = "astar" if "astar" in PATH_SOURCES else "lane"
 STRAIGHT = Polyline(np.array([[0.0, 0.0], [300.0, 0.0]]))
 
 
-def _head(value_on_prev: int | None = None, value: float = 0.3, constant: float = 0.0,
-          logits=(0.0, 0.0, 0.0)) -> NodeHeadMLP:  # fmt: skip
+def _head(
+    value_on_prev: int | None = None, value: float = 0.3, constant: float = 0.0, logits=(0.0, 0.0, 0.0)
+) -> NodeHeadMLP:
     """A node head with a known output: ``value`` where the row's previous action is ``value_on_prev``
     (plus ``constant`` everywhere), and fixed ``logits``."""
     hidden = 4
@@ -65,8 +66,9 @@ def _head(value_on_prev: int | None = None, value: float = 0.3, constant: float 
 
 def _model(depth: int, v0: float = 8.0, k: int = 10, seed: int = 0) -> SpeedModel:
     params = ModelParams(depth=depth, action_failure=0.0)
-    return SpeedModel(params, STRAIGHT, 0.0, d_goal=200.0, route_length=200.0, n_scenarios=k,
-                      rng=np.random.default_rng(seed))  # fmt: skip
+    return SpeedModel(
+        params, STRAIGHT, 0.0, d_goal=200.0, route_length=200.0, n_scenarios=k, rng=np.random.default_rng(seed)
+    )
 
 
 # --- node features -------------------------------------------------------------------------------------------
@@ -194,15 +196,22 @@ def _toy_batch(cfg: HyLEAPConfig, rng, episodes: int = 6, steps: int = 5) -> dic
         f = rng.normal(size=(steps, N_FEATURES)).astype(np.float32)
         pi = np.zeros((steps, 3), np.float32)
         pi[np.arange(steps), np.where(f[:, 1] > 0, BRAKE, ACCELERATE)] = 1.0
-        eps.append({"image": rng.integers(0, 255, (steps, *cfg.image.shape), dtype=np.uint8),
-                    "vector": np.zeros((steps, VECTOR_SIZE), np.float32), "features": f,
-                    "value_target": 0.5 * f[:, 0], "policy_target": pi})  # fmt: skip
+        eps.append(
+            {
+                "image": rng.integers(0, 255, (steps, *cfg.image.shape), dtype=np.uint8),
+                "vector": np.zeros((steps, VECTOR_SIZE), np.float32),
+                "features": f,
+                "value_target": 0.5 * f[:, 0],
+                "policy_target": pi,
+            }
+        )
     return pad(eps)
 
 
 def test_the_losses_decrease_on_a_toy_batch():
-    cfg = HyLEAPConfig(image_height=36, image_width=36, image_ego_row=30, features=32, context_size=16,
-                       learning_rate=3e-3)  # fmt: skip
+    cfg = HyLEAPConfig(
+        image_height=36, image_width=36, image_ego_row=30, features=32, context_size=16, learning_rate=3e-3
+    )
     algo = HyLEAP(cfg, seed=0)
     batch = _toy_batch(cfg, np.random.default_rng(0))
     first = algo.update(batch)
@@ -246,8 +255,12 @@ def test_bench_with_hyleap_stores_rows_with_the_checkpoint_hash(tmp_path):
         assert name == "hyleap" and status == "ok" and version == digest
         assert json.loads(options)["weights"] == digest and training == 7.5
     for bad in (f"hyleap:checkpoint={weights};colour=red", "hyleap:checkpoint=/nowhere.pt"):
-        res = subprocess.run(CLI + ["run", "--scenario", "01", "--ped-speed", "1", "--trigger", "10", "--agent", bad],
-                             capture_output=True, text=True, timeout=120)  # fmt: skip
+        res = subprocess.run(
+            CLI + ["run", "--scenario", "01", "--ped-speed", "1", "--trigger", "10", "--agent", bad],
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )
         assert res.returncode == 2 and len(res.stderr.strip().splitlines()) == 1 and "Traceback" not in res.stderr
 
 
@@ -256,8 +269,15 @@ def test_a_tiny_training_runs_two_rounds_and_plans_with_its_network(tmp_path):
     from hylear_sumo.training.run import RunConfig
     from hylear_sumo.training.train_hyleap import train_hyleap
 
-    cfg = HyLEAPConfig(rounds=2, episodes_per_round=2, updates_per_round=3, batch_episodes=1, collectors=1,
-                       features=32, context_size=16)  # fmt: skip
+    cfg = HyLEAPConfig(
+        rounds=2,
+        episodes_per_round=2,
+        updates_per_round=3,
+        batch_episodes=1,
+        collectors=1,
+        features=32,
+        context_size=16,
+    )
     run = RunConfig(method="hyleap", path="astar", hours=1.0, checkpoint_every_s=5.0)
     result = train_hyleap(tmp_path, run, cfg, progress=False, eval_scenes=[Scene("01", ped_speed=1.5, trigger=25.0)])
     assert result["stopped"] == "rounds done" and result["rounds_done"] == 2 and result["updates"] == 6

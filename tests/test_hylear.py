@@ -109,8 +109,9 @@ def test_collector_and_learner_move_transitions_and_weights_survive_a_kill_and_s
     assert not any(_alive(p) for p in pids), "a collector outlived its killed learner"
     before = read_meta(out / "last.pt", "navsac")
     assert before["env_steps"] > 0 and before["decisions"] > 0 and before["weights_version"] >= 1
-    res = subprocess.run(args + ["--resume", "--max-steps", str(before["env_steps"] + 400)], capture_output=True,
-                         text=True, timeout=400)  # fmt: skip
+    res = subprocess.run(
+        args + ["--resume", "--max-steps", str(before["env_steps"] + 400)], capture_output=True, text=True, timeout=400
+    )
     assert res.returncode == 0, res.stderr[-2000:]
     after = read_meta(out / "last.pt", "navsac")
     assert after["env_steps"] > before["env_steps"] and after["updates"] > before["updates"]

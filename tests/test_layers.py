@@ -113,8 +113,9 @@ def test_no_layer_imports_a_higher_one():
     for module, edges in EDGES.items():
         for target, _, line in edges:
             if _layer(target) > _layer(module):
-                bad.append(f"{module}:{line} ({LAYERS[_layer(module)][0]}) imports {target} "
-                           f"({LAYERS[_layer(target)][0]})")  # fmt: skip
+                bad.append(
+                    f"{module}:{line} ({LAYERS[_layer(module)][0]}) imports {target} ({LAYERS[_layer(target)][0]})"
+                )
     assert not bad, "imports that point up:\n" + "\n".join(bad)
 
 
@@ -125,8 +126,12 @@ def test_no_module_imports_private_names_of_another():
         for target, name, line in edges
         if name.startswith("_") and not name.startswith("__")
     ]
-    bad += [f"{module} imports the private module {target}" for module, edges in EDGES.items()
-            for target, _, _ in edges if any(p.startswith("_") for p in target.split(".")[1:])]  # fmt: skip
+    bad += [
+        f"{module} imports the private module {target}"
+        for module, edges in EDGES.items()
+        for target, _, _ in edges
+        if any(p.startswith("_") for p in target.split(".")[1:])
+    ]
     assert not bad, "\n".join(bad)
 
 

@@ -46,26 +46,32 @@ def _policy_file(tmp_path: Path, cfg: NavSACConfig = DEFAULT, favour: int | None
             bias.zero_()
             bias[favour] = 20.0
     path = tmp_path / "policy.pt"
-    save_checkpoint(path, algo.policy_state_dict(), {"algorithm": "navsac", "method": "navsac-p",
-                                                     "config": cfg.to_dict(), "training_time_s": 12.5})  # fmt: skip
+    save_checkpoint(
+        path,
+        algo.policy_state_dict(),
+        {"algorithm": "navsac", "method": "navsac-p", "config": cfg.to_dict(), "training_time_s": 12.5},
+    )
     return path
 
 
 def _random_obs(rng, cfg: NavSACConfig) -> dict:
-    return {"image": rng.integers(0, 256, cfg.image.shape, dtype=np.uint8),
-            "vector": rng.random(VECTOR_SIZE).astype(np.float32)}  # fmt: skip
+    return {
+        "image": rng.integers(0, 256, cfg.image.shape, dtype=np.uint8),
+        "vector": rng.random(VECTOR_SIZE).astype(np.float32),
+    }
 
 
 # --- one observation, two users --------------------------------------------------------------------------------
 def test_encoder_gives_the_env_and_the_policy_agent_identical_arrays(tmp_path):
     cfg = NavSACConfig()
     scene = Scene("01", ped_speed=1.5, trigger=25.0)  # the pedestrian crosses in view while the ego drives
-    agent = PolicyAgent("navsac-p", load_policy(_policy_file(tmp_path, cfg, favour=ACCELERATE)), "astar",
-                        keep_observations=True)  # fmt: skip
+    agent = PolicyAgent(
+        "navsac-p", load_policy(_policy_file(tmp_path, cfg, favour=ACCELERATE)), "astar", keep_observations=True
+    )
     with Session() as session:
         result = run_episode(scene, agent, session)
     seen = agent.observations
-    actions = result.trace.action_agent[1:: cfg.decision_period]
+    actions = result.trace.action_agent[1 :: cfg.decision_period]
     assert len(seen) == len(actions) > 10
     env = CTSEnv(scenes=[scene], path="astar", image=cfg.image, decision_period=cfg.decision_period)
     obs, _ = env.reset(seed=0, options={"scene": scene})
@@ -92,7 +98,7 @@ def test_env_decision_period_holds_the_action_and_sums_the_reward():
     one.close()
     five = CTSEnv(scenes=[scene], observation="vector", decision_period=5)
     five.reset(seed=0)
-    _, reward, *_ , info = five.step(ACCELERATE)
+    _, reward, *_, info = five.step(ACCELERATE)
     assert info["step"] == 5 and five.state.ego.speed == pytest.approx(speed_one)
     assert reward == pytest.approx(sum(rewards))
     five.close()
@@ -122,9 +128,12 @@ class SignalTask(gym.Env):
         self.cfg = cfg
         self.rng = np.random.default_rng(seed)
         h, w, _ = cfg.image.shape
-        self.observation_space = gym.spaces.Dict({
-            "image": gym.spaces.Box(0, 255, (h, w, 3), np.uint8),
-            "vector": gym.spaces.Box(-2, 2, (VECTOR_SIZE,), np.float32)})  # fmt: skip
+        self.observation_space = gym.spaces.Dict(
+            {
+                "image": gym.spaces.Box(0, 255, (h, w, 3), np.uint8),
+                "vector": gym.spaces.Box(-2, 2, (VECTOR_SIZE,), np.float32),
+            }
+        )
         self.action_space = gym.spaces.Discrete(3)
 
     def obs(self, ped: bool) -> dict:
@@ -147,8 +156,16 @@ class SignalTask(gym.Env):
 
 def test_a_short_training_run_learns_a_task_whose_answer_is_known(tmp_path):
     uniform = (1 / 3, 1 / 3, 1 / 3)
-    cfg = NavSACConfig(image_height=36, image_width=36, image_ego_row=30, batch_size=32, buffer_size=2000,
-                       warmup_decisions=100, learning_rate=1e-3, warmup_probabilities=uniform)  # fmt: skip
+    cfg = NavSACConfig(
+        image_height=36,
+        image_width=36,
+        image_ego_row=30,
+        batch_size=32,
+        buffer_size=2000,
+        warmup_decisions=100,
+        learning_rate=1e-3,
+        warmup_probabilities=uniform,
+    )
     run = RunConfig(hours=1.0, max_env_steps=700, eval_every_s=3600, checkpoint_every_s=3600)
     scenes = [TaskScene("ped", True), TaskScene("free", False)]
     result = train_navsac(tmp_path, run, cfg, progress=False, make_env=lambda: SignalTask(cfg), eval_scenes=scenes)
@@ -167,8 +184,13 @@ def _filled_buffer(cfg: NavSACConfig, n: int = 200) -> ReplayBuffer:
     rng = np.random.default_rng(0)
     buf = ReplayBuffer(n, cfg.image.shape, VECTOR_SIZE, seed=5)
     for _ in range(n):
-        buf.add(_random_obs(rng, cfg), int(rng.integers(3)), float(rng.normal()), _random_obs(rng, cfg),
-                bool(rng.random() < 0.1))  # fmt: skip
+        buf.add(
+            _random_obs(rng, cfg),
+            int(rng.integers(3)),
+            float(rng.normal()),
+            _random_obs(rng, cfg),
+            bool(rng.random() < 0.1),
+        )
     return buf
 
 
@@ -236,10 +258,21 @@ def test_bad_checkpoints_are_refused_with_one_line(tmp_path):
         with pytest.raises(CheckpointError) as err:
             load_policy(path)
         assert str(path.with_suffix("")) in str(err.value) and "\n" not in str(err.value), name
-    for argv in (["run", "--scenario", "01", "--ped-speed", "1", "--trigger", "10", "--agent",
-                  f"navsac-p:checkpoint={truncated}"],
-                 ["bench", "--methods", f"navsac-p:checkpoint={mismatched}", "--store", str(tmp_path / "s.sqlite")],
-                 ["train", "navsac-p", "--resume", "--out", str(tmp_path / "nowhere")]):  # fmt: skip
+    for argv in (
+        [
+            "run",
+            "--scenario",
+            "01",
+            "--ped-speed",
+            "1",
+            "--trigger",
+            "10",
+            "--agent",
+            f"navsac-p:checkpoint={truncated}",
+        ],
+        ["bench", "--methods", f"navsac-p:checkpoint={mismatched}", "--store", str(tmp_path / "s.sqlite")],
+        ["train", "navsac-p", "--resume", "--out", str(tmp_path / "nowhere")],
+    ):
         out = subprocess.run(CLI + argv, capture_output=True, text=True, timeout=120)
         assert out.returncode == 2, (argv, out.stderr)
         lines = out.stderr.strip().splitlines()
@@ -260,8 +293,9 @@ def test_kill_mid_training_then_resume_goes_on_from_the_checkpoint(tmp_path):
         proc.wait(timeout=30)
     before = read_meta(out / "last.pt", "navsac")
     steps = before["env_steps"]
-    res = subprocess.run(args + ["--resume", "--max-steps", str(steps + 300)], capture_output=True, text=True,
-                         timeout=300)  # fmt: skip
+    res = subprocess.run(
+        args + ["--resume", "--max-steps", str(steps + 300)], capture_output=True, text=True, timeout=300
+    )
     assert res.returncode == 0, res.stderr[-2000:]
     after = read_meta(out / "last.pt", "navsac")
     assert steps < after["env_steps"] <= steps + 300 + 5 * 5  # went on from the checkpoint, not from zero
@@ -284,8 +318,9 @@ def test_bench_with_a_learned_method_stores_rows_that_carry_the_checkpoint_hash(
     for name, options, version, status, training in rows:
         assert name == method and status == "ok" and version == digest
         assert json.loads(options)["weights"] == digest and training == 12.5
-    table = subprocess.run(CLI + ["table", "--store", str(store), "--format", "json"], capture_output=True,
-                           text=True, timeout=60)  # fmt: skip
+    table = subprocess.run(
+        CLI + ["table", "--store", str(store), "--format", "json"], capture_output=True, text=True, timeout=60
+    )
     assert table.returncode == 0, table.stderr
     assert digest in table.stdout
 
@@ -298,8 +333,7 @@ def test_perf_learner_and_perf_env_run_and_report_side_by_side():
     assert r["update"]["n"] == 10 and r["decision"]["n"] == 100
     assert 0 < r["decision"]["p50_ms"] < r["update"]["p50_ms"]
     assert "greedy decision" in format_learner(r)
-    out = subprocess.run(CLI + ["perf", "env", "--steps", "100", "--json"], capture_output=True, text=True,
-                         timeout=300)  # fmt: skip
+    out = subprocess.run(CLI + ["perf", "env", "--steps", "100", "--json"], capture_output=True, text=True, timeout=300)
     assert out.returncode == 0, out.stderr[-2000:]
     assert "Traceback" not in out.stderr and json.loads(out.stdout)
 
@@ -307,8 +341,12 @@ def test_perf_learner_and_perf_env_run_and_report_side_by_side():
 @pytest.mark.slow
 def test_sigterm_ends_a_training_with_a_checkpoint(tmp_path):
     out = tmp_path / "run"
-    proc = subprocess.Popen(small_training_args("navsac-p", out, "--set", "warmup_decisions=40"),
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)  # fmt: skip
+    proc = subprocess.Popen(
+        small_training_args("navsac-p", out, "--set", "warmup_decisions=40"),
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     wait_for_checkpoint_with_updates(out, 120)
     proc.send_signal(signal.SIGTERM)
     stdout, stderr = proc.communicate(timeout=60)

@@ -30,17 +30,26 @@ WALKER_DEPART = EGO_DEPART + 3.5
 
 def _demand(folder: Path, walker_depart: float | None = None) -> Path:
     """A sumocfg on the town's net with the ego and, optionally, the crossing walker."""
-    items = [(EGO_DEPART, f'    <vehicle id="ego" type="ego" route="ego_town" depart="{EGO_DEPART}" departLane="1" '
-                          'departPos="0" departSpeed="0"/>\n')]  # fmt: skip
+    items = [
+        (
+            EGO_DEPART,
+            f'    <vehicle id="ego" type="ego" route="ego_town" depart="{EGO_DEPART}" departLane="1" '
+            'departPos="0" departSpeed="0"/>\n',
+        )
+    ]
     if walker_depart is not None:
-        walker = (f'    <person id="walker" type="walker" depart="{walker_depart}" departPos="80">\n'
-                  '        <walk from="A1B1" to="B1A1" arrivalPos="5"/>\n    </person>\n')  # fmt: skip
+        walker = (
+            f'    <person id="walker" type="walker" depart="{walker_depart}" departPos="80">\n'
+            '        <walk from="A1B1" to="B1A1" arrivalPos="5"/>\n    </person>\n'
+        )
         items.append((walker_depart, walker))
     items.sort(key=lambda i: i[0])
     (folder / "d.rou.xml").write_text("<routes>\n" + _TYPES + "".join(i[1] for i in items) + "</routes>\n")
     cfg = folder / "d.sumocfg"
-    cfg.write_text(f'<configuration><input><net-file value="{TOWN_NET}"/><route-files value="d.rou.xml"/>'
-                   "</input></configuration>\n")  # fmt: skip
+    cfg.write_text(
+        f'<configuration><input><net-file value="{TOWN_NET}"/><route-files value="d.rou.xml"/>'
+        "</input></configuration>\n"
+    )
     return cfg
 
 
@@ -111,18 +120,27 @@ def test_persons_on_walking_areas_and_crossings_are_seen_by_the_checks(live):
 def _occlusion_demand(folder: Path, blocker: bool) -> Path:
     """A walker standing on the far sidewalk 40 m ahead of the ego's start, and optionally a car that
     SUMO stops on the oncoming lane between them."""
-    car = ('    <vehicle id="blocker" type="car" depart="0" departLane="1" departPos="0"><route edges="B1A1"/>'
-           '<stop lane="B1A1_1" endPos="72" duration="1000"/></vehicle>\n') if blocker else ""  # fmt: skip
+    car = (
+        (
+            '    <vehicle id="blocker" type="car" depart="0" departLane="1" departPos="0"><route edges="B1A1"/>'
+            '<stop lane="B1A1_1" endPos="72" duration="1000"/></vehicle>\n'
+        )
+        if blocker
+        else ""
+    )
     folder.mkdir()
     (folder / "d.rou.xml").write_text(
         "<routes>\n" + _TYPES + '    <vType id="car" vClass="passenger" length="4.18" width="1.80" sigma="0.0"/>\n'
         '    <person id="w" type="walker" depart="0" departPos="42"><walk edges="B1A1" arrivalPos="42.5"/>'
-        '<stop lane="B1A1_0" endPos="42.5" duration="1000"/></person>\n' + car
+        '<stop lane="B1A1_0" endPos="42.5" duration="1000"/></person>\n'
+        + car
         + '    <vehicle id="ego" type="ego" route="ego_town" depart="20" departLane="1" departPos="0"/>\n</routes>\n'
-    )  # fmt: skip
+    )
     cfg = folder / "d.sumocfg"
-    cfg.write_text(f'<configuration><input><net-file value="{TOWN_NET}"/><route-files value="d.rou.xml"/>'
-                   "</input></configuration>\n")  # fmt: skip
+    cfg.write_text(
+        f'<configuration><input><net-file value="{TOWN_NET}"/><route-files value="d.rou.xml"/>'
+        "</input></configuration>\n"
+    )
     return cfg
 
 
@@ -147,17 +165,33 @@ def test_a_person_sumo_walks_on_the_carriageway_of_a_foreign_network_is_seen_by_
     netgenerate = Path(netconvert_binary()).with_name("netgenerate")
     if not netgenerate.is_file():
         pytest.skip("netgenerate is not installed")
-    subprocess.run([str(netgenerate), "--grid", "--grid.number", "3", "--grid.length", "100", "--no-turnarounds",
-                    "true", "-o", str(tmp_path / "grid.net.xml")], check=True, capture_output=True)  # fmt: skip
+    subprocess.run(
+        [
+            str(netgenerate),
+            "--grid",
+            "--grid.number",
+            "3",
+            "--grid.length",
+            "100",
+            "--no-turnarounds",
+            "true",
+            "-o",
+            str(tmp_path / "grid.net.xml"),
+        ],
+        check=True,
+        capture_output=True,
+    )
     (tmp_path / "d.rou.xml").write_text(
         '<routes>\n    <vType id="walker" vClass="pedestrian" maxSpeed="1.0" speedFactor="1"/>\n'
         '    <vehicle id="av" depart="0" departPos="0"><route edges="A0B0 B0C0"/></vehicle>\n'
         '    <person id="roadwalker" type="walker" depart="0" departPos="60"><walk edges="A0B0 B0C0" '
         'arrivalPos="80"/></person>\n</routes>\n'
-    )  # fmt: skip
+    )
     cfg = tmp_path / "d.sumocfg"
-    cfg.write_text('<configuration><input><net-file value="grid.net.xml"/><route-files value="d.rou.xml"/>'
-                   "</input></configuration>\n")  # fmt: skip
+    cfg.write_text(
+        '<configuration><input><net-file value="grid.net.xml"/><route-files value="d.rou.xml"/>'
+        "</input></configuration>\n"
+    )
     state = live.reset(LiveScene(str(cfg), "av"))
     assert live.route_edges == ("A0B0", "B0C0") and live.lane_index == 0
     on_road = near = 0
@@ -237,8 +271,10 @@ def test_bad_live_input_gives_one_line_and_code_2(args, message, tmp_path, capsy
 def test_gui_without_a_display_gives_one_line_and_code_2(monkeypatch, capsys):
     monkeypatch.delenv("DISPLAY", raising=False)
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
-    for args in (["--sumocfg", str(town_config()), "--ego", "ego"], ["--scenario", "01", "--ped-speed", "1",
-                                                                      "--trigger", "20"]):  # fmt: skip
+    for args in (
+        ["--sumocfg", str(town_config()), "--ego", "ego"],
+        ["--scenario", "01", "--ped-speed", "1", "--trigger", "20"],
+    ):
         assert main(["run", *args, "--gui"]) == 2
         lines = capsys.readouterr().err.strip().splitlines()
         assert len(lines) == 1 and "--gui needs" in lines[0]
@@ -254,8 +290,20 @@ def test_run_live_from_the_command_line(capsys):
 @pytest.mark.slow
 def test_bench_live_suite_into_the_store_and_table(tmp_path, capsys):
     store = tmp_path / "live.sqlite"
-    args = ["bench", "--suite", "live", "--methods", "constant", "--episodes", "2", "--workers", "1",
-            "--store", str(store), "--no-progress"]  # fmt: skip
+    args = [
+        "bench",
+        "--suite",
+        "live",
+        "--methods",
+        "constant",
+        "--episodes",
+        "2",
+        "--workers",
+        "1",
+        "--store",
+        str(store),
+        "--no-progress",
+    ]
     assert main(args) == 0
     assert "live:town" in capsys.readouterr().out
     assert main(["table", "--store", str(store), "--format", "json"]) == 0
@@ -331,10 +379,44 @@ def test_cts_pedestrians_are_sumo_persons_in_sumo_and_its_fcd_output(tmp_path):
 @pytest.mark.slow
 def test_table_split_live_keeps_the_live_episodes(tmp_path, capsys):
     store = tmp_path / "mixed.sqlite"
-    assert main(["bench", "--suite", "live", "--methods", "constant", "--episodes", "1", "--workers", "1",
-                 "--store", str(store), "--no-progress"]) == 0  # fmt: skip
-    assert main(["bench", "--methods", "constant", "--scenarios", "01", "--max-scenes", "1", "--workers", "1",
-                 "--store", str(store), "--no-progress"]) == 0  # fmt: skip
+    assert (
+        main(
+            [
+                "bench",
+                "--suite",
+                "live",
+                "--methods",
+                "constant",
+                "--episodes",
+                "1",
+                "--workers",
+                "1",
+                "--store",
+                str(store),
+                "--no-progress",
+            ]
+        )
+        == 0
+    )
+    assert (
+        main(
+            [
+                "bench",
+                "--methods",
+                "constant",
+                "--scenarios",
+                "01",
+                "--max-scenes",
+                "1",
+                "--workers",
+                "1",
+                "--store",
+                str(store),
+                "--no-progress",
+            ]
+        )
+        == 0
+    )
     capsys.readouterr()
     assert main(["table", "--store", str(store), "--split", "live", "--per-scenario", "--format", "csv"]) == 0
     out = capsys.readouterr().out
@@ -383,8 +465,9 @@ def test_the_gui_path_runs_through_traci_for_cts():
 
 def test_an_ego_that_never_departs_gives_one_line_and_code_2(tmp_path, monkeypatch, capsys):
     late = _demand(tmp_path)
-    (tmp_path / "d.rou.xml").write_text((tmp_path / "d.rou.xml").read_text().replace(f'depart="{EGO_DEPART}"',
-                                                                                      'depart="30"'))  # fmt: skip
+    (tmp_path / "d.rou.xml").write_text(
+        (tmp_path / "d.rou.xml").read_text().replace(f'depart="{EGO_DEPART}"', 'depart="30"')
+    )
     monkeypatch.setattr(config, "LIVE_MAX_WAIT_S", 5.0)
     assert main(["run", "--sumocfg", str(late), "--ego", "ego"]) == 2
     lines = capsys.readouterr().err.strip().splitlines()

@@ -27,14 +27,36 @@ def constructed_results(folder: Path) -> None:
         rows = []
         for scene in scenes[: -1 if method == "hylear" else None]:
             crash = bool(rng.random() < p_crash)
-            rows.append({"method": method, "options": "{}", "method_label": method, "method_version": "t",
-                         "scenario": scene.scenario, "scene_key": scene.key, "ped_speed": scene.ped_speed,
-                         "trigger": scene.trigger, "car_speed_kmh": scene.car_speed_kmh, "split": "test", "seed": 0,
-                         "status": "ok", "crash": crash, "near_miss": not crash and rng.random() < 0.1,
-                         "goal": not crash, "ttg": None if crash else 12.0, "duration": 12.0, "steps": 240,
-                         "jerk": 1.0, "jerk_norm": 0.25, "perceived_risk": 0.1, "comfort": 1 / 0.35 + rng.random(),
-                         "exec_ms": exec_ms, "exec_ms_p95": exec_ms, "wall_s": 1.0,
-                         "training_time_s": 3600.0 if method == "hylear" else None})  # fmt: skip
+            rows.append(
+                {
+                    "method": method,
+                    "options": "{}",
+                    "method_label": method,
+                    "method_version": "t",
+                    "scenario": scene.scenario,
+                    "scene_key": scene.key,
+                    "ped_speed": scene.ped_speed,
+                    "trigger": scene.trigger,
+                    "car_speed_kmh": scene.car_speed_kmh,
+                    "split": "test",
+                    "seed": 0,
+                    "status": "ok",
+                    "crash": crash,
+                    "near_miss": not crash and rng.random() < 0.1,
+                    "goal": not crash,
+                    "ttg": None if crash else 12.0,
+                    "duration": 12.0,
+                    "steps": 240,
+                    "jerk": 1.0,
+                    "jerk_norm": 0.25,
+                    "perceived_risk": 0.1,
+                    "comfort": 1 / 0.35 + rng.random(),
+                    "exec_ms": exec_ms,
+                    "exec_ms_p95": exec_ms,
+                    "wall_s": 1.0,
+                    "training_time_s": 3600.0 if method == "hylear" else None,
+                }
+            )
         write_results(pd.DataFrame(rows), folder / "test" / "part-00-of-50" / f"{method}.parquet", {"split": "test"})
 
 
@@ -44,8 +66,9 @@ def test_notebook_executes(tmp_path, monkeypatch):
     monkeypatch.setenv("HYLEAR_RESULTS", str(tmp_path / "test"))
     monkeypatch.delenv("HYLEAR_STORE", raising=False)
     nb = nbformat.read(NOTEBOOK, as_version=4)
-    nbclient.NotebookClient(nb, timeout=180, kernel_name="python3",
-                            resources={"metadata": {"path": str(NOTEBOOK.parent)}}).execute()  # fmt: skip
+    nbclient.NotebookClient(
+        nb, timeout=180, kernel_name="python3", resources={"metadata": {"path": str(NOTEBOOK.parent)}}
+    ).execute()
     outputs = [o for cell in nb.cells if cell.cell_type == "code" for o in cell.get("outputs", [])]
     assert not [o for o in outputs if o.get("output_type") == "error"]
     text = "".join(str(o.get("data", {}).get("text/markdown", "")) + str(o.get("text", "")) for o in outputs)

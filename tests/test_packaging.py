@@ -40,8 +40,20 @@ def wheel(tmp_path_factory) -> Path:
         else:
             shutil.copy2(path, src / name)
     dist = tmp_path_factory.mktemp("dist")
-    cmd = [sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "--no-index", "-q",
-           "--disable-pip-version-check", "-w", str(dist), str(src)]  # fmt: skip
+    cmd = [
+        sys.executable,
+        "-m",
+        "pip",
+        "wheel",
+        "--no-deps",
+        "--no-build-isolation",
+        "--no-index",
+        "-q",
+        "--disable-pip-version-check",
+        "-w",
+        str(dist),
+        str(src),
+    ]
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr[-2000:]
     (whl,) = dist.glob("hylear_sumo-*.whl")
@@ -78,18 +90,42 @@ def test_the_wheel_alone_runs_the_demo(wheel, tmp_path):
     venv = tmp_path / "venv"
     subprocess.run([sys.executable, "-m", "venv", "--without-pip", str(venv)], check=True, timeout=120)
     py = venv / "bin" / "python"
-    subprocess.run([sys.executable, "-m", "pip", "--python", str(py), "install", "--no-deps", "--no-index", "-q",
-                    "--disable-pip-version-check", str(wheel)], check=True, timeout=300)  # fmt: skip
-    site = Path(subprocess.check_output([str(py), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
-                                        text=True).strip())  # fmt: skip
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "--python",
+            str(py),
+            "install",
+            "--no-deps",
+            "--no-index",
+            "-q",
+            "--disable-pip-version-check",
+            str(wheel),
+        ],
+        check=True,
+        timeout=300,
+    )
+    site = Path(
+        subprocess.check_output(
+            [str(py), "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"], text=True
+        ).strip()
+    )
     deps = {sysconfig.get_paths()["purelib"], sysconfig.get_paths()["platlib"]}
     (site / "zz_hylear_test_deps.pth").write_text("".join(f"{d}\n" for d in sorted(deps)))
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV")}
     env["HOME"] = str(tmp_path)  # SUMO's log under the test's folder
     cwd = tmp_path / "elsewhere"
     cwd.mkdir()
-    where = subprocess.run([str(py), "-c", "import hylear_sumo.config as c; print(c.__file__); print(c.data_root())"],
-                           cwd=cwd, env=env, capture_output=True, text=True, timeout=120)  # fmt: skip
+    where = subprocess.run(
+        [str(py), "-c", "import hylear_sumo.config as c; print(c.__file__); print(c.data_root())"],
+        cwd=cwd,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert where.returncode == 0, where.stderr
     module, data_root = where.stdout.split()
     assert Path(module).is_relative_to(site) and Path(data_root) == site / "hylear_sumo" / "data"

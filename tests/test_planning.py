@@ -52,9 +52,17 @@ def test_risk_calibration_constant_gives_the_reference_situation_0_1():
 def _ped_state(t: float, xy, visible=True):
     from types import SimpleNamespace
 
-    actors = Actors(ids=("ped0",), roles=("pedestrian",), kind=np.array([0], dtype=np.int8), xy=np.array([xy]),
-                    heading=np.zeros(1), velocity=np.zeros((1, 2)), length=np.array([0.5]), width=np.array([0.5]),
-                    visible=np.array([visible]))  # fmt: skip
+    actors = Actors(
+        ids=("ped0",),
+        roles=("pedestrian",),
+        kind=np.array([0], dtype=np.int8),
+        xy=np.array([xy]),
+        heading=np.zeros(1),
+        velocity=np.zeros((1, 2)),
+        length=np.array([0.5]),
+        width=np.array([0.5]),
+        visible=np.array([visible]),
+    )
     return SimpleNamespace(time=t, actors=actors)
 
 
@@ -85,13 +93,15 @@ def _info(name, risk, sidewalk=0.0, outside=0.0, length=50.0, blocked=False):
 
 def test_rulebook_lexicographic_selection_and_explanations():
     book = Rulebook()
-    sel = book.select([_info("normal", 0.05, 0, 10, 50), _info("relaxed", 0.02, 12, 12, 49),
-                       _info("predicted", 0.05, 0, 0, 52)])  # fmt: skip
+    sel = book.select(
+        [_info("normal", 0.05, 0, 10, 50), _info("relaxed", 0.02, 12, 12, 49), _info("predicted", 0.05, 0, 0, 52)]
+    )
     assert sel.index == 2 and sel.rule.startswith("R3")  # R1 ties normal/predicted, R3 decides
     sel = book.select([_info("normal", 0.5, 0, 10), _info("relaxed", 0.3, 12, 12), _info("predicted", 0.6)])
     assert sel.index == 1 and sel.rule.startswith("R2")  # none acceptable: risk decides, sidewalk may win
-    sel = book.select([_info("normal", 0, blocked=True), _info("relaxed", 0.02, 8, 8),
-                       _info("predicted", 0, blocked=True)])  # fmt: skip
+    sel = book.select(
+        [_info("normal", 0, blocked=True), _info("relaxed", 0.02, 8, 8), _info("predicted", 0, blocked=True)]
+    )
     assert sel.index == 1 and sel.rule.startswith("R2") and "blocked" in sel.explanation
     assert book.select([_info("a", 0, blocked=True)]).index == -1
     # a user rule: avoid paths longer than 51 m, inserted first
@@ -145,8 +155,9 @@ def _assert_clear(path: Polyline, obs, s0=0.0, s1=60.0):
     corners = box_corners(a.xy[veh, 0], a.xy[veh, 1], a.heading[veh], a.length[veh], a.width[veh])
     for s in np.arange(s0, s1, 0.25):
         x, y, h = path.pose(s)
-        assert not boxes_overlap(box_corners(np.float64(x), np.float64(y), np.float64(h), config.EGO_LENGTH,
-                                             config.EGO_WIDTH), corners).any(), f"overlap at s={s}"  # fmt: skip
+        assert not boxes_overlap(
+            box_corners(np.float64(x), np.float64(y), np.float64(h), config.EGO_LENGTH, config.EGO_WIDTH), corners
+        ).any(), f"overlap at s={s}"
 
 
 def _plan(ctx, obs, variants=("normal", "relaxed", "predicted")):
@@ -270,12 +281,21 @@ def test_ttc_on_the_hybrid_path_escapes_11_at_every_car_speed(session, car_speed
 # (25 s) limit that only reaches the goal when the oncoming car is fast enough: at 15 km/h it clears the
 # overtake at about 14 s, and 55 m more at 20 km/h take 10 s, so a careful wait ends within a second of the
 # limit (see docs/planner.md); slower oncoming cars (10, 12.5 km/h) leave no careful gap at all.
-@pytest.mark.parametrize("car_speed", [
-    pytest.param(15.0, marks=pytest.mark.xfail(strict=True, reason="waiting for the oncoming car at 15 km/h "
-                                              "times out at the 25 s limit (about 2.5 s short), see docs/planner.md")),
-    17.5,
-    20.0,
-])  # fmt: skip
+@pytest.mark.parametrize(
+    "car_speed",
+    [
+        pytest.param(
+            15.0,
+            marks=pytest.mark.xfail(
+                strict=True,
+                reason="waiting for the oncoming car at 15 km/h "
+                "times out at the 25 s limit (about 2.5 s short), see docs/planner.md",
+            ),
+        ),
+        17.5,
+        20.0,
+    ],
+)
 @pytest.mark.slow
 def test_ttc_on_the_hybrid_path_reaches_the_goal_in_12(session, car_speed):
     r = run_episode(Scene("12", car_speed_kmh=car_speed), make_agent("ttc", path="hybrid"), session)
@@ -321,12 +341,15 @@ def _route_lateral_at(path: Polyline, route: Polyline, s_route: float) -> float:
 
 # ego (x, y, heading, route arc, lateral, speed) and pedestrian (x) at plans of the IS-DESPOT run of
 # 09 / 1.5 m/s / trigger 20 where the old search passed the goal 4.4 m aside; and on the lane centre
-@pytest.mark.parametrize("ego,ped_x", [
-    ((198.409879691245, 8.095822516117549, 0.7208954508031212, 207.14324795480718, -3.354928778, 4.64), 202.7),
-    ((199.29666177929357, 8.843810879634445, 0.7109839232705116, 208.0093434352798, -2.583081849, 4.64), 202.325),
-    ((200.11775809437498, 9.655887750106395, 0.7572910058900977, 209.1978539909819, -1.882241906, 4.39), 201.95),
-    ((201.43, 5.5, 1.44, 205.0, 0.0, 4.8), 203.3),
-])  # fmt: skip
+@pytest.mark.parametrize(
+    "ego,ped_x",
+    [
+        ((198.409879691245, 8.095822516117549, 0.7208954508031212, 207.14324795480718, -3.354928778, 4.64), 202.7),
+        ((199.29666177929357, 8.843810879634445, 0.7109839232705116, 208.0093434352798, -2.583081849, 4.64), 202.325),
+        ((200.11775809437498, 9.655887750106395, 0.7572910058900977, 209.1978539909819, -1.882241906, 4.39), 201.95),
+        ((201.43, 5.5, 1.44, 205.0, 0.0, 4.8), 203.3),
+    ],
+)
 def test_09_astar_path_ends_on_the_lane_centre_at_the_goal(session, ego, ped_x):
     """09 after the left turn: the pedestrian crosses the cross road just before the goal. The search
     may swerve behind it, but it must cross the goal line on the lane (within 1 m) and continue on
@@ -334,9 +357,17 @@ def test_09_astar_path_ends_on_the_lane_centre_at_the_goal(session, ego, ped_x):
     ctx, obs = _context(session, Scene("09", ped_speed=1.5, trigger=20.0))
     x, y, h, s, lat, v = ego
     ego = replace(obs.ego, x=x, y=y, heading=h, s=s, lat=lat, speed=v)
-    ped = Actors(ids=("ped0",), roles=("pedestrian",), kind=np.array([0], dtype=np.int8), xy=np.array([[ped_x, 17.0]]),
-                 heading=np.array([math.pi]), velocity=np.array([[-1.5, 0.0]]), length=np.array([0.5]),
-                 width=np.array([0.5]), visible=np.array([True]))  # fmt: skip
+    ped = Actors(
+        ids=("ped0",),
+        roles=("pedestrian",),
+        kind=np.array([0], dtype=np.int8),
+        xy=np.array([[ped_x, 17.0]]),
+        heading=np.array([math.pi]),
+        velocity=np.array([[-1.5, 0.0]]),
+        length=np.array([0.5]),
+        width=np.array([0.5]),
+        visible=np.array([True]),
+    )
     o = replace(obs, ego=ego, actors=ped)
     res = _plan(ctx, o, variants=("normal",))
     if res.chosen < 0:

@@ -19,21 +19,29 @@ def _results(path):
     with Store(path, readonly=True) as store:
         df = store.episodes()
     cols = [c for c in METRIC_COLUMNS if c not in TIMING]
-    return {(r["method"], r["scene_key"]): tuple(None if pd.isna(r[c]) else r[c] for c in cols)
-            for _, r in df.iterrows()}, df  # fmt: skip
+    return {
+        (r["method"], r["scene_key"]): tuple(None if pd.isna(r[c]) else r[c] for c in cols) for _, r in df.iterrows()
+    }, df
 
 
 @pytest.mark.slow
 def test_ray_and_local_agree(tmp_path):
     scenes = select_scenes("quick", "01,11", max_scenes=2)
     methods = parse_methods("constant,ttc")
-    local = BatchConfig(methods=methods, scenes=scenes, store=tmp_path / "local.sqlite", workers=2,
-                        log_file=tmp_path / "sumo.log")  # fmt: skip
+    local = BatchConfig(
+        methods=methods, scenes=scenes, store=tmp_path / "local.sqlite", workers=2, log_file=tmp_path / "sumo.log"
+    )
     run_batch(local, progress=False)
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
     try:
-        remote = BatchConfig(methods=methods, scenes=scenes, store=tmp_path / "ray.sqlite", workers=2,
-                             executor="ray", log_file=tmp_path / "sumo.log")  # fmt: skip
+        remote = BatchConfig(
+            methods=methods,
+            scenes=scenes,
+            store=tmp_path / "ray.sqlite",
+            workers=2,
+            executor="ray",
+            log_file=tmp_path / "sumo.log",
+        )
         summary = run_batch(remote, progress=False)
     finally:
         ray.shutdown()

@@ -13,8 +13,9 @@ from hylear_sumo.viz.replay import _candidate_rows, episode_trace, replay_episod
 
 def _batch(tmp_path, methods, scenes, traces):
     store = tmp_path / "r.sqlite"
-    cfg = BatchConfig(methods=parse_methods(methods), scenes=scenes, store=store, workers=1, traces=traces,
-                      command="test")  # fmt: skip
+    cfg = BatchConfig(
+        methods=parse_methods(methods), scenes=scenes, store=store, workers=1, traces=traces, command="test"
+    )
     assert run_batch(cfg, progress=False).errors == 0
     return store
 

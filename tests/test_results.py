@@ -30,13 +30,16 @@ def _actors(kinds, xy, heading=None, length=None, width=None, visible=None) -> A
     n = len(kinds)
     ped = [k == PEDESTRIAN for k in kinds]
     return Actors(
-        ids=tuple(f"a{i}" for i in range(n)), roles=tuple("pedestrian" if p else "parked" for p in ped),
-        kind=np.array(kinds, dtype=np.int8), xy=np.array(xy, dtype=float).reshape(n, 2),
-        heading=np.zeros(n) if heading is None else np.array(heading, dtype=float), velocity=np.zeros((n, 2)),
+        ids=tuple(f"a{i}" for i in range(n)),
+        roles=tuple("pedestrian" if p else "parked" for p in ped),
+        kind=np.array(kinds, dtype=np.int8),
+        xy=np.array(xy, dtype=float).reshape(n, 2),
+        heading=np.zeros(n) if heading is None else np.array(heading, dtype=float),
+        velocity=np.zeros((n, 2)),
         length=np.array(length if length is not None else [0.5 if p else 4.18 for p in ped], dtype=float),
         width=np.array(width if width is not None else [0.5 if p else 1.8 for p in ped], dtype=float),
         visible=np.ones(n, dtype=bool) if visible is None else np.array(visible, dtype=bool),
-    )  # fmt: skip
+    )
 
 
 # --- 1. the benchmark's perceived risk ---------------------------------------------------------------------
@@ -78,12 +81,15 @@ def test_row_risks_are_the_planners_path_risk_along_the_driven_path():
     objs = [pr.dynamic_objects(actors)] * n
     got = pr.row_risks(xy, heading, speed, objs, static)
     path, arc = pr.executed_path(xy, heading[-1])
-    ref = [riskmod.path_risk(path, arc[k], speed[k], np.vstack([static, riskmod.dynamic_objects(actors, None)]))
-           for k in range(n)]  # fmt: skip
+    ref = [
+        riskmod.path_risk(path, arc[k], speed[k], np.vstack([static, riskmod.dynamic_objects(actors, None)]))
+        for k in range(n)
+    ]
     assert np.allclose(got, ref, rtol=0, atol=1e-12)
     assert got.max() > 0.05  # the case is not trivial
-    assert np.allclose(np.sort(pr.dynamic_objects(actors), axis=0),
-                       np.sort(riskmod.dynamic_objects(actors, None, DEFAULT), axis=0))  # fmt: skip
+    assert np.allclose(
+        np.sort(pr.dynamic_objects(actors), axis=0), np.sort(riskmod.dynamic_objects(actors, None, DEFAULT), axis=0)
+    )
 
 
 @pytest.mark.parametrize("agent", ["constant", "ttc"])
@@ -140,16 +146,36 @@ def _store(path, methods=("alpha", "beta"), scenes=None, seed=0):
         for method in methods:
             for scene in scenes:
                 crash = bool(rng.random() < (0.3 if method == "alpha" else 0.1))
-                store.write_episode({
-                    "run_id": 1, "method": method, "options": "{}", "method_label": method, "scenario": scene.scenario,
-                    "scene_key": scene.key, "ped_speed": scene.ped_speed, "trigger": scene.trigger,
-                    "car_speed_kmh": scene.car_speed_kmh, "split": "quick", "seed": 0, "status": "ok",
-                    "finished_at": 0.0, "crash": crash, "near_miss": bool(rng.random() < 0.2) and not crash,
-                    "goal": not crash, "ttg": None if crash else 10 + rng.random(), "duration": 9.0, "steps": 180,
-                    "jerk": rng.random(), "comfort": 1 + rng.random(), "exec_ms": 0.1 if method == "alpha" else 5.0,
-                    "exec_ms_p95": 0.2, "perceived_risk": rng.random() / 5, "agent_risk": None,
-                    "training_time_s": 3600.0 if method == "beta" else None,
-                })  # fmt: skip
+                store.write_episode(
+                    {
+                        "run_id": 1,
+                        "method": method,
+                        "options": "{}",
+                        "method_label": method,
+                        "scenario": scene.scenario,
+                        "scene_key": scene.key,
+                        "ped_speed": scene.ped_speed,
+                        "trigger": scene.trigger,
+                        "car_speed_kmh": scene.car_speed_kmh,
+                        "split": "quick",
+                        "seed": 0,
+                        "status": "ok",
+                        "finished_at": 0.0,
+                        "crash": crash,
+                        "near_miss": bool(rng.random() < 0.2) and not crash,
+                        "goal": not crash,
+                        "ttg": None if crash else 10 + rng.random(),
+                        "duration": 9.0,
+                        "steps": 180,
+                        "jerk": rng.random(),
+                        "comfort": 1 + rng.random(),
+                        "exec_ms": 0.1 if method == "alpha" else 5.0,
+                        "exec_ms_p95": 0.2,
+                        "perceived_risk": rng.random() / 5,
+                        "agent_risk": None,
+                        "training_time_s": 3600.0 if method == "beta" else None,
+                    }
+                )
     return scenes
 
 
@@ -204,11 +230,13 @@ def test_export_table_and_claims_on_the_command_line(tmp_path, capsys):
     assert main(["claims", "--results", str(out), "--compare", "beta,alpha"]) == 0
     text = capsys.readouterr().out
     assert "beta vs alpha" in text and "not testable" in text  # no hybrids in this set
-    for argv in (["table", "--results", str(tmp_path / "none.parquet")],
-                 ["table", "--store", str(tmp_path / "s.sqlite"), "--results", str(out)],
-                 ["export", "--store", str(tmp_path / "s.sqlite"), "--out", str(tmp_path / "x.csv")],
-                 ["claims", "--results", str(out), "--compare", "alpha"],
-                 ["bench", "--methods", "ttc", "--part", "3/2"]):  # fmt: skip
+    for argv in (
+        ["table", "--results", str(tmp_path / "none.parquet")],
+        ["table", "--store", str(tmp_path / "s.sqlite"), "--results", str(out)],
+        ["export", "--store", str(tmp_path / "s.sqlite"), "--out", str(tmp_path / "x.csv")],
+        ["claims", "--results", str(out), "--compare", "alpha"],
+        ["bench", "--methods", "ttc", "--part", "3/2"],
+    ):
         assert main(argv) == 2
         err = capsys.readouterr().err
         assert err.count("\n") == 1 and "Traceback" not in err
@@ -236,15 +264,29 @@ def test_paired_claims_on_constructed_methods():
         for method, crash in (("hylear", i < 2), ("is-despot-p", i < 14), ("navsac-p", i % 3 == 0 and i < 3)):
             # a learned method from its shipped weights is labelled with their hash: claims find it by name
             learned = method == "navsac-p"
-            rows.append({"method": method, "options": '{"weights":"abc"}' if learned else "{}",
-                         "method_label": "navsac-p:weights=abc" if learned else method,
-                         "scene_key": f"0{1 + i % 3}/k{i}",
-                         "scenario": f"0{1 + i % 3}", "seed": 0, "status": "ok", "crash": crash,
-                         "near_miss": False, "goal": not crash, "ttg": 10.0, "duration": 10.0, "steps": 200,
-                         "jerk": 1.0, "comfort": 2.0 if method == "hylear" else 1.0,
-                         "exec_ms": 1.0 if method == "hylear" else 10.0, "exec_ms_p95": 1.0,
-                         "training_time_s": {"hylear": 3600.0, "navsac-p": 7200.0}.get(method),
-                         "method_version": "v"})  # fmt: skip
+            rows.append(
+                {
+                    "method": method,
+                    "options": '{"weights":"abc"}' if learned else "{}",
+                    "method_label": "navsac-p:weights=abc" if learned else method,
+                    "scene_key": f"0{1 + i % 3}/k{i}",
+                    "scenario": f"0{1 + i % 3}",
+                    "seed": 0,
+                    "status": "ok",
+                    "crash": crash,
+                    "near_miss": False,
+                    "goal": not crash,
+                    "ttg": 10.0,
+                    "duration": 10.0,
+                    "steps": 200,
+                    "jerk": 1.0,
+                    "comfort": 2.0 if method == "hylear" else 1.0,
+                    "exec_ms": 1.0 if method == "hylear" else 10.0,
+                    "exec_ms_p95": 1.0,
+                    "training_time_s": {"hylear": 3600.0, "navsac-p": 7200.0}.get(method),
+                    "method_version": "v",
+                }
+            )
     df = typed_frame(pd.DataFrame(rows))
     f = paper_claims(df).set_index(["claim", "comparison", "scope"])
     safer = "the hybrids are safer than the single methods"
@@ -280,8 +322,19 @@ def test_the_papers_row_stands_beside_a_learned_method_run_from_its_weights():
     assert paper_method("navsac-p:weights=abc") == "navsac-p" and paper_method("is-despot-p") == "is-despot-p"
     assert paper_method("ttc:path=hybrid") == "ttc:path=hybrid"
     assert paper_method("hylear:checkpoint=x.pt;weights=abc") == "hylear:checkpoint=x.pt;weights=abc"
-    ours = pd.DataFrame([{"method": "navsac-p:weights=abc", "SI": 3, "crash_pct": 8.0, "near_miss_pct": 3.0,
-                          "ttg": 13.0, "comfort": 2.0, "exec_ms": 1.5}])  # fmt: skip
+    ours = pd.DataFrame(
+        [
+            {
+                "method": "navsac-p:weights=abc",
+                "SI": 3,
+                "crash_pct": 8.0,
+                "near_miss_pct": 3.0,
+                "ttg": 13.0,
+                "comfort": 2.0,
+                "exec_ms": 1.5,
+            }
+        ]
+    )
     side = beside(ours).set_index("method")
     assert side.loc["navsac-p:weights=abc", "crash_pct (paper)"] == pytest.approx(21.44)
     assert "navsac-p" not in side.index and "hylear" in side.index  # matched once; the paper's others stay

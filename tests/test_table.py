@@ -45,14 +45,30 @@ def build_store(path, plan=PLAN, unequal=False):
                     crash = i < crashes
                     near_miss = crashes <= i < crashes + near
                     goal = not crash and i < crashes + goals
-                    store.write_episode({
-                        "run_id": 1, "method": method, "options": "{}", "method_label": method, "scenario": scenario,
-                        "scene_key": f"{scenario}/s{i}", "seed": 0, "status": "ok", "finished_at": 0.0,
-                        "crash": crash, "near_miss": near_miss, "goal": goal, "ttg": 10.0 + i if goal else None,
-                        "duration": 10.0 + i if goal else 5.0, "steps": 100,
-                        "exec_ms": 1.0 if method == "alpha" else 2.0, "exec_ms_p95": 1.5, "jerk": 0.5, "comfort": None,
-                        "training_time_s": 7200.0 if method == "beta" else None,
-                    })  # fmt: skip
+                    store.write_episode(
+                        {
+                            "run_id": 1,
+                            "method": method,
+                            "options": "{}",
+                            "method_label": method,
+                            "scenario": scenario,
+                            "scene_key": f"{scenario}/s{i}",
+                            "seed": 0,
+                            "status": "ok",
+                            "finished_at": 0.0,
+                            "crash": crash,
+                            "near_miss": near_miss,
+                            "goal": goal,
+                            "ttg": 10.0 + i if goal else None,
+                            "duration": 10.0 + i if goal else 5.0,
+                            "steps": 100,
+                            "exec_ms": 1.0 if method == "alpha" else 2.0,
+                            "exec_ms_p95": 1.5,
+                            "jerk": 0.5,
+                            "comfort": None,
+                            "training_time_s": 7200.0 if method == "beta" else None,
+                        }
+                    )
 
 
 def test_si_and_rates_match_hand_computed(tmp_path):

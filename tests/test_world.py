@@ -115,10 +115,13 @@ EXPECTED_START = {
     "08": {"ego": (20.0, -2.0), "ped0": (87.0, -6.3), "parked0": (84.0, -6.3)},
     "09": {"ego": (32.5, -2.0), "ped0": (204.5, 17.0)},
     "10": {"ego": (20.0, -2.0), "ped0": (60.0, -4.5), "yielding0": (160.0, 2.0)},
-    "11": {"ego": (20.0, -2.0), "wrong_way0": (75.0, -2.0),
-           **{f"parked{i + 1}": (25.0 + 7.0 * i, 2.0) for i in range(12)}},
+    "11": {
+        "ego": (20.0, -2.0),
+        "wrong_way0": (75.0, -2.0),
+        **{f"parked{i + 1}": (25.0 + 7.0 * i, 2.0) for i in range(12)},
+    },
     "12": {"ego": (20.0, -2.0), "parked0": (70.0, -2.0), "oncoming1": (120.0, 2.0)},
-}  # fmt: skip
+}
 ROUTE_LENGTH = {"02": 158.0, "06": 118.0, "09": 190.0, "11": 95.0, "12": 100.0}
 
 
@@ -187,13 +190,18 @@ def _reference_checks(x, y, h, v, xy, vel):
     L, W, r = config.EGO_LENGTH, config.EGO_WIDTH, config.PEDESTRIAN_RADIUS
     fx, fy = to_local(xy[:, 0], xy[:, 1], x, y, h)
     clearance = np.maximum(disc_box_distance(xy[:, 0], xy[:, 1], x, y, h, L, W) - r, 0.0)
-    near = v > config.NEAR_MISS_MIN_SPEED and bool(np.any(
-        (fx <= L / 2 + config.NEAR_MISS_FRONT) & (fx >= -L / 2 - config.NEAR_MISS_SIDE)
-        & (np.abs(fy) <= W / 2 + config.NEAR_MISS_SIDE)))  # fmt: skip
+    near = v > config.NEAR_MISS_MIN_SPEED and bool(
+        np.any(
+            (fx <= L / 2 + config.NEAR_MISS_FRONT)
+            & (fx >= -L / 2 - config.NEAR_MISS_SIDE)
+            & (np.abs(fy) <= W / 2 + config.NEAR_MISS_SIDE)
+        )
+    )
     rel = vel - v * np.array([np.cos(h), np.sin(h)])
     rvx, rvy = to_local(rel[:, 0] + x, rel[:, 1] + y, x, y, h)  # rotate the relative velocity
-    ttc = np.array([float(ray_box_entry_time(fx[i], fy[i], rvx[i], rvy[i], L / 2 + r, W / 2 + r))
-                    for i in range(len(xy))])  # fmt: skip
+    ttc = np.array(
+        [float(ray_box_entry_time(fx[i], fy[i], rvx[i], rvy[i], L / 2 + r, W / 2 + r)) for i in range(len(xy))]
+    )
     return clearance, near, ttc
 
 
@@ -207,8 +215,17 @@ def test_fused_pedestrian_checks_agree_with_the_plain_definitions():
         xy = rng.uniform(-6, 6, size=(n, 2))
         vel = rng.normal(0, 1.5, size=(n, 2))
         x, y, h, v = *rng.uniform(-1, 1, 2), rng.uniform(-np.pi, np.pi), rng.uniform(0, 14)
-        actors = Actors(tuple(f"p{i}" for i in range(n)), ("pedestrian",) * n, np.full(n, PEDESTRIAN, np.int8),
-                        xy, np.zeros(n), vel, np.full(n, 0.5), np.full(n, 0.5), np.ones(n, bool))  # fmt: skip
+        actors = Actors(
+            tuple(f"p{i}" for i in range(n)),
+            ("pedestrian",) * n,
+            np.full(n, PEDESTRIAN, np.int8),
+            xy,
+            np.zeros(n),
+            vel,
+            np.full(n, 0.5),
+            np.full(n, 0.5),
+            np.ones(n, bool),
+        )
         fused = safety.pedestrian_checks(x, y, h, v, xy, vel)
         clearance, near, ttc = _reference_checks(x, y, h, v, xy, vel)
         np.testing.assert_allclose(fused.clearance, clearance)

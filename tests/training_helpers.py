@@ -9,9 +9,29 @@ def small_training_args(method: str, out, *extra: str) -> list[str]:
     """``hylear-sumo train METHOD`` on a tiny budget: checkpoints every 2.4 s, no validation until the end."""
     import sys
 
-    return [sys.executable, "-m", "hylear_sumo.cli.main", "train", method, "--out", str(out), "--hours", "1",
-            "--checkpoint-every", "0.04", "--eval-every", "600", "--eval-per-scenario", "1", "--no-progress",
-            "--set", "batch_size=8", "--set", "buffer_size=3000", *extra]  # fmt: skip
+    return [
+        sys.executable,
+        "-m",
+        "hylear_sumo.cli.main",
+        "train",
+        method,
+        "--out",
+        str(out),
+        "--hours",
+        "1",
+        "--checkpoint-every",
+        "0.04",
+        "--eval-every",
+        "600",
+        "--eval-per-scenario",
+        "1",
+        "--no-progress",
+        "--set",
+        "batch_size=8",
+        "--set",
+        "buffer_size=3000",
+        *extra,
+    ]
 
 
 def wait_for_checkpoint_with_updates(out, timeout_s: float) -> None:
@@ -39,9 +59,29 @@ def bench_rows(methods: str, store, scenarios: str = "01,04", *extra: str) -> li
     import subprocess
     import sys
 
-    out = subprocess.run([sys.executable, "-m", "hylear_sumo.cli.main", "bench", "--methods", methods,
-                          "--scenarios", scenarios, "--max-scenes", "1", "--workers", "1", "--store", str(store),
-                          "--no-progress", *extra], capture_output=True, text=True, timeout=600)  # fmt: skip
+    out = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "hylear_sumo.cli.main",
+            "bench",
+            "--methods",
+            methods,
+            "--scenarios",
+            scenarios,
+            "--max-scenes",
+            "1",
+            "--workers",
+            "1",
+            "--store",
+            str(store),
+            "--no-progress",
+            *extra,
+        ],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert out.returncode == 0, out.stderr[-2000:]
     with sqlite3.connect(store) as db:
         return db.execute("SELECT method, options, method_version, status, training_time_s FROM episodes").fetchall()

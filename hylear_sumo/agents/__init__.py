@@ -52,8 +52,9 @@ def _hyleap(path: str | None = None, checkpoint: str | None = None, weights: str
     return make_learned("hyleap", path, checkpoint=checkpoint, weights=weights, **options)
 
 
-def _hyleap_identity(path: str | None = None, checkpoint: str | None = None, weights: str | None = None,
-                     **options) -> dict:  # fmt: skip
+def _hyleap_identity(
+    path: str | None = None, checkpoint: str | None = None, weights: str | None = None, **options
+) -> dict:
     from hylear_sumo.agents.learned import learned_identity
 
     return learned_identity("hyleap", path, checkpoint=checkpoint, weights=weights)
@@ -70,12 +71,21 @@ AGENTS: dict[str, tuple[Callable[..., Agent], str]] = {
     "is-despot-p": (_is_despot_p, "IS-DESPOT speed planner on one hybrid A* path (path source astar)"),
     "is-despot": (_is_despot, "IS-DESPOT speed planner on the hybrid planner's path (path source hybrid)"),
     "navsac-p": (_learned("navsac-p"), "NavSAC's greedy speed (trained weights) on one hybrid A* path (astar)"),
-    "hylear": (_learned("hylear"), "HyLEAR: NavSAC's greedy speed (trained by interposed learning from IS-DESPOT) on "
-                                   "the hybrid planner's path (path source hybrid)"),
-    "a2c-cadrl-p": (_learned("a2c-cadrl-p"), "A2C with an LSTM on the image and CADRL pedestrian features (trained "
-                                             "weights), greedy speed on one hybrid A* path (astar)"),
-    "hyleap": (_hyleap, "HyLEAP: IS-DESPOT with a learned upper bound and rollout policy (trained weights) on one "
-                        "hybrid A* path (astar); IS-DESPOT's options as for is-despot-p"),
+    "hylear": (
+        _learned("hylear"),
+        "HyLEAR: NavSAC's greedy speed (trained by interposed learning from IS-DESPOT) on "
+        "the hybrid planner's path (path source hybrid)",
+    ),
+    "a2c-cadrl-p": (
+        _learned("a2c-cadrl-p"),
+        "A2C with an LSTM on the image and CADRL pedestrian features (trained "
+        "weights), greedy speed on one hybrid A* path (astar)",
+    ),
+    "hyleap": (
+        _hyleap,
+        "HyLEAP: IS-DESPOT with a learned upper bound and rollout policy (trained weights) on one "
+        "hybrid A* path (astar); IS-DESPOT's options as for is-despot-p",
+    ),
 }
 
 
@@ -110,5 +120,13 @@ def make_agent(name: str, path: str | None = None, **options) -> Agent:
     return AGENTS[name][0](**given)
 
 
-__all__ = ["AGENTS", "Agent", "AgentError", "Decision", "EpisodeContext", "check_options", "make_agent",
-           "option_schema"]
+__all__ = [
+    "AGENTS",
+    "Agent",
+    "AgentError",
+    "Decision",
+    "EpisodeContext",
+    "check_options",
+    "make_agent",
+    "option_schema",
+]

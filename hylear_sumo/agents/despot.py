@@ -83,9 +83,14 @@ class DespotAgent:
         o = self.options
         self.model_params = ModelParams(depth=o["D"], discount=o["discount"], lat_acc=o["lat_acc"])
         self.search_params = DespotParams(
-            scenarios=o["K"], depth=o["D"], lam=o["lambda"], budget_ms=o["budget_ms"],
-            max_trials=o["trials"] or None, importance=o["is"], alpha=o["alpha"],
-        )  # fmt: skip
+            scenarios=o["K"],
+            depth=o["D"],
+            lam=o["lambda"],
+            budget_ms=o["budget_ms"],
+            max_trials=o["trials"] or None,
+            importance=o["is"],
+            alpha=o["alpha"],
+        )
         self.despot = Despot(self.search_params)
         self.tracker = BeliefTracker()
         self.context: EpisodeContext | None = None
@@ -144,8 +149,17 @@ class DespotAgent:
             with np.errstate(divide="ignore", invalid="ignore"):
                 t_in = np.where(lat * v_lat < 0, (abs(lat) - hw) / np.abs(v_lat), np.inf)
             critical = (sp > s0 - config.EGO_LENGTH) & (inside | (t_in <= horizon))
-            out.append(PedestrianPrior(x, y, dirs, speeds, b.weights, np.broadcast_to(critical, speeds.shape),
-                                       velocity=(float(a.velocity[i, 0]), float(a.velocity[i, 1]))))  # fmt: skip
+            out.append(
+                PedestrianPrior(
+                    x,
+                    y,
+                    dirs,
+                    speeds,
+                    b.weights,
+                    np.broadcast_to(critical, speeds.shape),
+                    velocity=(float(a.velocity[i, 0]), float(a.velocity[i, 1])),
+                )
+            )
         return out
 
     def _vehicles(self, obs: WorldState, plan, path, s0: float) -> np.ndarray:
@@ -205,10 +219,17 @@ class DespotAgent:
         rng = np.random.default_rng([ctx.seed, observation.step, 0x15DE5])
         offset = e.s - s0  # path arc -> route arc, near the ego
         model = SpeedModel(
-            self.model_params, path, s0, d_goal=ctx.goal_s - e.s, route_length=ctx.goal_s - ctx.start_s,
-            vehicles=self._vehicles(observation, plan, path, s0), n_scenarios=self.search_params.scenarios, rng=rng,
-            speed_band=ctx.scenario.speed_band, curve_speed=lambda s: self.curve_cap(s + offset),
-        )  # fmt: skip
+            self.model_params,
+            path,
+            s0,
+            d_goal=ctx.goal_s - e.s,
+            route_length=ctx.goal_s - ctx.start_s,
+            vehicles=self._vehicles(observation, plan, path, s0),
+            n_scenarios=self.search_params.scenarios,
+            rng=rng,
+            speed_band=ctx.scenario.speed_band,
+            curve_speed=lambda s: self.curve_cap(s + offset),
+        )
         self.stats["decisions"] += 1
         self.last_model, self.last_peds, self.last_search = model, peds, None
         if not peds and model.clear_ahead(e.speed):
@@ -221,8 +242,11 @@ class DespotAgent:
             action = result.action
             self.last_search = result
             self.stats["searches"] += 1
-            info.update(despot_trials=result.trials, despot_nodes=result.nodes,
-                        despot_lower=[round(x, 5) for x in result.action_lower])  # fmt: skip
+            info.update(
+                despot_trials=result.trials,
+                despot_nodes=result.nodes,
+                despot_lower=[round(x, 5) for x in result.action_lower],
+            )
             if peds and self._leaves_lane(path, s0):
                 lane_action = self._lane_action(observation, plan, seen)
                 info["despot_lane"] = lane_action
@@ -235,7 +259,6 @@ class DespotAgent:
         info["p_cross"] = max(probs) if probs else None
         self._last_action = int(action)
         return Decision(int(action), path=path, info=info)
-
 
     def _leaves_lane(self, path, s0: float) -> bool:
         """Whether ``path`` leaves the lane centre by more than ``LANE_CHECK_OFFSET`` within the model's
@@ -261,10 +284,17 @@ class DespotAgent:
         rng = np.random.default_rng([ctx.seed, observation.step, 0x1A4E])
         offset = e.s - s0
         model = SpeedModel(
-            self.model_params, route, s0, d_goal=ctx.goal_s - e.s, route_length=ctx.goal_s - ctx.start_s,
-            vehicles=self._vehicles(observation, plan, route, s0), n_scenarios=self.search_params.scenarios, rng=rng,
-            speed_band=ctx.scenario.speed_band, curve_speed=lambda s: self.curve_cap(s + offset),
-        )  # fmt: skip
+            self.model_params,
+            route,
+            s0,
+            d_goal=ctx.goal_s - e.s,
+            route_length=ctx.goal_s - ctx.start_s,
+            vehicles=self._vehicles(observation, plan, route, s0),
+            n_scenarios=self.search_params.scenarios,
+            rng=rng,
+            speed_band=ctx.scenario.speed_band,
+            curve_speed=lambda s: self.curve_cap(s + offset),
+        )
         if not peds and model.clear_ahead(e.speed):
             return MAINTAIN if e.speed >= config.SPEED_LIMIT - 1e-6 else ACCELERATE
         rows = rows_for(self.search_params.scenarios, s0, e.speed, self._last_action)

@@ -34,8 +34,9 @@ class HyLEAPAgent(DespotAgent):
     for the default bounds; ``options``: IS-DESPOT's (``discount`` defaults to the config's γ, the
     discount of the values the head learned)."""
 
-    def __init__(self, cfg, net, path: str = "astar", options: dict | None = None, *, record: bool = False,
-                 loaded=None) -> None:  # fmt: skip
+    def __init__(
+        self, cfg, net, path: str = "astar", options: dict | None = None, *, record: bool = False, loaded=None
+    ) -> None:
         super().__init__("hyleap", path, {"discount": cfg.gamma, **(options or {})})
         if cfg.context_period % self.options["period"]:
             raise AgentError(f"hyleap: option period must divide the network's context period ({cfg.context_period})")
@@ -46,17 +47,22 @@ class HyLEAPAgent(DespotAgent):
         self.head = None
         if net is not None:
             self.head = net.node_head()
-            lower, self.upper = learned_bounds(self.head, cfg.rollout_steps, cfg.profiles, cfg.value_margin,
-                                               cfg.rollout_leaf)
+            lower, self.upper = learned_bounds(
+                self.head, cfg.rollout_steps, cfg.profiles, cfg.value_margin, cfg.rollout_leaf
+            )
             self.despot = Despot(self.search_params, lower=lower, upper=self.upper)
 
     def describe(self) -> dict:
         out = {"version": f"{super().describe()['version']}+hyleap{VERSION}", "options": super().describe()["options"]}
         if self.loaded is not None:
             m = self.loaded.meta
-            out.update(checkpoint_hash=self.loaded.checkpoint_hash, checkpoint=str(self.loaded.path),
-                       training_time_s=m.get("training_time_s"), env_steps=m.get("env_steps"),
-                       updates=m.get("updates"))  # fmt: skip
+            out.update(
+                checkpoint_hash=self.loaded.checkpoint_hash,
+                checkpoint=str(self.loaded.path),
+                training_time_s=m.get("training_time_s"),
+                env_steps=m.get("env_steps"),
+                updates=m.get("updates"),
+            )
         return out
 
     def reset(self, context: EpisodeContext) -> None:
@@ -118,8 +124,12 @@ class HyLEAPAgent(DespotAgent):
         s["reward"].append(self._reward + self.feed.last_reward)
         reward = np.asarray(s["reward"], dtype=np.float32)
         targets = [policy_target(q, a, self.cfg.policy_temperature) for q, a in zip(s["q"], s["action"])]
-        return {"image": np.stack(s["image"]), "vector": np.stack(s["vector"]),
-                "features": np.stack(s["features"]).astype(np.float32),
-                "value_target": discounted_returns(reward, self.options["discount"]).astype(np.float32),
-                "policy_target": np.stack(targets).astype(np.float32), "reward": reward,
-                "searched": np.array([q is not None for q in s["q"]])}  # fmt: skip
+        return {
+            "image": np.stack(s["image"]),
+            "vector": np.stack(s["vector"]),
+            "features": np.stack(s["features"]).astype(np.float32),
+            "value_target": discounted_returns(reward, self.options["discount"]).astype(np.float32),
+            "policy_target": np.stack(targets).astype(np.float32),
+            "reward": reward,
+            "searched": np.array([q is not None for q in s["q"]]),
+        }

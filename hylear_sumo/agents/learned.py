@@ -111,17 +111,25 @@ def resolve_checkpoint(method: str, checkpoint: str | Path | None) -> Path:
 #: learned method -> (path source it steers along, one line)
 LEARNED_METHODS = {
     "navsac-p": ("astar", "NavSAC's greedy speed on the single hybrid A* path"),
-    "hylear": ("hybrid", "NavSAC trained by interposed learning from IS-DESPOT; greedy speed on the hybrid planner's "
-                         "path, no IS-DESPOT at test time"),
-    "a2c-cadrl-p": ("astar", "A2C with an LSTM on the image and CADRL pedestrian features; greedy speed on the single "
-                             "hybrid A* path"),
-    "hyleap": ("astar", "IS-DESPOT whose upper bound and rollout policy come from a learned network, on the single "
-                        "hybrid A* path"),
+    "hylear": (
+        "hybrid",
+        "NavSAC trained by interposed learning from IS-DESPOT; greedy speed on the hybrid planner's "
+        "path, no IS-DESPOT at test time",
+    ),
+    "a2c-cadrl-p": (
+        "astar",
+        "A2C with an LSTM on the image and CADRL pedestrian features; greedy speed on the single hybrid A* path",
+    ),
+    "hyleap": (
+        "astar",
+        "IS-DESPOT whose upper bound and rollout policy come from a learned network, on the single hybrid A* path",
+    ),
 }
 
 
-def make_learned(method: str, path: str | None = None, checkpoint: str | None = None, weights: str | None = None,
-                 **options):  # fmt: skip
+def make_learned(
+    method: str, path: str | None = None, checkpoint: str | None = None, weights: str | None = None, **options
+):
     """A learned method's agent: its trained policy's greedy speed on its path source.
 
     ``checkpoint``: a weights file (default: the shipped one); ``weights``: the expected checkpoint hash
@@ -151,8 +159,9 @@ def check_weights(policy: LoadedPolicy, weights: str | None) -> None:
         raise CheckpointError(f"{policy.path}: its hash is {policy.checkpoint_hash}, not the {weights} asked for")
 
 
-def learned_identity(method: str, path: str | None = None, checkpoint: str | None = None, weights: str | None = None,
-                     **options) -> dict:  # fmt: skip
+def learned_identity(
+    method: str, path: str | None = None, checkpoint: str | None = None, weights: str | None = None, **options
+) -> dict:
     """The options that identify the method in the store: the given ones plus the weights' hash."""
     policy = load_policy(resolve_checkpoint(method, checkpoint), ALGORITHMS[method])
     check_weights(policy, weights)

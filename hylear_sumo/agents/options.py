@@ -171,11 +171,19 @@ def path_option(default: str | None) -> Option:
 EPISODE_S = config.MAX_STEPS * config.STEP_LENGTH
 
 CONSTANT = OptionSchema({"path": path_option("lane")})
-TTC = OptionSchema({
-    "path": path_option("lane"),
-    "horizon": Option(float, config.TTC_HORIZON, "brake when a conflict is this near in time, s", lo=0.0,
-                      hi=EPISODE_S, lo_open=True),
-})  # fmt: skip
+TTC = OptionSchema(
+    {
+        "path": path_option("lane"),
+        "horizon": Option(
+            float,
+            config.TTC_HORIZON,
+            "brake when a conflict is this near in time, s",
+            lo=0.0,
+            hi=EPISODE_S,
+            lo_open=True,
+        ),
+    }
+)
 
 #: IS-DESPOT's trial cap by default: a cap, not a clock, so that the same scene, method and seed give
 #: the same trajectory on any machine (about the 15 ms budget's worth on the 2-core developer machine);
@@ -196,35 +204,53 @@ def despot_schema(default_path: str) -> OptionSchema:
             "K": Option(int, search.scenarios, "scenarios", lo=1, hi=10_000),
             "D": Option(int, model.depth, "depth in model steps of 0.25 s", lo=1, hi=100),
             "lambda": Option(float, search.lam, "regularisation per action node", lo=0.0, hi=10.0),
-            "budget_ms": Option(float, search.budget_ms, "time budget per decision, ms", lo=0.0, hi=60_000.0,
-                                lo_open=True),
+            "budget_ms": Option(
+                float, search.budget_ms, "time budget per decision, ms", lo=0.0, hi=60_000.0, lo_open=True
+            ),
             "is": Option(bool, search.importance, "importance sampling on/off"),
-            "trials": Option(int, DESPOT_DEFAULT_TRIALS, "trial cap per decision (0: none, the time budget decides)",
-                             lo=0, hi=1_000_000),
+            "trials": Option(
+                int,
+                DESPOT_DEFAULT_TRIALS,
+                "trial cap per decision (0: none, the time budget decides)",
+                lo=0,
+                hi=1_000_000,
+            ),
             "discount": Option(float, model.discount, "discount per model step", lo=0.0, hi=1.0, lo_open=True),
             "alpha": Option(float, search.alpha, "proposal mass on critical hypotheses", lo=0.0, hi=0.99),
             "period": Option(int, 1, "environment steps between decisions", lo=1, hi=config.MAX_STEPS),
-            "lat_acc": Option(float, model.lat_acc, "lateral acceleration allowed in turns, m/s²", lo=0.0, hi=100.0,
-                              lo_open=True),
+            "lat_acc": Option(
+                float, model.lat_acc, "lateral acceleration allowed in turns, m/s²", lo=0.0, hi=100.0, lo_open=True
+            ),
         },
-        aliases={"k": "K", "d": "D", "lam": "lambda", "importance": "is", "max_trials": "trials",
-                 "budget": "budget_ms", "gamma": "discount"},
-    )  # fmt: skip
+        aliases={
+            "k": "K",
+            "d": "D",
+            "lam": "lambda",
+            "importance": "is",
+            "max_trials": "trials",
+            "budget": "budget_ms",
+            "gamma": "discount",
+        },
+    )
 
 
 def learned_schema(default_path: str) -> OptionSchema:
     """navsac-p (default path ``astar``) and hylear (``hybrid``): agents/learned.py. ``checkpoint`` is
     checked (exists, loads, matches its metadata) when the method's identity is taken."""
-    return OptionSchema({
-        "path": path_option(default_path),
-        "checkpoint": Option(str, None, "weights file (default: the shipped one)", nullable=True),
-        "weights": Option(str, None, "the checkpoint hash expected (added by the benchmark)", nullable=True),
-    })  # fmt: skip
+    return OptionSchema(
+        {
+            "path": path_option(default_path),
+            "checkpoint": Option(str, None, "weights file (default: the shipped one)", nullable=True),
+            "weights": Option(str, None, "the checkpoint hash expected (added by the benchmark)", nullable=True),
+        }
+    )
 
 
 def hyleap_schema() -> OptionSchema:
     """HyLEAP (agents/hyleap.py): IS-DESPOT-p's options (default path ``astar``) and the learned methods'
     ``checkpoint`` and ``weights``."""
     despot, learned = despot_schema("astar"), learned_schema("astar")
-    return OptionSchema({**despot.options, "checkpoint": learned.options["checkpoint"],
-                         "weights": learned.options["weights"]}, aliases=despot.aliases)  # fmt: skip
+    return OptionSchema(
+        {**despot.options, "checkpoint": learned.options["checkpoint"], "weights": learned.options["weights"]},
+        aliases=despot.aliases,
+    )

@@ -30,21 +30,35 @@ def register(sub, perf_sub, parser_class) -> None:
     from hylear_sumo.scenarios.scenes import SPLITS
 
     b = sub.add_parser("bench", help="run methods over a split in parallel into the results store")
-    b.add_argument("--methods", required=True, help="comma-separated, each name[:key=value;key=value], e.g. "
-                   "constant,ttc:path=lane")  # fmt: skip
+    b.add_argument(
+        "--methods", required=True, help="comma-separated, each name[:key=value;key=value], e.g. constant,ttc:path=lane"
+    )
     b.add_argument("--split", default="quick", choices=SPLITS, help="scene split (default: quick)")
     b.add_argument("--scenarios", help="only these scenarios, e.g. 01,03")
     b.add_argument("--max-scenes", type=types.positive_int, help="at most this many scenes per scenario, evenly spaced")
-    b.add_argument("--part", type=_part, help="only the stratified part I/N of the split: every N-th scene of each "
-                   "scenario's grid from the I-th (docs/results.md)")  # fmt: skip
-    b.add_argument("--workers", type=types.integer(1, MAX_WORKERS),
-                   help="worker processes (default: CPU count; ray: cluster CPUs)")  # fmt: skip
+    b.add_argument(
+        "--part",
+        type=_part,
+        help="only the stratified part I/N of the split: every N-th scene of each "
+        "scenario's grid from the I-th (docs/results.md)",
+    )
+    b.add_argument(
+        "--workers", type=types.integer(1, MAX_WORKERS), help="worker processes (default: CPU count; ray: cluster CPUs)"
+    )
     b.add_argument("--seed", type=types.seed, default=0, help=f"episode seed, 0 to {config.SEED_MAX} (default 0)")
-    b.add_argument("--store", type=types.creatable_file, default=DEFAULT_STORE,
-                   help=f"SQLite results store (default {DEFAULT_STORE})")  # fmt: skip
+    b.add_argument(
+        "--store",
+        type=types.creatable_file,
+        default=DEFAULT_STORE,
+        help=f"SQLite results store (default {DEFAULT_STORE})",
+    )
     b.add_argument("--traces", action="store_true", help="keep per-step traces (Parquet beside the store)")
-    b.add_argument("--timeout", type=types.number(0.0, MAX_TIMEOUT_S), default=DEFAULT_TIMEOUT_S,
-                   help=f"per-episode wall-clock limit in s, 0 = none (default {DEFAULT_TIMEOUT_S:g})")  # fmt: skip
+    b.add_argument(
+        "--timeout",
+        type=types.number(0.0, MAX_TIMEOUT_S),
+        default=DEFAULT_TIMEOUT_S,
+        help=f"per-episode wall-clock limit in s, 0 = none (default {DEFAULT_TIMEOUT_S:g})",
+    )
     b.add_argument("--retry-errors", action="store_true", help="run again the episodes stored as errors")
     b.add_argument("--executor", choices=("local", "ray"), default="local")
     b.add_argument("--address", help="Ray cluster address (default: $RAY_ADDRESS, else a local Ray)")
@@ -60,8 +74,9 @@ def register(sub, perf_sub, parser_class) -> None:
 
     e = sub.add_parser("export", help="write a store's episodes to a compact results file (Parquet) to commit")
     e.add_argument("--store", type=types.input_file, default=DEFAULT_STORE)
-    e.add_argument("--out", type=types.output_file, required=True,
-                   help="the results file, e.g. results/test/part-00-of-25.parquet")  # fmt: skip
+    e.add_argument(
+        "--out", type=types.output_file, required=True, help="the results file, e.g. results/test/part-00-of-25.parquet"
+    )
     e.add_argument("--split", choices=SPLITS, help="only the scenes of this split")
     e.add_argument("--part", type=_part, help="only the stratified part I/N of --split")
     e.add_argument("--methods", help="only these methods (labels or names, comma-separated)")
@@ -69,21 +84,35 @@ def register(sub, perf_sub, parser_class) -> None:
 
     c = sub.add_parser("claims", help="the paper's claims tested on paired scenes (McNemar on crashes, sign tests)")
     _add_source(c)
-    c.add_argument("--compare", action="append", default=[], metavar="A,B",
-                   help="also test 'A crashes less than B' (McNemar, all and per scenario); repeatable")  # fmt: skip
+    c.add_argument(
+        "--compare",
+        action="append",
+        default=[],
+        metavar="A,B",
+        help="also test 'A crashes less than B' (McNemar, all and per scenario); repeatable",
+    )
     c.add_argument("--no-per-scenario", action="store_true", help="only the tests over all scenes")
     c.add_argument("--format", default="md", choices=("md", "csv", "json"))
     c.set_defaults(func=cmd_claims)
 
     r = sub.add_parser("replay", help="draw a stored episode from above (gif animation or png strip)")
     r.add_argument("--store", type=types.input_file, default=DEFAULT_STORE)
-    r.add_argument("--episode", type=types.integer(1, types.STORE_INT_MAX), required=True,
-                   help="episode id in the store")  # fmt: skip
+    r.add_argument(
+        "--episode", type=types.integer(1, types.STORE_INT_MAX), required=True, help="episode id in the store"
+    )
     r.add_argument("--out", type=_replay_out, required=True, help="output file, .gif or .png")
-    r.add_argument("--frames", type=types.integer(1, MAX_FRAMES), default=6,
-                   help=f"frames in a .png strip (default 6, at most {MAX_FRAMES})")  # fmt: skip
-    r.add_argument("--fps", type=types.integer(1, MAX_FPS), default=10,
-                   help=f"gif frames per second (default 10, every 2nd step; at most {MAX_FPS})")  # fmt: skip
+    r.add_argument(
+        "--frames",
+        type=types.integer(1, MAX_FRAMES),
+        default=6,
+        help=f"frames in a .png strip (default 6, at most {MAX_FRAMES})",
+    )
+    r.add_argument(
+        "--fps",
+        type=types.integer(1, MAX_FPS),
+        default=10,
+        help=f"gif frames per second (default 10, every 2nd step; at most {MAX_FPS})",
+    )
     r.add_argument("--resimulate", action="store_true", help="re-run the episode even when a trace is stored")
     add_log_options(r)
     r.set_defaults(func=cmd_replay)
@@ -113,10 +142,15 @@ def _part(text: str) -> tuple[int, int]:
 def _add_source(p) -> None:
     from hylear_sumo.scenarios.scenes import SPLITS
 
-    p.add_argument("--store", type=types.input_file,
-                   help=f"SQLite results store (default {DEFAULT_STORE} without --results)")  # fmt: skip
-    p.add_argument("--results", nargs="+", metavar="PATH",
-                   help="results files instead of a store: files, folders or globs, e.g. results/test")  # fmt: skip
+    p.add_argument(
+        "--store", type=types.input_file, help=f"SQLite results store (default {DEFAULT_STORE} without --results)"
+    )
+    p.add_argument(
+        "--results",
+        nargs="+",
+        metavar="PATH",
+        help="results files instead of a store: files, folders or globs, e.g. results/test",
+    )
     p.add_argument("--split", choices=(*SPLITS, "live"), help="only the scenes of this split (live: the live suite's)")
     p.add_argument("--methods", help="only these methods (labels or names, comma-separated)")
 
@@ -136,8 +170,9 @@ def _episodes(args):
         raise usage_error(exc) from None
 
 
-def select_scenes(split: str, scenarios: str | None = None, max_scenes: int | None = None,
-                  part: tuple[int, int] | None = None):  # fmt: skip
+def select_scenes(
+    split: str, scenarios: str | None = None, max_scenes: int | None = None, part: tuple[int, int] | None = None
+):
     """Scenes of ``split`` (optionally some scenarios, the stratified ``part`` (i, n), at most
     ``max_scenes`` evenly spaced per scenario)."""
     from hylear_sumo.scenarios.coverage import part_scenes
@@ -179,10 +214,20 @@ def cmd_bench(args) -> int:
         raise UsageError(f"no scenes in split {args.split} for scenarios {args.scenarios}")
     workers = args.workers or (None if args.executor == "ray" else (os.cpu_count() or 1))
     cfg = BatchConfig(
-        methods=methods, scenes=scenes, store=args.store, seed=args.seed, workers=workers, executor=args.executor,
-        address=args.address, traces=args.traces, timeout_s=args.timeout or None, retry_errors=args.retry_errors,
-        split=args.split, log_file=None if args.verbose else log_file(args), verbose=args.verbose,
-    )  # fmt: skip
+        methods=methods,
+        scenes=scenes,
+        store=args.store,
+        seed=args.seed,
+        workers=workers,
+        executor=args.executor,
+        address=args.address,
+        traces=args.traces,
+        timeout_s=args.timeout or None,
+        retry_errors=args.retry_errors,
+        split=args.split,
+        log_file=None if args.verbose else log_file(args),
+        verbose=args.verbose,
+    )
     try:
         summary = run_batch(cfg, progress=not args.no_progress)
     except StoreError as exc:
@@ -196,10 +241,12 @@ def cmd_bench(args) -> int:
         print(render(df, "md", per_scenario_table=True) if same_scene_sets(df) else per_scenario(df).to_string())
     n_workers = summary.workers or 1
     rate = summary.episodes_per_s
-    print(f"bench: {summary.planned} episodes ({len(methods)} methods x {len(scenes)} scenes), "
-          f"{summary.skipped} already stored, {summary.done} run in {summary.wall_s:.1f} s "
-          f"({rate:.1f} ep/s, {rate / n_workers:.1f} per worker on {n_workers}); crashes {summary.crashes}, "
-          f"errors {summary.errors}; store {args.store}")  # fmt: skip
+    print(
+        f"bench: {summary.planned} episodes ({len(methods)} methods x {len(scenes)} scenes), "
+        f"{summary.skipped} already stored, {summary.done} run in {summary.wall_s:.1f} s "
+        f"({rate:.1f} ep/s, {rate / n_workers:.1f} per worker on {n_workers}); crashes {summary.crashes}, "
+        f"errors {summary.errors}; store {args.store}"
+    )
     return 0
 
 
@@ -275,14 +322,17 @@ def cmd_replay(args) -> int:
 
     try:
         with sumo_messages(args):
-            info = replay_episode(args.store, args.episode, args.out, frames=args.frames, fps=args.fps,
-                                  resimulate=args.resimulate)  # fmt: skip
+            info = replay_episode(
+                args.store, args.episode, args.out, frames=args.frames, fps=args.fps, resimulate=args.resimulate
+            )
     except (StoreError, ReplayError) as exc:
         raise usage_error(exc) from None
     print(f"replay: episode {args.episode} ({info['source']}) -> {args.out}")
     if info.get("mismatch"):
-        print(f"replay: warning: the re-simulated episode differs from the stored one: {info['mismatch']}",
-              file=sys.stderr)  # fmt: skip
+        print(
+            f"replay: warning: the re-simulated episode differs from the stored one: {info['mismatch']}",
+            file=sys.stderr,
+        )
     return 0
 
 
@@ -290,8 +340,9 @@ def cmd_replay(args) -> int:
 DEMO_METHODS = "constant,ttc,is-despot-p"
 
 
-def run_demo(per_scenario: int, workers: int = 2, log_file: Path | None = None, verbose: bool = False,
-             methods: str | None = None) -> int:  # fmt: skip
+def run_demo(
+    per_scenario: int, workers: int = 2, log_file: Path | None = None, verbose: bool = False, methods: str | None = None
+) -> int:
     """``hylear-sumo demo``: a few quick-split scenes per scenario for ``methods``, then Table 1."""
     methods = methods or DEMO_METHODS
     from hylear_sumo.reporting.table import load_episodes, render
@@ -302,12 +353,21 @@ def run_demo(per_scenario: int, workers: int = 2, log_file: Path | None = None, 
     scenes = select_scenes("quick", max_scenes=per_scenario)
     with tempfile.TemporaryDirectory(prefix="hylear-demo-") as tmp:
         store = Path(tmp) / "demo.sqlite"
-        cfg = BatchConfig(methods=parse_methods(methods), scenes=scenes, store=store, workers=workers,
-                          split="quick", log_file=log_file or default_log_file(), verbose=verbose,
-                          command="hylear-sumo demo")  # fmt: skip
+        cfg = BatchConfig(
+            methods=parse_methods(methods),
+            scenes=scenes,
+            store=store,
+            workers=workers,
+            split="quick",
+            log_file=log_file or default_log_file(),
+            verbose=verbose,
+            command="hylear-sumo demo",
+        )
         summary = run_batch(cfg, progress=sys.stderr.isatty())
-        print(f"demo: {len(scenes)} scenes of the quick split ({per_scenario} per scenario), {methods}, "
-              f"{summary.done} episodes in {summary.wall_s:.1f} s on {workers} workers")  # fmt: skip
+        print(
+            f"demo: {len(scenes)} scenes of the quick split ({per_scenario} per scenario), {methods}, "
+            f"{summary.done} episodes in {summary.wall_s:.1f} s on {workers} workers"
+        )
         print(render(load_episodes(store), "md"))
     print(f"full runs: hylear-sumo bench --methods {methods} --split test; then hylear-sumo table")
     return 0

@@ -25,8 +25,9 @@ def usage_error(exc: Exception) -> UsageError:
 
 def add_log_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--verbose", action="store_true", help="show SUMO's own messages")
-    p.add_argument("--log", type=types.output_file,
-                   help="file for SUMO's messages (default: ~/.local/state/hylear-sumo/sumo.log)")  # fmt: skip
+    p.add_argument(
+        "--log", type=types.output_file, help="file for SUMO's messages (default: ~/.local/state/hylear-sumo/sumo.log)"
+    )
 
 
 def log_file(args) -> Path:
@@ -38,8 +39,10 @@ def log_file(args) -> Path:
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
-        raise UsageError(f"SUMO's log {path}: cannot create its folder ({exc.strerror}); choose another with "
-                         "--log, or pass --verbose") from None  # fmt: skip
+        raise UsageError(
+            f"SUMO's log {path}: cannot create its folder ({exc.strerror}); choose another with "
+            "--log, or pass --verbose"
+        ) from None
     problem = types.output_problem(path)
     if problem:
         raise UsageError(f"SUMO's log {path}: {problem}; choose another with --log, or pass --verbose")

@@ -12,10 +12,12 @@ def register(sub, perf_sub, parser_class) -> None:
 
     p = perf_sub.add_parser("despot", help="IS-DESPOT decision time on recorded states, with and without IS")
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.add_argument("--states", type=integer(1, 10_000), default=150,
-                   help="recorded states per scene (every second step)")  # fmt: skip
-    p.add_argument("--option", action="append", default=[], metavar="KEY=VALUE",
-                   help="planner option, e.g. K=100 (repeatable)")  # fmt: skip
+    p.add_argument(
+        "--states", type=integer(1, 10_000), default=150, help="recorded states per scene (every second step)"
+    )
+    p.add_argument(
+        "--option", action="append", default=[], metavar="KEY=VALUE", help="planner option, e.g. K=100 (repeatable)"
+    )
     add_log_options(p)
     p.set_defaults(func=cmd_perf_despot)
 

@@ -35,31 +35,51 @@ def register_train(tr_sub, parser_class) -> None:
 
     for method, help_text in TRAINABLE.items():
         t = tr_sub.add_parser(method, help=help_text)
-        t.add_argument("--hours", type=positive_number, default=1.0,
-                       help="wall-clock budget in hours, over all resumes (default 1)")  # fmt: skip
+        t.add_argument(
+            "--hours",
+            type=positive_number,
+            default=1.0,
+            help="wall-clock budget in hours, over all resumes (default 1)",
+        )
         t.add_argument("--seed", type=seed, default=0)
         t.add_argument("--out", type=Path, help=f"run folder (default runs/{method}-s<seed>)")
         t.add_argument("--resume", action="store_true", help="continue the run in --out from its last checkpoint")
         t.add_argument("--max-steps", type=integer(1, MAX_COUNT), help="also stop after this many env steps")
         t.add_argument("--eval-every", type=positive_number, default=10.0, help="minutes between validations")
-        t.add_argument("--eval-per-scenario", type=integer(1, 552), default=6,
-                       help="validation scenes per scenario (default 6)")  # fmt: skip
+        t.add_argument(
+            "--eval-per-scenario", type=integer(1, 552), default=6, help="validation scenes per scenario (default 6)"
+        )
         t.add_argument("--checkpoint-every", type=positive_number, default=3.0, help="minutes between checkpoints")
-        t.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                       help=f"a hyperparameter of {config_class(method).__name__}, e.g. --set gamma=0.99 "
-                            "(see docs/learning.md)")  # fmt: skip
+        t.add_argument(
+            "--set",
+            action="append",
+            default=[],
+            metavar="KEY=VALUE",
+            help=f"a hyperparameter of {config_class(method).__name__}, e.g. --set gamma=0.99 (see docs/learning.md)",
+        )
         t.add_argument("--no-progress", action="store_true", help="no progress bar")
         if method in ("a2c-cadrl-p", "hyleap"):
-            t.add_argument("--collectors", type=integer(1, MAX_COLLECTORS),
-                           help="processes that drive the episodes (default 2; a resumed run keeps its)")  # fmt: skip
+            t.add_argument(
+                "--collectors",
+                type=integer(1, MAX_COLLECTORS),
+                help="processes that drive the episodes (default 2; a resumed run keeps its)",
+            )
         if method == "hylear":
-            t.add_argument("--mix", choices=("annealed", "original"), default="annealed",
-                           help="annealed: the planner's share falls from 1 to a floor (default); original: "
-                                "0.8/0.1/0.1 around the planner's action for the whole run")  # fmt: skip
+            t.add_argument(
+                "--mix",
+                choices=("annealed", "original"),
+                default="annealed",
+                help="annealed: the planner's share falls from 1 to a floor (default); original: "
+                "0.8/0.1/0.1 around the planner's action for the whole run",
+            )
             t.add_argument("--anneal-steps", type=integer(1, MAX_COUNT), help="simulation steps of the anneal")
             t.add_argument("--floor", type=unit_number, help="the planner's share after the anneal")
-            t.add_argument("--imitation", type=unit_number, default=config.HYLEAR_IMITATION_WEIGHT,
-                           help="imitation loss weight toward IS-DESPOT's action (%(default)s)")  # fmt: skip
+            t.add_argument(
+                "--imitation",
+                type=unit_number,
+                default=config.HYLEAR_IMITATION_WEIGHT,
+                help="imitation loss weight toward IS-DESPOT's action (%(default)s)",
+            )
             t.add_argument("--brake-fraction", type=unit_number, help="least share of brake labels per batch")
             t.add_argument("--collectors", type=integer(1, MAX_COLLECTORS), default=1, help="collector processes")
         add_log_options(t)
@@ -167,8 +187,12 @@ def _typed(pair: str, value, default):
     else:
         ok = True
     if not ok:
-        kind = {bool: "true or false", int: "a whole number", float: "a finite number",
-                tuple: "a list of finite numbers"}.get(type(default), type(default).__name__)  # fmt: skip
+        kind = {
+            bool: "true or false",
+            int: "a whole number",
+            float: "a finite number",
+            tuple: "a list of finite numbers",
+        }.get(type(default), type(default).__name__)
         raise UsageError(f"--set {pair!r}: must be {kind}")
     return float(value) if isinstance(default, float) else value
 
@@ -198,8 +222,9 @@ def cmd_train_learner(args) -> int:
             if args.method == "hylear":
                 HyLEARConfig.from_dict(meta["extra_config"]["hylear"])
         except (KeyError, TypeError, ValueError) as exc:
-            raise CheckpointError(f"{out / 'last.pt'}: its metadata does not describe a {args.method} run ({exc})"
-                                  ) from None  # fmt: skip
+            raise CheckpointError(
+                f"{out / 'last.pt'}: its metadata does not describe a {args.method} run ({exc})"
+            ) from None
         asked = hyperparameters(args.set, cls).to_dict() if args.set else {}
         given = {pair.partition("=")[0].strip() for pair in args.set}
         changed = sorted(k for k in given if asked[k] != cfg.to_dict()[k])
@@ -220,9 +245,16 @@ def cmd_train_learner(args) -> int:
             out.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             raise UsageError(f"--out {out}: cannot create it ({exc.strerror})") from None
-    run = RunConfig(method=args.method, path=TRAIN_PATH[args.method], hours=args.hours, max_env_steps=args.max_steps,
-                    seed=seed, eval_every_s=args.eval_every * 60.0, eval_per_scenario=args.eval_per_scenario,
-                    checkpoint_every_s=args.checkpoint_every * 60.0)  # fmt: skip
+    run = RunConfig(
+        method=args.method,
+        path=TRAIN_PATH[args.method],
+        hours=args.hours,
+        max_env_steps=args.max_steps,
+        seed=seed,
+        eval_every_s=args.eval_every * 60.0,
+        eval_per_scenario=args.eval_per_scenario,
+        checkpoint_every_s=args.checkpoint_every * 60.0,
+    )
     # SIGTERM, and SIGINT even where the shell started the run in the background (which ignores SIGINT),
     # end the run as Ctrl-C does: a last checkpoint, then exit
     signal.signal(signal.SIGTERM, _interrupt)
@@ -245,8 +277,10 @@ def cmd_train_learner(args) -> int:
             result = train_navsac(out, run, cfg, resume=args.resume, progress=not args.no_progress)
     v = result["validation"] or {}
     r = result
-    print(f"{args.method}: {r['stopped']} after {r['training_time_s'] / 3600:.2f} h, {r['env_steps']:,} env steps, "
-          f"{r['updates']:,} updates, {r['episodes']:,} episodes")  # fmt: skip
+    print(
+        f"{args.method}: {r['stopped']} after {r['training_time_s'] / 3600:.2f} h, {r['env_steps']:,} env steps, "
+        f"{r['updates']:,} updates, {r['episodes']:,} episodes"
+    )
     if v:
         rates = f"goal {v['goal_pct']:.1f} %  crash {v['crash_pct']:.1f} %  near-miss {v['near_miss_pct']:.1f} %"
         print(f"  last validation ({v['episodes']} episodes): {rates}  SI {v['si']}/{v['scenarios']}")

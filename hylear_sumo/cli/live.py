@@ -41,24 +41,45 @@ def register(sub, perf_sub, parser_class) -> None:
     run.add_argument("--gui", action="store_true", help="show the run in sumo-gui (CTS and live)")
 
     b = sub.choices["bench"]
-    b.add_argument("--suite", choices=("cts", "live"), default="cts",
-                   help="cts: the scenes of --split; live: --episodes seeded episodes of a live scenario")  # fmt: skip
-    b.add_argument("--episodes", type=types.integer(1, 1_000_000), metavar="N",
-                   help=f"live: seeds --seed .. --seed+N-1 (default {config.LIVE_BENCH_EPISODES})")  # fmt: skip
+    b.add_argument(
+        "--suite",
+        choices=("cts", "live"),
+        default="cts",
+        help="cts: the scenes of --split; live: --episodes seeded episodes of a live scenario",
+    )
+    b.add_argument(
+        "--episodes",
+        type=types.integer(1, 1_000_000),
+        metavar="N",
+        help=f"live: seeds --seed .. --seed+N-1 (default {config.LIVE_BENCH_EPISODES})",
+    )
     b.add_argument("--sumocfg", type=Path, help="live: the SUMO scenario (default: the shipped town)")
     b.add_argument("--ego", help=f"live: the vehicle to take over (default for the town: {config.LIVE_TOWN_EGO})")
     b.add_argument("--ego-type", help="live: take over the first vehicle of this vType to depart")
     b.set_defaults(func=lambda args: cmd_bench_live(args) if args.suite == "live" else _cmd_bench_cts(args))
 
     p = perf_sub.add_parser("live", help="live env steps/s with about 10, 100 and 1,000 SUMO-driven actors")
-    p.add_argument("--actors", type=_counts, default=config.LIVE_PERF_ACTORS,
-                   help="comma-separated actor counts (default 10,100,1000)")  # fmt: skip
-    p.add_argument("--steps", type=types.integer(100, 10**6), default=config.LIVE_PERF_STEPS,
-                   help="measured steps per actor count (100 to 10^6)")  # fmt: skip
-    p.add_argument("--repeats", type=types.integer(1, 1000), default=3,
-                   help="interleaved rounds per actor count, best taken")  # fmt: skip
-    p.add_argument("--sumo-options", default="", help="extra SUMO options as '--name value' pairs, replacing "
-                   "the live defaults of the same name, e.g. '--default.action-step-length 0.05'")  # fmt: skip
+    p.add_argument(
+        "--actors",
+        type=_counts,
+        default=config.LIVE_PERF_ACTORS,
+        help="comma-separated actor counts (default 10,100,1000)",
+    )
+    p.add_argument(
+        "--steps",
+        type=types.integer(100, 10**6),
+        default=config.LIVE_PERF_STEPS,
+        help="measured steps per actor count (100 to 10^6)",
+    )
+    p.add_argument(
+        "--repeats", type=types.integer(1, 1000), default=3, help="interleaved rounds per actor count, best taken"
+    )
+    p.add_argument(
+        "--sumo-options",
+        default="",
+        help="extra SUMO options as '--name value' pairs, replacing "
+        "the live defaults of the same name, e.g. '--default.action-step-length 0.05'",
+    )
     p.add_argument("--json", action="store_true")
     add_log_options(p)
     p.set_defaults(func=cmd_perf_live)
@@ -76,8 +97,11 @@ def _cmd_bench_cts(args) -> int:
 
 # --- run --------------------------------------------------------------------------------------------
 def _check_live_args(args) -> None:
-    cts = [f"--{n.replace('_', '-')}" for n in ("scenario", "ped_speed", "trigger", "car_speed")
-           if getattr(args, n, None) is not None]  # fmt: skip
+    cts = [
+        f"--{n.replace('_', '-')}"
+        for n in ("scenario", "ped_speed", "trigger", "car_speed")
+        if getattr(args, n, None) is not None
+    ]
     if cts:
         raise UsageError(f"--sumocfg runs a live SUMO scenario: {', '.join(cts)} belong to the CTS scenarios")
     if (args.ego is None) == (args.ego_type is None):
@@ -108,9 +132,13 @@ def cmd_run_live(args) -> int:
     m = result.metrics
     if args.trace:
         result.trace.to_frame().to_csv(args.trace, index=False)
-    radius = {"ego_id": took_over, "depart_time": depart, "ego_lost": lost,
-              "in_radius_mean": float(sum(in_radius) / len(in_radius)) if in_radius else 0.0,
-              "in_radius_max": max(in_radius, default=0)}  # fmt: skip
+    radius = {
+        "ego_id": took_over,
+        "depart_time": depart,
+        "ego_lost": lost,
+        "in_radius_mean": float(sum(in_radius) / len(in_radius)) if in_radius else 0.0,
+        "in_radius_max": max(in_radius, default=0),
+    }
     if args.json:
         out = {"scene": scene.to_dict(), "agent": agent.name, "seed": args.seed, **radius}
         out.update({k: _jsonable(v) for k, v in m.to_dict().items()})
@@ -121,15 +149,19 @@ def cmd_run_live(args) -> int:
     else:
         outcome = "goal" if m.goal else ("the ego left SUMO" if lost else "step limit")
     print(f"{scene.key}  agent {agent.name}  seed {args.seed}: {outcome}")
-    print(f"  took over {took_over} at t = {depart:.2f} s; road users within {config.LIVE_SUBSCRIPTION_RADIUS:g} m: "
-          f"mean {radius['in_radius_mean']:.1f}, max {radius['in_radius_max']}")  # fmt: skip
+    print(
+        f"  took over {took_over} at t = {depart:.2f} s; road users within {config.LIVE_SUBSCRIPTION_RADIUS:g} m: "
+        f"mean {radius['in_radius_mean']:.1f}, max {radius['in_radius_max']}"
+    )
     ttg = f"{m.ttg:.2f} s" if m.ttg is not None else "-"
     mind = f"{m.min_ped_distance:.2f} m" if m.min_ped_distance is not None else "-"
     ttc = f"{m.min_ped_ttc:.2f} s" if m.min_ped_ttc is not None else "-"
     print(f"  steps {m.steps}  time to goal {ttg}  near-miss {'yes' if m.near_miss else 'no'}")
     print(f"  min pedestrian distance {mind}  min TTC {ttc}  jerk {m.jerk:.2f} m/s^3")
-    print(f"  sidewalk {m.sidewalk_time:.2f} s  oncoming lane {m.oncoming_time:.2f} s  "
-          f"exec {m.exec_ms:.3f} ms (p95 {m.exec_ms_p95:.3f})  SUMO collision report: {m.sumo_collision}")  # fmt: skip
+    print(
+        f"  sidewalk {m.sidewalk_time:.2f} s  oncoming lane {m.oncoming_time:.2f} s  "
+        f"exec {m.exec_ms:.3f} ms (p95 {m.exec_ms_p95:.3f})  SUMO collision report: {m.sumo_collision}"
+    )
     return 0
 
 
@@ -207,8 +239,9 @@ def cmd_bench_live(args) -> int:
         args.episodes = config.LIVE_BENCH_EPISODES
     last = args.seed + args.episodes - 1
     if last > config.SEED_MAX:
-        raise UsageError(f"--seed {args.seed} with --episodes {args.episodes}: the last seed, {last}, "
-                         f"passes {config.SEED_MAX}")  # fmt: skip
+        raise UsageError(
+            f"--seed {args.seed} with --episodes {args.episodes}: the last seed, {last}, passes {config.SEED_MAX}"
+        )
     try:
         methods = parse_methods(args.methods)
     except MethodError as exc:
@@ -225,10 +258,20 @@ def cmd_bench_live(args) -> int:
 
     workers = args.workers or (None if args.executor == "ray" else (os.cpu_count() or 1))
     cfg = BatchConfig(
-        methods=methods, scenes=scenes, store=args.store, seed=args.seed, workers=workers, executor=args.executor,
-        address=args.address, traces=args.traces, timeout_s=args.timeout or None, retry_errors=args.retry_errors,
-        split=LIVE_SPLIT, log_file=None if args.verbose else log_file(args), verbose=args.verbose,
-    )  # fmt: skip
+        methods=methods,
+        scenes=scenes,
+        store=args.store,
+        seed=args.seed,
+        workers=workers,
+        executor=args.executor,
+        address=args.address,
+        traces=args.traces,
+        timeout_s=args.timeout or None,
+        retry_errors=args.retry_errors,
+        split=LIVE_SPLIT,
+        log_file=None if args.verbose else log_file(args),
+        verbose=args.verbose,
+    )
     try:
         summary = run_batch(cfg, progress=not args.no_progress)
     except StoreError as exc:
@@ -238,10 +281,12 @@ def cmd_bench_live(args) -> int:
         print(render(df, "md", per_scenario_table=True) if same_scene_sets(df) else per_scenario(df).to_string())
     n_workers = summary.workers or 1
     rate = summary.episodes_per_s
-    print(f"bench: {summary.planned} live episodes ({len(methods)} methods x {len(scenes)} seeds of "
-          f"{Path(sumocfg).name}), {summary.skipped} already stored, {summary.done} run in {summary.wall_s:.1f} s "
-          f"({rate:.1f} ep/s on {n_workers} workers); crashes {summary.crashes}, errors {summary.errors}; "
-          f"store {args.store}")  # fmt: skip
+    print(
+        f"bench: {summary.planned} live episodes ({len(methods)} methods x {len(scenes)} seeds of "
+        f"{Path(sumocfg).name}), {summary.skipped} already stored, {summary.done} run in {summary.wall_s:.1f} s "
+        f"({rate:.1f} ep/s on {n_workers} workers); crashes {summary.crashes}, errors {summary.errors}; "
+        f"store {args.store}"
+    )
     return 0
 
 

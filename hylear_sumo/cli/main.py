@@ -23,8 +23,17 @@ EXIT_USAGE = 2
 #: Exit codes of a run ended by a signal (128 + the signal's number, as a shell reports it).
 EXIT_SIGINT = 130
 EXIT_SIGTERM = 143
-__all__ = ["EXIT_SIGINT", "EXIT_SIGTERM", "EXIT_USAGE", "UsageError", "add_log_options", "build_parser", "log_file",
-           "main", "sumo_messages"]  # fmt: skip
+__all__ = [
+    "EXIT_SIGINT",
+    "EXIT_SIGTERM",
+    "EXIT_USAGE",
+    "UsageError",
+    "add_log_options",
+    "build_parser",
+    "log_file",
+    "main",
+    "sumo_messages",
+]
 
 
 class _Parser(argparse.ArgumentParser):
@@ -57,8 +66,9 @@ def build_parser() -> argparse.ArgumentParser:
     perf_sub = perf.add_subparsers(dest="what", required=True, parser_class=_Parser)
     env = perf_sub.add_parser("env", help="env steps/s beside bare libsumo")
     env.add_argument("--json", action="store_true")
-    env.add_argument("--steps", type=args_types.integer(100, 10**7), default=6000,
-                     help="steps per measurement round (100 to 10^7)")  # fmt: skip
+    env.add_argument(
+        "--steps", type=args_types.integer(100, 10**7), default=6000, help="steps per measurement round (100 to 10^7)"
+    )
     add_log_options(env)
     env.set_defaults(func=cmd_perf)
 
@@ -67,8 +77,9 @@ def build_parser() -> argparse.ArgumentParser:
     nets.set_defaults(func=cmd_networks)
 
     demo = sub.add_parser("demo", help="a short benchmark run that prints Table 1")
-    demo.add_argument("--per-scenario", type=args_types.integer(1, 1000), default=3,
-                      help="scenes per scenario from the quick split")  # fmt: skip
+    demo.add_argument(
+        "--per-scenario", type=args_types.integer(1, 1000), default=3, help="scenes per scenario from the quick split"
+    )
     demo.add_argument("--methods", help="as for bench (default: constant,ttc,is-despot-p)")
     add_log_options(demo)
     demo.set_defaults(func=cmd_demo)
@@ -86,8 +97,13 @@ def build_parser() -> argparse.ArgumentParser:
 #: Modules that add their own subcommands: each has ``register(sub, perf_sub, parser_class)`` adding
 #: parsers to the top-level and the ``perf`` subparsers, each parser with ``set_defaults(func=...)``;
 #: a module may also have ``register_train(train_sub, parser_class)`` for ``train`` subcommands.
-COMMAND_MODULES: tuple[str, ...] = ("hylear_sumo.cli.bench", "hylear_sumo.cli.planning", "hylear_sumo.cli.despot",
-                                    "hylear_sumo.cli.learning", "hylear_sumo.cli.live")
+COMMAND_MODULES: tuple[str, ...] = (
+    "hylear_sumo.cli.bench",
+    "hylear_sumo.cli.planning",
+    "hylear_sumo.cli.despot",
+    "hylear_sumo.cli.learning",
+    "hylear_sumo.cli.live",
+)
 
 
 def cmd_scenarios(args) -> int:
@@ -160,8 +176,10 @@ def cmd_run(args) -> int:
     ttc = f"{m.min_ped_ttc:.2f} s" if m.min_ped_ttc is not None else "-"
     print(f"  steps {m.steps}  time to goal {ttg}  near-miss {'yes' if m.near_miss else 'no'}")
     print(f"  min pedestrian distance {mind}  min TTC {ttc}  jerk {m.jerk:.2f} m/s^3")
-    print(f"  sidewalk {m.sidewalk_time:.2f} s  oncoming lane {m.oncoming_time:.2f} s  "
-          f"exec {m.exec_ms:.3f} ms (p95 {m.exec_ms_p95:.3f})  SUMO collision report: {m.sumo_collision}")  # fmt: skip
+    print(
+        f"  sidewalk {m.sidewalk_time:.2f} s  oncoming lane {m.oncoming_time:.2f} s  "
+        f"exec {m.exec_ms:.3f} ms (p95 {m.exec_ms_p95:.3f})  SUMO collision report: {m.sumo_collision}"
+    )
     return 0
 
 
@@ -236,8 +254,20 @@ def main(argv: list[str] | None = None) -> int:
     from hylear_sumo.sim.live_config import LiveError
     from hylear_sumo.sim.network import NetworkError
 
-    bad_input = (UsageError, ScenarioError, AgentError, OptionError, PathSourceError, MethodError, CheckpointError,
-                 LiveError, StoreError, TableError, ExecutorError, NetworkError)  # fmt: skip
+    bad_input = (
+        UsageError,
+        ScenarioError,
+        AgentError,
+        OptionError,
+        PathSourceError,
+        MethodError,
+        CheckpointError,
+        LiveError,
+        StoreError,
+        TableError,
+        ExecutorError,
+        NetworkError,
+    )
     try:
         with _sigterm_as_interrupt():
             args = build_parser().parse_args(argv)

@@ -16,8 +16,12 @@ def register_train(tr_sub, parser_class) -> None:
     p.add_argument("--hidden", type=integer(8, 4096), default=256)
     p.add_argument("--seed", type=seed, default=0)
     p.add_argument("--max-seconds", type=positive_number, help="stop after this many seconds (resumable)")
-    p.add_argument("--out", type=output_file, help="weights file to write (and resume from its .ckpt beside it); "
-                   "without it, the packaged weights, which --force must confirm")  # fmt: skip
+    p.add_argument(
+        "--out",
+        type=output_file,
+        help="weights file to write (and resume from its .ckpt beside it); "
+        "without it, the packaged weights, which --force must confirm",
+    )
     p.add_argument("--force", action="store_true", help="allow replacing the packaged weights")
     p.add_argument("--report", type=output_file, help="write the ADE/FDE evaluation as JSON here")
     p.add_argument("--val-tracks", type=integer(1, 100_000), default=150)
@@ -54,20 +58,36 @@ def cmd_train_predictor(args) -> int:
 
     out = args.out or m2p3.DEFAULT_WEIGHTS
     if out.resolve() == m2p3.DEFAULT_WEIGHTS.resolve() and not args.force:
-        raise UsageError(f"train predictor would replace the packaged weights {m2p3.DEFAULT_WEIGHTS}: write elsewhere "
-                         "with --out PATH, or pass --force to replace them")  # fmt: skip
+        raise UsageError(
+            f"train predictor would replace the packaged weights {m2p3.DEFAULT_WEIGHTS}: write elsewhere "
+            "with --out PATH, or pass --force to replace them"
+        )
     if args.report is not None and args.report.resolve() == out.resolve():
         raise UsageError("--report and --out name the same file")
     m2p3.check_resume(out)  # a .ckpt beside --out that is not ours: one line before the dataset is built
-    res = m2p3.train(out, n_tracks=args.tracks, epochs=args.epochs, lr=args.lr, seed=args.seed,
-                     max_seconds=args.max_seconds, hidden=args.hidden, log=lambda m: print(m, flush=True))  # fmt: skip
+    res = m2p3.train(
+        out,
+        n_tracks=args.tracks,
+        epochs=args.epochs,
+        lr=args.lr,
+        seed=args.seed,
+        max_seconds=args.max_seconds,
+        hidden=args.hidden,
+        log=lambda m: print(m, flush=True),
+    )
     loss = f"loss {res.losses[0]:.4f} -> {res.losses[-1]:.4f}"
     print(f"wrote {res.weights} after {res.epochs} epochs in {res.seconds:.0f} s; {loss}")
     metrics = m2p3.evaluate(m2p3.load(out), n_tracks=args.val_tracks)
     print(json.dumps(metrics, indent=2))
     if args.report:
-        run = {"epochs": res.epochs, "seconds": res.seconds, "losses": res.losses, "tracks": args.tracks,
-               "lr": args.lr, "hidden": args.hidden}  # fmt: skip
+        run = {
+            "epochs": res.epochs,
+            "seconds": res.seconds,
+            "losses": res.losses,
+            "tracks": args.tracks,
+            "lr": args.lr,
+            "hidden": args.hidden,
+        }
         m2p3.write_report(metrics, run, args.report)
     return 0
 

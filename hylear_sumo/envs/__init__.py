@@ -38,8 +38,10 @@ def make_vector_env(num_envs: int, *, vectorization: str = "async", context: str
     fns = [functools.partial(CTSEnv, **env_kwargs) for _ in range(num_envs)]
     if vectorization == "sync":
         if num_envs > 1:
-            raise ValueError("a SyncVectorEnv of CTSEnvs can hold one env only (one libsumo simulation per "
-                             "process): use vectorization='async'")  # fmt: skip
+            raise ValueError(
+                "a SyncVectorEnv of CTSEnvs can hold one env only (one libsumo simulation per "
+                "process): use vectorization='async'"
+            )
         return gymnasium.vector.SyncVectorEnv(fns)
     if vectorization != "async":
         raise ValueError(f"vectorization must be 'async' or 'sync', got {vectorization!r}")
@@ -62,8 +64,11 @@ class CTSVectorEnv(AsyncVectorEnv):
         for i, p in enumerate(self.processes):
             if not p.is_alive():
                 code = p.exitcode
-                how = f"was killed by {signal.Signals(-code).name}" if code is not None and code < 0 else (
-                    f"exited with code {code}")  # fmt: skip
+                how = (
+                    f"was killed by {signal.Signals(-code).name}"
+                    if code is not None and code < 0
+                    else (f"exited with code {code}")
+                )
                 dead.append(f"worker {i} (pid {p.pid}) {how}")
         self._state = AsyncState.DEFAULT
         what = "; ".join(dead) or "a worker closed its pipe"
@@ -107,5 +112,12 @@ class CTSVectorEnv(AsyncVectorEnv):
 
 register_envs()
 
-__all__ = ["ENV_ID", "CTSEnv", "CTSVectorEnv", "SharedSimulationError", "VectorWorkerDied", "make_vector_env",
-           "register_envs"]  # fmt: skip
+__all__ = [
+    "ENV_ID",
+    "CTSEnv",
+    "CTSVectorEnv",
+    "SharedSimulationError",
+    "VectorWorkerDied",
+    "make_vector_env",
+    "register_envs",
+]

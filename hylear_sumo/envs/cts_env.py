@@ -145,8 +145,10 @@ def resolve_scenes(scenario=None, split: str = "train", scenes: Iterable | None 
         ids = [str(scenario)] if isinstance(scenario, (str, int)) else [str(s) for s in scenario]
     out = split_scenes(split, ids)
     if not out:
-        raise ScenarioError(f"split {split!r} holds no scene of scenario(s) {', '.join(ids or [])} "
-                            "(10-12 are in the test and quick splits only)")  # fmt: skip
+        raise ScenarioError(
+            f"split {split!r} holds no scene of scenario(s) {', '.join(ids or [])} "
+            "(10-12 are in the test and quick splits only)"
+        )
     return out
 
 

@@ -206,8 +206,9 @@ class A2C:
             state = (torch.from_numpy(batch["h0"])[None], torch.from_numpy(batch["c0"])[None])
         logits, values, _ = self.net(image, vector, peds, state)  # (B, T + 1, 3), (B, T + 1)
         t = action.shape[1]
-        g, advantage = returns_and_advantages(batch["reward"], values.detach(), lengths, batch["terminal"], cfg.gamma,
-                                              cfg.n_steps)  # fmt: skip
+        g, advantage = returns_and_advantages(
+            batch["reward"], values.detach(), lengths, batch["terminal"], cfg.gamma, cfg.n_steps
+        )
         mask = (torch.arange(t)[None, :] < lengths[:, None]).float()
         count = mask.sum()
         log_pi = F.log_softmax(logits[:, :t], dim=-1)
@@ -222,14 +223,23 @@ class A2C:
         grad_norm = nn.utils.clip_grad_norm_(self.net.parameters(), cfg.grad_clip)
         self.optimizer.step()
         self.updates += 1
-        return {"policy_loss": policy_loss.item(), "value_loss": value_loss.item(), "entropy": entropy.item(),
-                "advantage_abs": float((advantage.abs() * mask).sum() / count),
-                "value_mean": float((v.detach() * mask).sum() / count), "grad_norm": float(grad_norm)}  # fmt: skip
+        return {
+            "policy_loss": policy_loss.item(),
+            "value_loss": value_loss.item(),
+            "entropy": entropy.item(),
+            "advantage_abs": float((advantage.abs() * mask).sum() / count),
+            "value_mean": float((v.detach() * mask).sum() / count),
+            "grad_norm": float(grad_norm),
+        }
 
     # --- state ------------------------------------------------------------------------------------------------
     def state_dict(self) -> dict:
-        return {"net": self.net.state_dict(), "optimizer": self.optimizer.state_dict(), "updates": self.updates,
-                "torch_rng": torch.get_rng_state()}  # fmt: skip
+        return {
+            "net": self.net.state_dict(),
+            "optimizer": self.optimizer.state_dict(),
+            "updates": self.updates,
+            "torch_rng": torch.get_rng_state(),
+        }
 
     def policy_state_dict(self) -> dict:
         """What acting needs (the whole network: the critic is a few hundred numbers)."""
@@ -256,11 +266,16 @@ def pad_episodes(episodes: Sequence[dict]) -> dict:
             out[i, : len(e[key])] = e[key]
         return out
 
-    return {"image": pad("image", t + 1), "vector": pad("vector", t + 1), "pedestrians": pad("pedestrians", t + 1),
-            "action": pad("action", t), "reward": pad("reward", t),
-            "length": np.array([len(e["action"]) for e in episodes], dtype=np.int64),
-            "terminal": np.array([e["terminal"] for e in episodes], dtype=bool),
-            **({k: np.stack([e[k] for e in episodes]) for k in ("h0", "c0") if k in episodes[0]})}  # fmt: skip
+    return {
+        "image": pad("image", t + 1),
+        "vector": pad("vector", t + 1),
+        "pedestrians": pad("pedestrians", t + 1),
+        "action": pad("action", t),
+        "reward": pad("reward", t),
+        "length": np.array([len(e["action"]) for e in episodes], dtype=np.int64),
+        "terminal": np.array([e["terminal"] for e in episodes], dtype=bool),
+        **({k: np.stack([e[k] for e in episodes]) for k in ("h0", "c0") if k in episodes[0]}),
+    }
 
 
 # --- acting ------------------------------------------------------------------------------------------------

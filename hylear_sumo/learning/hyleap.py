@@ -228,9 +228,15 @@ class HyLEAPNet(nn.Module):
         """The head for the search (a copy of its weights; the context part of layer 1 split off)."""
         w1 = self.fc1.weight.detach().numpy()
         c = self.context_size
-        return NodeHeadMLP(w1[:, c:], w1[:, :c], self.fc1.bias.detach().numpy(), self.fc2.weight.detach().numpy(),
-                       self.fc2.bias.detach().numpy(), self.out.weight.detach().numpy(),
-                       self.out.bias.detach().numpy())  # fmt: skip
+        return NodeHeadMLP(
+            w1[:, c:],
+            w1[:, :c],
+            self.fc1.bias.detach().numpy(),
+            self.fc2.weight.detach().numpy(),
+            self.fc2.bias.detach().numpy(),
+            self.out.weight.detach().numpy(),
+            self.out.bias.detach().numpy(),
+        )
 
 
 def discounted_returns(rewards: np.ndarray, gamma: float) -> np.ndarray:
@@ -269,8 +275,9 @@ class HyLEAP:
 
     def losses(self, batch: dict) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         """Value loss, policy KL (means over valid steps) and the mean predicted value."""
-        value, logits = self.net(torch.from_numpy(batch["image"]), torch.from_numpy(batch["vector"]),
-                                 torch.from_numpy(batch["features"]))  # fmt: skip
+        value, logits = self.net(
+            torch.from_numpy(batch["image"]), torch.from_numpy(batch["vector"]), torch.from_numpy(batch["features"])
+        )
         lengths = torch.from_numpy(batch["length"])
         mask = (torch.arange(value.shape[1])[None, :] < lengths[:, None]).float()
         count = mask.sum()
@@ -290,8 +297,12 @@ class HyLEAP:
         nn.utils.clip_grad_norm_(self.net.parameters(), self.cfg.grad_clip)
         self.optimizer.step()
         self.updates += 1
-        return {"value_loss": value_loss.item(), "policy_kl": policy_kl.item(), "value_mean": value_mean.item(),
-                **self.last_holdout}  # fmt: skip
+        return {
+            "value_loss": value_loss.item(),
+            "policy_kl": policy_kl.item(),
+            "value_mean": value_mean.item(),
+            **self.last_holdout,
+        }
 
     @torch.no_grad()
     def holdout(self, batch: dict) -> dict[str, float]:
@@ -299,8 +310,12 @@ class HyLEAP:
         return {"holdout_value_loss": value_loss.item(), "holdout_policy_kl": policy_kl.item()}
 
     def state_dict(self) -> dict:
-        return {"net": self.net.state_dict(), "optimizer": self.optimizer.state_dict(), "updates": self.updates,
-                "torch_rng": torch.get_rng_state()}  # fmt: skip
+        return {
+            "net": self.net.state_dict(),
+            "optimizer": self.optimizer.state_dict(),
+            "updates": self.updates,
+            "torch_rng": torch.get_rng_state(),
+        }
 
     def policy_state_dict(self) -> dict:
         return {"net": self.net.state_dict()}

@@ -37,8 +37,13 @@ class ImageConfig:
 
     @property
     def image(self) -> ImageSpec:
-        return ImageSpec(height=self.image_height, width=self.image_width, resolution=self.image_resolution,
-                         ego_row=self.image_ego_row, ped_draw_radius=self.image_ped_radius)  # fmt: skip
+        return ImageSpec(
+            height=self.image_height,
+            width=self.image_width,
+            resolution=self.image_resolution,
+            ego_row=self.image_ego_row,
+            ped_draw_radius=self.image_ped_radius,
+        )
 
     def check_ranges(self, checks: dict[str, bool]) -> None:
         """``ValueError`` naming every field whose check is false."""

@@ -11,8 +11,12 @@ from hylear_sumo.checkpoint import CheckpointError, load_into, load_state, read_
 
 #: The shipped weights of each learned method (committed with their training log and curve).
 WEIGHTS_DIR = config.PACKAGE_DIR / "learning" / "weights"
-DEFAULT_CHECKPOINTS = {"navsac-p": WEIGHTS_DIR / "navsac-p.pt", "hylear": WEIGHTS_DIR / "hylear.pt",
-                       "a2c-cadrl-p": WEIGHTS_DIR / "a2c-cadrl-p.pt", "hyleap": WEIGHTS_DIR / "hyleap.pt"}  # fmt: skip
+DEFAULT_CHECKPOINTS = {
+    "navsac-p": WEIGHTS_DIR / "navsac-p.pt",
+    "hylear": WEIGHTS_DIR / "hylear.pt",
+    "a2c-cadrl-p": WEIGHTS_DIR / "a2c-cadrl-p.pt",
+    "hyleap": WEIGHTS_DIR / "hyleap.pt",
+}
 #: learned method -> the algorithm whose checkpoints it loads
 ALGORITHMS = {"navsac-p": "navsac", "hylear": "navsac", "a2c-cadrl-p": "a2c", "hyleap": "hyleap"}
 

@@ -91,8 +91,14 @@ def executed_path(xy: np.ndarray, heading: float, cfg: PlannerConfig = FIELD) ->
     return Polyline(np.vstack([xy, end])), arc
 
 
-def row_risks(xy: np.ndarray, heading: np.ndarray, speed: np.ndarray, objects: Sequence[np.ndarray],
-              static: np.ndarray | None, cfg: PlannerConfig = FIELD) -> np.ndarray:  # fmt: skip
+def row_risks(
+    xy: np.ndarray,
+    heading: np.ndarray,
+    speed: np.ndarray,
+    objects: Sequence[np.ndarray],
+    static: np.ndarray | None,
+    cfg: PlannerConfig = FIELD,
+) -> np.ndarray:
     """Normalised field risk at every row: the field of row k along the path driven from pose k.
 
     ``xy`` (T, 2), ``heading`` (T,), ``speed`` (T,) are the ego's poses; ``objects[k]`` the dynamic
@@ -168,8 +174,14 @@ def _samples(path: Polyline, s0: np.ndarray, d_la: np.ndarray, cfg: PlannerConfi
     delta = np.where(valid, np.arctan(config.WHEELBASE * kappa), 0.0)
     reach = 6.0 * (cfg.drf_c + (cfg.drf_m + cfg.drf_k_out * np.abs(delta).max(axis=1)) * d_la)
     big = np.where(valid, 0.0, np.inf)
-    box = np.column_stack([(px + big).min(axis=1) - reach, (px - big).max(axis=1) + reach,
-                           (py + big).min(axis=1) - reach, (py - big).max(axis=1) + reach])  # fmt: skip
+    box = np.column_stack(
+        [
+            (px + big).min(axis=1) - reach,
+            (px - big).max(axis=1) + reach,
+            (py + big).min(axis=1) - reach,
+            (py - big).max(axis=1) + reach,
+        ]
+    )
     return _Samples(d_la, s, px, py, ph, delta, valid, box)
 
 

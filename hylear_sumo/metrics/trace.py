@@ -53,8 +53,15 @@ class Trace:
     static_risk: np.ndarray | None = None
     _risk_cache: tuple | None = field(default=None, repr=False, compare=False)
 
-    def record(self, state: WorldState, speed_before: float, agent_action: int, executed: int, exec_ms: float,
-               info: dict | None = None) -> None:  # fmt: skip
+    def record(
+        self,
+        state: WorldState,
+        speed_before: float,
+        agent_action: int,
+        executed: int,
+        exec_ms: float,
+        info: dict | None = None,
+    ) -> None:
         e = state.ego
         sf = state.safety
         self.time.append(state.time)

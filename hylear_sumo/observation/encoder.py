@@ -152,9 +152,13 @@ class ObservationEncoder:
         seen = actors.subset(actors.pedestrians)
         predicted = self.predictor(seen, image.prediction_horizon) if len(seen) else []
         return self.renderer(image).draw(
-            (e.x, e.y, e.heading), actors=actors, ego_past=self._ego_hist[: self._n],
-            planned=self._planned, ped_past=past, ped_predicted=predicted,
-        )  # fmt: skip
+            (e.x, e.y, e.heading),
+            actors=actors,
+            ego_past=self._ego_hist[: self._n],
+            planned=self._planned,
+            ped_past=past,
+            ped_predicted=predicted,
+        )
 
     def _record(self, state: WorldState, planned: Polyline | None) -> None:
         if self._n >= len(self._ego_hist):  # an episode longer than the benchmark's cap (live runs)

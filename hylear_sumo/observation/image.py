@@ -162,11 +162,13 @@ class BirdsEyeRenderer:
             self._draw_path(img, ego, path, COLOUR_PED_PREDICTED)
         if actors is not None and len(actors):
             for i in np.flatnonzero(actors.vehicles):
-                self._draw_box(img, ego, actors.xy[i], actors.heading[i], actors.length[i], actors.width[i],
-                               COLOUR_VEHICLE)  # fmt: skip
+                self._draw_box(
+                    img, ego, actors.xy[i], actors.heading[i], actors.length[i], actors.width[i], COLOUR_VEHICLE
+                )
             for i in np.flatnonzero(actors.pedestrians):
-                self._draw_disc(img, ego, actors.xy[i], max(sp.ped_draw_radius, config.PEDESTRIAN_RADIUS),
-                                COLOUR_PEDESTRIAN)  # fmt: skip
+                self._draw_disc(
+                    img, ego, actors.xy[i], max(sp.ped_draw_radius, config.PEDESTRIAN_RADIUS), COLOUR_PEDESTRIAN
+                )
         self._draw_box(img, ego, (x, y), h, config.EGO_LENGTH, config.EGO_WIDTH, COLOUR_EGO)
         return img
 

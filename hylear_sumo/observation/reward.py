@@ -84,8 +84,14 @@ def reward_after_step(
     """The reward of the step from ``before`` to ``after`` under the agent's ``action``: what the env
     returns and what a policy agent recomputes from its own observations (both see the same fields)."""
     return step_reward(
-        crash=after.safety.crash, goal=after.goal, impact_speed=before.ego.speed,
-        d_goal=after.goal_s - after.ego.s, route_length=after.goal_s - after.start_s,
-        on_sidewalk=after.safety.on_sidewalk, action=action, previous_action=previous_action,
-        speed_before=before.ego.speed, cfg=cfg,
-    )  # fmt: skip
+        crash=after.safety.crash,
+        goal=after.goal,
+        impact_speed=before.ego.speed,
+        d_goal=after.goal_s - after.ego.s,
+        route_length=after.goal_s - after.start_s,
+        on_sidewalk=after.safety.on_sidewalk,
+        action=action,
+        previous_action=previous_action,
+        speed_before=before.ego.speed,
+        cfg=cfg,
+    )

@@ -40,22 +40,33 @@ def measure_decisions(methods: str, rounds: int = 1) -> dict:
                 for label, agent in agents:
                     result = run_episode(scene, agent, session)
                     ms[label].extend(result.trace.exec_ms[1:])
-    out = {"machine": platform.processor() or platform.machine(), "scenes": [s.key for s in DECISION_SCENES],
-           "rounds": rounds, "methods": {}}  # fmt: skip
+    out = {
+        "machine": platform.processor() or platform.machine(),
+        "scenes": [s.key for s in DECISION_SCENES],
+        "rounds": rounds,
+        "methods": {},
+    }
     for label, values in ms.items():
         a = np.asarray(values)
-        out["methods"][label] = {"steps": int(a.size), "mean_ms": round(float(a.mean()), 3),
-                                 "p50_ms": round(float(np.percentile(a, 50)), 3),
-                                 "p95_ms": round(float(np.percentile(a, 95)), 3),
-                                 "max_ms": round(float(a.max()), 3)}  # fmt: skip
+        out["methods"][label] = {
+            "steps": int(a.size),
+            "mean_ms": round(float(a.mean()), 3),
+            "p50_ms": round(float(np.percentile(a, 50)), 3),
+            "p95_ms": round(float(np.percentile(a, 95)), 3),
+            "max_ms": round(float(a.max()), 3),
+        }
     return out
 
 
 def format_decisions(r: dict) -> str:
-    lines = [f"decision time per step, one core, {len(r['scenes'])} scenes x {r['rounds']} round(s): "
-             + ", ".join(r["scenes"]),
-             f"{'method':<40} {'steps':>6} {'mean ms':>9} {'p50 ms':>9} {'p95 ms':>9} {'max ms':>9}"]  # fmt: skip
+    lines = [
+        f"decision time per step, one core, {len(r['scenes'])} scenes x {r['rounds']} round(s): "
+        + ", ".join(r["scenes"]),
+        f"{'method':<40} {'steps':>6} {'mean ms':>9} {'p50 ms':>9} {'p95 ms':>9} {'max ms':>9}",
+    ]
     for label, m in r["methods"].items():
-        lines.append(f"{label:<40} {m['steps']:>6} {m['mean_ms']:>9.3f} {m['p50_ms']:>9.3f} {m['p95_ms']:>9.3f} "
-                     f"{m['max_ms']:>9.3f}")  # fmt: skip
+        lines.append(
+            f"{label:<40} {m['steps']:>6} {m['mean_ms']:>9.3f} {m['p50_ms']:>9.3f} {m['p95_ms']:>9.3f} "
+            f"{m['max_ms']:>9.3f}"
+        )
     return "\n".join(lines)

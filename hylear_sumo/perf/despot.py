@@ -56,8 +56,13 @@ def latency_stats(ms: list[float]) -> dict:
     a = np.asarray(ms)
     if not a.size:
         return {"n": 0}
-    return {"n": int(a.size), "mean_ms": round(float(a.mean()), 3), "p50_ms": round(float(np.percentile(a, 50)), 3),
-            "p95_ms": round(float(np.percentile(a, 95)), 3), "max_ms": round(float(a.max()), 3)}  # fmt: skip
+    return {
+        "n": int(a.size),
+        "mean_ms": round(float(a.mean()), 3),
+        "p50_ms": round(float(np.percentile(a, 50)), 3),
+        "p95_ms": round(float(np.percentile(a, 95)), 3),
+        "max_ms": round(float(a.max()), 3),
+    }
 
 
 def replay(states: list, agents: dict):
@@ -78,8 +83,10 @@ def replay(states: list, agents: dict):
 
 def measure_despot(states: list | None = None, **options) -> dict:
     states = states if states is not None else record_states()
-    agents = {"is": make_agent("is-despot-p", path="lane", **options),
-              "no_is": make_agent("is-despot-p", path="lane", **{**options, "is": False})}  # fmt: skip
+    agents = {
+        "is": make_agent("is-despot-p", path="lane", **options),
+        "no_is": make_agent("is-despot-p", path="lane", **{**options, "is": False}),
+    }
     timings = {k: {"search": [], "skip": [], "trials": []} for k in agents}
     for key, d, ms in replay(states, agents):
         if "despot_trials" in d.info:
@@ -88,26 +95,41 @@ def measure_despot(states: list | None = None, **options) -> dict:
         else:
             timings[key]["skip"].append(ms)
     desc = agents["is"].describe()["options"]
-    out = {"states": len(states), "scenes": [s.key for s in PERF_SCENES], "K": desc["K"], "D": desc["D"],
-           "budget_ms": desc["budget_ms"], "trial_cap": desc["trials"] or None}  # fmt: skip
+    out = {
+        "states": len(states),
+        "scenes": [s.key for s in PERF_SCENES],
+        "K": desc["K"],
+        "D": desc["D"],
+        "budget_ms": desc["budget_ms"],
+        "trial_cap": desc["trials"] or None,
+    }
     for key, t in timings.items():
-        out[key] = {"search": latency_stats(t["search"]), "all": latency_stats(t["search"] + t["skip"]),
-                    "mean_trials": round(float(np.mean(t["trials"])), 2) if t["trials"] else 0.0}  # fmt: skip
+        out[key] = {
+            "search": latency_stats(t["search"]),
+            "all": latency_stats(t["search"] + t["skip"]),
+            "mean_trials": round(float(np.mean(t["trials"])), 2) if t["trials"] else 0.0,
+        }
     out["python"] = platform.python_version()
     out["machine"] = platform.machine()
     return out
 
 
 def format_despot(r: dict) -> str:
-    lines = [f"IS-DESPOT decision time on {r['states']} recorded states ({', '.join(r['scenes'])}), one core",
-             f"  K {r['K']}, D {r['D']}, budget {r['budget_ms']} ms, trial cap {r['trial_cap']}"]  # fmt: skip
+    lines = [
+        f"IS-DESPOT decision time on {r['states']} recorded states ({', '.join(r['scenes'])}), one core",
+        f"  K {r['K']}, D {r['D']}, budget {r['budget_ms']} ms, trial cap {r['trial_cap']}",
+    ]
     for key, label in (("is", "with importance sampling"), ("no_is", "without importance sampling")):
         s, a = r[key]["search"], r[key]["all"]
         lines.append(f"  {label}:")
         if s["n"]:
-            lines.append(f"    searched decisions ({s['n']}): mean {s['mean_ms']:.2f}  p50 {s['p50_ms']:.2f}  "
-                         f"p95 {s['p95_ms']:.2f}  max {s['max_ms']:.2f} ms, "
-                         f"{r[key]['mean_trials']} trials each")  # fmt: skip
-        lines.append(f"    all decisions ({a['n']}):      mean {a['mean_ms']:.2f}  p50 {a['p50_ms']:.2f}  "
-                     f"p95 {a['p95_ms']:.2f} ms")  # fmt: skip
+            lines.append(
+                f"    searched decisions ({s['n']}): mean {s['mean_ms']:.2f}  p50 {s['p50_ms']:.2f}  "
+                f"p95 {s['p95_ms']:.2f}  max {s['max_ms']:.2f} ms, "
+                f"{r[key]['mean_trials']} trials each"
+            )
+        lines.append(
+            f"    all decisions ({a['n']}):      mean {a['mean_ms']:.2f}  p50 {a['p50_ms']:.2f}  "
+            f"p95 {a['p95_ms']:.2f} ms"
+        )
     return "\n".join(lines)

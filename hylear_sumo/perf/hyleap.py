@@ -33,8 +33,10 @@ class _Timed:
 
 def measure_hyleap(checkpoint: str, states: list | None = None, **options) -> dict:
     states = states if states is not None else record_states()
-    agents = {"is-despot-p": make_agent("is-despot-p", path="lane", **options),
-              "hyleap": make_agent("hyleap", path="lane", checkpoint=str(checkpoint), **options)}  # fmt: skip
+    agents = {
+        "is-despot-p": make_agent("is-despot-p", path="lane", **options),
+        "hyleap": make_agent("hyleap", path="lane", checkpoint=str(checkpoint), **options),
+    }
     timers = {}
     for key, agent in agents.items():
         agent.despot.lower_bound = lo = _Timed(agent.despot.lower_bound)
@@ -48,8 +50,13 @@ def measure_hyleap(checkpoint: str, states: list | None = None, **options) -> di
             ms[key].append(elapsed)
             nodes[key] += int(d.info["despot_nodes"])
             searches[key] += 1
-    out = {"states": len(states), "scenes": [s.key for s in PERF_SCENES], "checkpoint": str(checkpoint),
-           "options": agents["hyleap"].describe()["options"], "methods": {}}  # fmt: skip
+    out = {
+        "states": len(states),
+        "scenes": [s.key for s in PERF_SCENES],
+        "checkpoint": str(checkpoint),
+        "options": agents["hyleap"].describe()["options"],
+        "methods": {},
+    }
     for key in agents:
         lo, up = timers[key]
         n = max(nodes[key], 1)
@@ -67,16 +74,20 @@ def measure_hyleap(checkpoint: str, states: list | None = None, **options) -> di
 
 
 def format_hyleap(r: dict) -> str:
-    lines = [f"HyLEAP's learned bounds beside IS-DESPOT's on {r['states']} recorded states ({', '.join(r['scenes'])}), "
-             f"one core; checkpoint {r['checkpoint']}",
-             f"{'method':<12} {'searches':>8} {'p50 ms':>8} {'p95 ms':>8} {'nodes':>7} {'rows/node':>9} "
-             f"{'upper µs/node':>13} {'lower µs/node':>13} {'bounds share':>12}"]  # fmt: skip
+    lines = [
+        f"HyLEAP's learned bounds beside IS-DESPOT's on {r['states']} recorded states ({', '.join(r['scenes'])}), "
+        f"one core; checkpoint {r['checkpoint']}",
+        f"{'method':<12} {'searches':>8} {'p50 ms':>8} {'p95 ms':>8} {'nodes':>7} {'rows/node':>9} "
+        f"{'upper µs/node':>13} {'lower µs/node':>13} {'bounds share':>12}",
+    ]
     for key, m in r["methods"].items():
         s = m["search"]
         if not s["n"]:
             lines.append(f"{key:<12} {0:>8}")
             continue
-        lines.append(f"{key:<12} {s['n']:>8} {s['p50_ms']:>8.2f} {s['p95_ms']:>8.2f} {m['nodes_per_search']:>7.1f} "
-                     f"{m['rows_per_node']:>9.1f} {m['upper_us_per_node']:>13.1f} {m['lower_us_per_node']:>13.1f} "
-                     f"{m['bounds_share_of_search']:>12.2f}")  # fmt: skip
+        lines.append(
+            f"{key:<12} {s['n']:>8} {s['p50_ms']:>8.2f} {s['p95_ms']:>8.2f} {m['nodes_per_search']:>7.1f} "
+            f"{m['rows_per_node']:>9.1f} {m['upper_us_per_node']:>13.1f} {m['lower_us_per_node']:>13.1f} "
+            f"{m['bounds_share_of_search']:>12.2f}"
+        )
     return "\n".join(lines)

@@ -22,8 +22,12 @@ from hylear_sumo.observation.encoder import VECTOR_SIZE
 
 def _stats(ms: list[float]) -> dict:
     a = np.asarray(ms)
-    return {"n": int(a.size), "mean_ms": round(float(a.mean()), 3), "p50_ms": round(float(np.percentile(a, 50)), 3),
-            "p95_ms": round(float(np.percentile(a, 95)), 3)}  # fmt: skip
+    return {
+        "n": int(a.size),
+        "mean_ms": round(float(a.mean()), 3),
+        "p50_ms": round(float(np.percentile(a, 50)), 3),
+        "p95_ms": round(float(np.percentile(a, 95)), 3),
+    }
 
 
 def measure_learner(repeats: int = 200, checkpoint: Path | None = None, rounds: int = 5) -> dict:
@@ -40,8 +44,10 @@ def measure_learner(repeats: int = 200, checkpoint: Path | None = None, rounds: 
     n = max(cfg.batch_size * 4, 256)
     buf = ReplayBuffer(n, cfg.image.shape, VECTOR_SIZE, seed=0)
     for _ in range(n):
-        o = {"image": rng.integers(0, 256, cfg.image.shape, dtype=np.uint8),
-             "vector": rng.random(VECTOR_SIZE).astype(np.float32)}  # fmt: skip
+        o = {
+            "image": rng.integers(0, 256, cfg.image.shape, dtype=np.uint8),
+            "vector": rng.random(VECTOR_SIZE).astype(np.float32),
+        }
         buf.add(o, int(rng.integers(3)), float(rng.normal(0, 0.01)), o, bool(rng.random() < 0.02))
     obs = [{"image": buf.image[i], "vector": buf.vector[i]} for i in range(64)]
     for _ in range(5):  # warm-up

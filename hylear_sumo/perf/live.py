@@ -54,8 +54,13 @@ def write_demand(folder: Path, net: Path, actors: int, grid: int, seed: int = PE
         loop = loop[r:] + loop[:r]
         edges = " ".join(_edge(loop[n], loop[(n + 1) % 4]) for n in range(4))
         depart = float(rng.uniform(0.0, PERF_DEMAND_SPREAD))
-        entries.append((depart, f'    <vehicle id="car{k}" type="car" depart="{depart:.2f}" departLane="best" '
-                                f'departPos="random"><route edges="{" ".join([edges] * 40)}"/></vehicle>'))  # fmt: skip
+        entries.append(
+            (
+                depart,
+                f'    <vehicle id="car{k}" type="car" depart="{depart:.2f}" departLane="best" '
+                f'departPos="random"><route edges="{" ".join([edges] * 40)}"/></vehicle>',
+            )
+        )
     roads = [((i, j), (i + 1, j)) for i in range(grid - 1) for j in range(grid)]
     roads += [((i, j), (i, j + 1)) for i in range(grid) for j in range(grid - 1)]
     for k in range(persons):
@@ -63,21 +68,34 @@ def write_demand(folder: Path, net: Path, actors: int, grid: int, seed: int = PE
         fa = _edge(*roads[a]) if rng.random() < 0.5 else _edge(*roads[a][::-1])
         fb = _edge(*roads[b]) if rng.random() < 0.5 else _edge(*roads[b][::-1])
         depart = float(rng.uniform(0.0, PERF_DEMAND_SPREAD))
-        entries.append((depart, f'    <person id="p{k}" type="walker" depart="{depart:.2f}" departPos="random">'
-                                f'<walk from="{fa}" to="{fb}" arrivalPos="random"/></person>'))  # fmt: skip
+        entries.append(
+            (
+                depart,
+                f'    <person id="p{k}" type="walker" depart="{depart:.2f}" departPos="random">'
+                f'<walk from="{fa}" to="{fb}" arrivalPos="random"/></person>',
+            )
+        )
     mid = grid // 2
     ego_edges = " ".join(_edge((i, mid), (i + 1, mid)) for i in range(grid - 1))
-    ego = (f'    <vehicle id="ego" type="ego" depart="{PERF_EGO_DEPART:.2f}" departLane="1" departPos="0" '
-           f'departSpeed="0"><route edges="{ego_edges}"/></vehicle>')  # fmt: skip
+    ego = (
+        f'    <vehicle id="ego" type="ego" depart="{PERF_EGO_DEPART:.2f}" departLane="1" departPos="0" '
+        f'departSpeed="0"><route edges="{ego_edges}"/></vehicle>'
+    )
     entries.append((PERF_EGO_DEPART, ego))
     entries.sort(key=lambda e: e[0])
     routes = folder / f"perf{actors}.rou.xml"
-    routes.write_text('<?xml version="1.0" encoding="UTF-8"?>\n<routes>\n' + _VTYPES
-                      + "\n".join(e[1] for e in entries) + "\n</routes>\n")  # fmt: skip
+    routes.write_text(
+        '<?xml version="1.0" encoding="UTF-8"?>\n<routes>\n'
+        + _VTYPES
+        + "\n".join(e[1] for e in entries)
+        + "\n</routes>\n"
+    )
     cfg = folder / f"perf{actors}.sumocfg"
-    cfg.write_text(f'<?xml version="1.0" encoding="UTF-8"?>\n<configuration>\n    <input>\n'
-                   f'        <net-file value="{net.name}"/>\n        <route-files value="{routes.name}"/>\n'
-                   f'    </input>\n</configuration>\n')  # fmt: skip
+    cfg.write_text(
+        f'<?xml version="1.0" encoding="UTF-8"?>\n<configuration>\n    <input>\n'
+        f'        <net-file value="{net.name}"/>\n        <route-files value="{routes.name}"/>\n'
+        f"    </input>\n</configuration>\n"
+    )
     return cfg
 
 
@@ -109,9 +127,15 @@ def _episode_round(session: LiveSession, cfg: Path, steps: int) -> dict:
         done += 1
     wall = clock() - t0
     in_network.append(_count_in_network(sumo))
-    return {"steps": done, "wall": wall, "sumo_s": session.sumo_s, "in_network": in_network,
-            "crashes": int(np.sum(trace.crash)),
-            "in_radius": session.in_radius[1:], "reset_s": reset_s}  # fmt: skip
+    return {
+        "steps": done,
+        "wall": wall,
+        "sumo_s": session.sumo_s,
+        "in_network": in_network,
+        "crashes": int(np.sum(trace.crash)),
+        "in_radius": session.in_radius[1:],
+        "reset_s": reset_s,
+    }
 
 
 def _bare_round(session: LiveSession, cfg: Path, steps: int) -> float:
@@ -151,9 +175,14 @@ def measure_one(cfg: Path, steps: int, sumo_options: tuple[str, ...] = (), repea
     }
 
 
-def measure_live(actor_counts=config.LIVE_PERF_ACTORS, steps: int = config.LIVE_PERF_STEPS,
-                 grid: int = config.LIVE_PERF_GRID, block: float = config.LIVE_PERF_BLOCK,
-                 sumo_options: tuple[str, ...] = (), repeats: int = 3) -> dict:  # fmt: skip
+def measure_live(
+    actor_counts=config.LIVE_PERF_ACTORS,
+    steps: int = config.LIVE_PERF_STEPS,
+    grid: int = config.LIVE_PERF_GRID,
+    block: float = config.LIVE_PERF_BLOCK,
+    sumo_options: tuple[str, ...] = (),
+    repeats: int = 3,
+) -> dict:
     rows = []
     with tempfile.TemporaryDirectory(prefix="hylear-perf-live-") as tmp:
         folder = Path(tmp)
@@ -175,13 +204,17 @@ def measure_live(actor_counts=config.LIVE_PERF_ACTORS, steps: int = config.LIVE_
 
 def format_live(result: dict) -> str:
     extra = f"; SUMO options {' '.join(result['sumo_options'])}" if result.get("sumo_options") else ""
-    lines = [f"perf live: constant agent, {result['town']}, subscription radius {result['radius_m']:g} m{extra}",
-             "| actors | in network (start / end) | within radius (mean / max) | env steps/s | ms/step "
-             "| of which SUMO / project | bare SUMO steps/s | crash steps |",
-             "|---|---|---|---|---|---|---|---|"]  # fmt: skip
+    lines = [
+        f"perf live: constant agent, {result['town']}, subscription radius {result['radius_m']:g} m{extra}",
+        "| actors | in network (start / end) | within radius (mean / max) | env steps/s | ms/step "
+        "| of which SUMO / project | bare SUMO steps/s | crash steps |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
     for r in result["rows"]:
-        lines.append(f"| {r['actors']} | {r['actors_in_network_start']} / {r['actors_in_network_end']} "
-                     f"| {r['in_radius_mean']} / {r['in_radius_max']} | {r['env_steps_per_s']:,.0f} "
-                     f"| {r['step_ms']:.3f} | {r['sumo_ms']:.3f} / {r['project_ms']:.3f} "
-                     f"| {r['bare_sumo_steps_per_s']:,.0f} | {r['crash_steps']} |")  # fmt: skip
+        lines.append(
+            f"| {r['actors']} | {r['actors_in_network_start']} / {r['actors_in_network_end']} "
+            f"| {r['in_radius_mean']} / {r['in_radius_max']} | {r['env_steps_per_s']:,.0f} "
+            f"| {r['step_ms']:.3f} | {r['sumo_ms']:.3f} / {r['project_ms']:.3f} "
+            f"| {r['bare_sumo_steps_per_s']:,.0f} | {r['crash_steps']} |"
+        )
     return "\n".join(lines)

@@ -21,8 +21,12 @@ from hylear_sumo.scenarios.scenes import Scene
 from hylear_sumo.sim.context import EpisodeContext
 from hylear_sumo.sim.session import Session
 
-SCENES = {"01": Scene("01", ped_speed=1.5, trigger=20.0), "03": Scene("03", ped_speed=1.5, trigger=20.0),
-          "11": Scene("11", car_speed_kmh=15.0), "12": Scene("12", car_speed_kmh=15.0)}  # fmt: skip
+SCENES = {
+    "01": Scene("01", ped_speed=1.5, trigger=20.0),
+    "03": Scene("03", ped_speed=1.5, trigger=20.0),
+    "11": Scene("11", car_speed_kmh=15.0),
+    "12": Scene("12", car_speed_kmh=15.0),
+}
 
 
 def _stats(ms: list[float]) -> dict:
@@ -77,24 +81,31 @@ def measure_planner(scenarios=("01", "03", "11", "12"), every: int = 5, predicto
         lane_src.plan(obs)
         lane.append((time.perf_counter() - t0) * 1e3)
     return {
-        "scenarios": list(scenarios), "states": len(recorded), "predictor": predictor,
-        "replan_period_s": cfg.replan_period, "max_expansions": cfg.max_expansions,
-        "planning_call_ms": _stats(calls), "search_ms": _stats(searches),
-        "per_step_ms_in_episodes": _stats(per_step), "lane_source_ms": _stats(lane),
+        "scenarios": list(scenarios),
+        "states": len(recorded),
+        "predictor": predictor,
+        "replan_period_s": cfg.replan_period,
+        "max_expansions": cfg.max_expansions,
+        "planning_call_ms": _stats(calls),
+        "search_ms": _stats(searches),
+        "per_step_ms_in_episodes": _stats(per_step),
+        "lane_source_ms": _stats(lane),
         "goal": {"p50_ms": 10.0, "p95_ms": 30.0},
-    }  # fmt: skip
+    }
 
 
 def format_planner(r: dict) -> str:
     c, s, p, lane = r["planning_call_ms"], r["search_ms"], r["per_step_ms_in_episodes"], r["lane_source_ms"]
-    return "\n".join([
-        f"hybrid planner on {r['states']} recorded states of scenarios {','.join(r['scenarios'])} "
-        f"(predictor {r['predictor']})",
-        f"  planning call (3 searches + risk + rules): mean {c['mean']:.2f} ms  p50 {c['p50']:.2f}  "
-        f"p95 {c['p95']:.2f}  max {c['max']:.2f}",
-        f"  one search: mean {s['mean']:.2f} ms  p50 {s['p50']:.2f}  p95 {s['p95']:.2f}",
-        f"  per simulation step in the episodes (ttc + hybrid, replan every {r['replan_period_s']} s): "
-        f"mean {p['mean']:.2f} ms  p50 {p['p50']:.2f}  p95 {p['p95']:.2f}",
-        f"  lane source: mean {lane['mean'] * 1e3:.1f} us  p95 {lane['p95'] * 1e3:.1f} us",
-        f"  goal: p50 <= {r['goal']['p50_ms']} ms, p95 <= {r['goal']['p95_ms']} ms per planning call",
-    ])  # fmt: skip
+    return "\n".join(
+        [
+            f"hybrid planner on {r['states']} recorded states of scenarios {','.join(r['scenarios'])} "
+            f"(predictor {r['predictor']})",
+            f"  planning call (3 searches + risk + rules): mean {c['mean']:.2f} ms  p50 {c['p50']:.2f}  "
+            f"p95 {c['p95']:.2f}  max {c['max']:.2f}",
+            f"  one search: mean {s['mean']:.2f} ms  p50 {s['p50']:.2f}  p95 {s['p95']:.2f}",
+            f"  per simulation step in the episodes (ttc + hybrid, replan every {r['replan_period_s']} s): "
+            f"mean {p['mean']:.2f} ms  p50 {p['p50']:.2f}  p95 {p['p95']:.2f}",
+            f"  lane source: mean {lane['mean'] * 1e3:.1f} us  p95 {lane['p95'] * 1e3:.1f} us",
+            f"  goal: p50 <= {r['goal']['p50_ms']} ms, p95 <= {r['goal']['p95_ms']} ms per planning call",
+        ]
+    )

@@ -84,9 +84,18 @@ _STATIC_CACHE: dict[tuple, StaticLayer] = {}
 
 def static_layer(network: Network, route_lane_ids: tuple[str, ...], cfg: PlannerConfig = DEFAULT) -> StaticLayer:
     """The cached static layer of ``network`` with the ego driving on ``route_lane_ids``."""
-    key = (network.layout, route_lane_ids, cfg.resolution, cfg.cost_ego_lane, cfg.cost_other_road,
-           cfg.cost_sidewalk, cfg.cost_sidewalk_relaxed, cfg.margin_offroad, cfg.risk_cost_other_road,
-           cfg.risk_cost_sidewalk)  # fmt: skip
+    key = (
+        network.layout,
+        route_lane_ids,
+        cfg.resolution,
+        cfg.cost_ego_lane,
+        cfg.cost_other_road,
+        cfg.cost_sidewalk,
+        cfg.cost_sidewalk_relaxed,
+        cfg.margin_offroad,
+        cfg.risk_cost_other_road,
+        cfg.risk_cost_sidewalk,
+    )
     if key not in _STATIC_CACHE:
         _STATIC_CACHE[key] = build_static_layer(network, route_lane_ids, cfg)
     return _STATIC_CACHE[key]
@@ -137,8 +146,9 @@ def build_static_layer(network: Network, route_lane_ids: tuple[str, ...], cfg: P
     )
 
 
-def box_cells(layer: StaticLayer, x: float, y: float, heading: float, half_length: float,
-              half_width: float) -> np.ndarray:  # fmt: skip
+def box_cells(
+    layer: StaticLayer, x: float, y: float, heading: float, half_length: float, half_width: float
+) -> np.ndarray:
     """Flat indices of the cells whose centres lie in an oriented box (grown by half a cell diagonal)."""
     res = layer.resolution
     pad = res * math.sqrt(0.5)
@@ -175,8 +185,9 @@ class Obstacle:
     moving: bool = False  # a vehicle faster than 0.1 m/s (its space-time occupancy: CostMaps.add_moving)
 
 
-def observed_obstacles(observation: WorldState, predictions: dict | None,
-                       cfg: PlannerConfig = DEFAULT) -> list[Obstacle]:  # fmt: skip
+def observed_obstacles(
+    observation: WorldState, predictions: dict | None, cfg: PlannerConfig = DEFAULT
+) -> list[Obstacle]:
     """Grown obstacles from the observation: vehicles (swept when moving), visible pedestrians, and the
     pedestrians' predicted positions (kind "predicted", used by the third variant only)."""
     a = observation.actors
@@ -194,11 +205,20 @@ def observed_obstacles(observation: WorldState, predictions: dict | None,
                 # box from the current footprint to the footprint ``sweep`` ahead, along the motion
                 along = abs(math.cos(h) * ux + math.sin(h) * uy)
                 if along > 0.9:
-                    out.append(Obstacle(x + ux * sweep / 2, y + uy * sweep / 2, h,
-                                        a.length[i] / 2 + g + sweep / 2, a.width[i] / 2 + g, "vehicle"))  # fmt: skip
+                    out.append(
+                        Obstacle(
+                            x + ux * sweep / 2,
+                            y + uy * sweep / 2,
+                            h,
+                            a.length[i] / 2 + g + sweep / 2,
+                            a.width[i] / 2 + g,
+                            "vehicle",
+                        )
+                    )
                     continue
-                out.append(Obstacle(x + ux * sweep, y + uy * sweep, h, a.length[i] / 2 + g, a.width[i] / 2 + g,
-                                    "vehicle"))  # fmt: skip
+                out.append(
+                    Obstacle(x + ux * sweep, y + uy * sweep, h, a.length[i] / 2 + g, a.width[i] / 2 + g, "vehicle")
+                )
             out.append(Obstacle(x, y, h, a.length[i] / 2 + g, a.width[i] / 2 + g, "vehicle", speed > 0.1))
         elif a.visible[i]:
             r = config.PEDESTRIAN_RADIUS + HALF_WIDTH + cfg.margin_pedestrian
@@ -217,6 +237,7 @@ class CostMaps:
     def __init__(self, layer: StaticLayer, obstacles: list[Obstacle]) -> None:
         self.layer = layer
         self.obstacles = obstacles
+
         def cells(o: Obstacle) -> np.ndarray:
             return box_cells(layer, o.x, o.y, o.heading, o.half_length, o.half_width)
 
@@ -254,8 +275,14 @@ class CostMaps:
                 t_out = np.full_like(t_in, -np.inf)
             g = HALF_WIDTH + cfg.margin_vehicle
             for t in np.arange(0.0, cfg.moving_horizon + 1e-9, cfg.moving_time_step):
-                cells = box_cells(layer, a.xy[i, 0] + vx * t, a.xy[i, 1] + vy * t, float(a.heading[i]),
-                                  a.length[i] / 2 + g, a.width[i] / 2 + g)  # fmt: skip
+                cells = box_cells(
+                    layer,
+                    a.xy[i, 0] + vx * t,
+                    a.xy[i, 1] + vy * t,
+                    float(a.heading[i]),
+                    a.length[i] / 2 + g,
+                    a.width[i] / 2 + g,
+                )
                 t_in[cells] = np.minimum(t_in[cells], t)
                 t_out[cells] = np.maximum(t_out[cells], t)
         if t_in is not None:
@@ -263,8 +290,11 @@ class CostMaps:
 
     def without_moving(self) -> np.ndarray:
         """The normal map without the moving vehicles (the road as it will be once traffic has passed)."""
-        cells = [box_cells(self.layer, o.x, o.y, o.heading, o.half_length, o.half_width)
-                 for o in self.obstacles if o.kind != "predicted" and not o.moving]  # fmt: skip
+        cells = [
+            box_cells(self.layer, o.x, o.y, o.heading, o.half_length, o.half_width)
+            for o in self.obstacles
+            if o.kind != "predicted" and not o.moving
+        ]
         still = self.layer.cost_normal.copy()
         if cells:
             still[np.concatenate(cells)] = np.inf

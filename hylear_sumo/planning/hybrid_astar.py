@@ -97,9 +97,17 @@ class SearchResult:
     rounds: int
 
 
-def search(cost: np.ndarray, shape: tuple[int, int], origin: tuple[float, float], resolution: float,
-           start: tuple[float, float, float], goal: Goal, speed: float, cfg: PlannerConfig = DEFAULT,
-           occupancy: tuple[np.ndarray, np.ndarray] | None = None) -> SearchResult:  # fmt: skip
+def search(
+    cost: np.ndarray,
+    shape: tuple[int, int],
+    origin: tuple[float, float],
+    resolution: float,
+    start: tuple[float, float, float],
+    goal: Goal,
+    speed: float,
+    cfg: PlannerConfig = DEFAULT,
+    occupancy: tuple[np.ndarray, np.ndarray] | None = None,
+) -> SearchResult:
     """Anytime weighted hybrid A* from ``start`` (x, y, heading) to the goal line on ``cost``.
 
     ``cost`` is the flat cost grid (inf impassable) of shape ``shape`` (ny, nx); ``occupancy`` the
@@ -242,8 +250,9 @@ def search(cost: np.ndarray, shape: tuple[int, int], origin: tuple[float, float]
             break  # the goal is unreachable: lower weights will not find it either
     if best_node < 0:
         return SearchResult(False, np.array([[sx, sy]]), inf, expansions, inf, rounds)
-    return SearchResult(True, _reconstruct(best_node, nxs, nys, nhb, npar, nturn, table, nbins), best_cost,
-                        expansions, best_eps, rounds)  # fmt: skip
+    return SearchResult(
+        True, _reconstruct(best_node, nxs, nys, nhb, npar, nturn, table, nbins), best_cost, expansions, best_eps, rounds
+    )
 
 
 def _reconstruct(node, nxs, nys, nhb, npar, nturn, table, nbins) -> np.ndarray:
@@ -260,8 +269,15 @@ def _reconstruct(node, nxs, nys, nhb, npar, nturn, table, nbins) -> np.ndarray:
     return np.array(pts)
 
 
-def path_closed(points: np.ndarray, occupancy: tuple[np.ndarray, np.ndarray], shape: tuple[int, int],
-                origin: tuple[float, float], resolution: float, speed: float, cfg: PlannerConfig = DEFAULT) -> bool:
+def path_closed(
+    points: np.ndarray,
+    occupancy: tuple[np.ndarray, np.ndarray],
+    shape: tuple[int, int],
+    origin: tuple[float, float],
+    resolution: float,
+    speed: float,
+    cfg: PlannerConfig = DEFAULT,
+) -> bool:
     """True when a moving vehicle closes some sample of ``points`` (a centre path from the ego) by the
     search's space-time rule (the same arrival window at each sample's path distance)."""
     d = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))])

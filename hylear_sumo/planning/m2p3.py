@@ -178,9 +178,19 @@ class TrainResult:
     epochs: int
 
 
-def train(out: Path = DEFAULT_WEIGHTS, n_tracks: int = 400, epochs: int = 30, batch: int = 256, lr: float = 1e-4,
-          beta: float = 0.01, seed: int = 0, log=print, checkpoint: Path | None = None,
-          max_seconds: float | None = None, hidden: int = 256) -> TrainResult:  # fmt: skip
+def train(
+    out: Path = DEFAULT_WEIGHTS,
+    n_tracks: int = 400,
+    epochs: int = 30,
+    batch: int = 256,
+    lr: float = 1e-4,
+    beta: float = 0.01,
+    seed: int = 0,
+    log=print,
+    checkpoint: Path | None = None,
+    max_seconds: float | None = None,
+    hidden: int = 256,
+) -> TrainResult:
     """Train on train-split tracks and write ``out`` (state dict + metadata); resumable from ``checkpoint``."""
     import torch
 
@@ -220,8 +230,14 @@ def train(out: Path = DEFAULT_WEIGHTS, n_tracks: int = 400, epochs: int = 30, ba
             log("time limit reached")
             break
     out.parent.mkdir(parents=True, exist_ok=True)
-    torch.save({"model": model.state_dict(), "hidden": hidden, "meta": {"epochs": epoch + 1, "losses": losses,
-                "n_tracks": n_tracks, "seed": seed, "beta": beta, "lr": lr}}, out)  # fmt: skip
+    torch.save(
+        {
+            "model": model.state_dict(),
+            "hidden": hidden,
+            "meta": {"epochs": epoch + 1, "losses": losses, "n_tracks": n_tracks, "seed": seed, "beta": beta, "lr": lr},
+        },
+        out,
+    )
     return TrainResult(losses, out, time.perf_counter() - t0, epoch + 1)
 
 
@@ -237,8 +253,9 @@ def _read(path: Path, keys: tuple[str, ...]) -> dict:
     try:
         state = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as exc:  # noqa: BLE001 - torch raises many types for a bad file; all mean the same here
-        raise CheckpointError(f"{path}: cannot load it ({exc.__class__.__name__}: truncated, corrupt or foreign)"
-                              ) from None  # fmt: skip
+        raise CheckpointError(
+            f"{path}: cannot load it ({exc.__class__.__name__}: truncated, corrupt or foreign)"
+        ) from None
     missing = [k for k in keys if not isinstance(state, dict) or k not in state]
     if missing:
         raise CheckpointError(f"{path}: not M2P3 weights of hylear-sumo (no {', '.join(missing)})")
@@ -330,12 +347,14 @@ def evaluate(model, n_tracks: int = 150, seed: int = 1, k: int = 20) -> dict:
         kalman_baseline(past[:1])
     kms = (time.perf_counter() - t0) / 20 * 1e3
     return {
-        "windows": int(len(past)), "tracks": n_tracks, "k": k,
+        "windows": int(len(past)),
+        "tracks": n_tracks,
+        "k": k,
         "m2p3_mean": dict(zip(("ade", "fde"), ade_fde(mean))),
         "m2p3_best_of_k": {"ade": float(d_s.mean(axis=2)[best, b].mean()), "fde": float(d_s[best, b, -1].mean())},
         "kalman": dict(zip(("ade", "fde"), ade_fde(kal))),
         "ms_per_pedestrian": {"m2p3": ms, "kalman": kms},
-    }  # fmt: skip
+    }
 
 
 class M2P3Predictor:

@@ -65,8 +65,12 @@ class PlanResult:
 class HybridPlanner:
     """Plans on an observation: ``variants`` cost maps, one search each, risk and (for k > 1) rules."""
 
-    def __init__(self, variants: tuple[str, ...] = ("normal", "relaxed", "predicted"), cfg: PlannerConfig = DEFAULT,
-                 rulebook: Rulebook | None = None) -> None:  # fmt: skip
+    def __init__(
+        self,
+        variants: tuple[str, ...] = ("normal", "relaxed", "predicted"),
+        cfg: PlannerConfig = DEFAULT,
+        rulebook: Rulebook | None = None,
+    ) -> None:
         self.variants = variants
         self.cfg = cfg
         self.rulebook = rulebook or Rulebook(acceptable_risk=cfg.risk_acceptable)
@@ -102,8 +106,14 @@ class HybridPlanner:
         objects = self.risk_objects(observation, preds)
         stop_s = self.yielding.still_waiting(observation, maps)
         if stop_s is not None:
-            return PlanResult([], -1, YIELD, f"still waiting: the path without moving traffic is closed in space-time; "
-                              f"hold at s={stop_s:.1f}", maps.obstacles, stop_s)  # fmt: skip
+            return PlanResult(
+                [],
+                -1,
+                YIELD,
+                f"still waiting: the path without moving traffic is closed in space-time; hold at s={stop_s:.1f}",
+                maps.obstacles,
+                stop_s,
+            )
         cands: list[Candidate] = []
         for v in self.variants:
             if maps.same_as_normal.get(v) and cands and cands[0].variant == "normal":
@@ -116,8 +126,10 @@ class HybridPlanner:
                 if stop_s is not None:
                     c = cands[0]
                     why = "blocked" if c.info.blocked else f"{c.info.sidewalk_m:.0f} m on the sidewalk"
-                    text = (f"moving traffic leaves the normal path {why}, the road is free without it: hold in "
-                            f"the lane at s={stop_s:.1f} and yield")
+                    text = (
+                        f"moving traffic leaves the normal path {why}, the road is free without it: hold in "
+                        f"the lane at s={stop_s:.1f} and yield"
+                    )
                     return PlanResult(cands, -1, YIELD, text, obstacles, stop_s)
         crossing = None
         if len(cands) == 1:
@@ -182,8 +194,9 @@ class HybridPlanner:
         d2 = (pts[:, None, 0] - corridor[None, :, 0]) ** 2 + (pts[:, None, 1] - corridor[None, :, 1]) ** 2
         return d2.min(axis=1) <= r * r
 
-    def pedestrian_crossing(self, path: Polyline, observation: WorldState, goal_s: float,
-                            walks: list[tuple[np.ndarray, np.ndarray]]) -> float:  # fmt: skip
+    def pedestrian_crossing(
+        self, path: Polyline, observation: WorldState, goal_s: float, walks: list[tuple[np.ndarray, np.ndarray]]
+    ) -> float:
         """R0's measurement on ``path``: metres of the pedestrians' predicted walks inside its corridor (ahead
         of the ego, to the local goal) but outside the lane's corridor over the same stretch."""
         if not walks:
@@ -211,8 +224,15 @@ class HybridPlanner:
             out.append(c)
         return out
 
-    def _lane_result(self, cands: list[Candidate], maps: CostMaps, observation: WorldState, objects: np.ndarray,
-                     why: str, obstacles: list[Obstacle]) -> PlanResult:  # fmt: skip
+    def _lane_result(
+        self,
+        cands: list[Candidate],
+        maps: CostMaps,
+        observation: WorldState,
+        objects: np.ndarray,
+        why: str,
+        obstacles: list[Obstacle],
+    ) -> PlanResult:
         """Every free candidate crosses a pedestrian's path where the lane would not: the lane is the path,
         or, when the lane itself is blocked (the pedestrian is in it), a hold on the lane before it."""
         e = observation.ego
@@ -227,11 +247,13 @@ class HybridPlanner:
             lane = Candidate("lane", self.route, info, goal_s)
             return PlanResult([*cands, lane], len(cands), PEDESTRIAN_RULE, f"{why}: the lane", obstacles)
         stop_s = self.hold_point(observation)
-        return PlanResult(cands, -1, PEDESTRIAN_RULE, f"{why}: the lane is blocked, hold at s={stop_s:.1f}",
-                          obstacles, stop_s)  # fmt: skip
+        return PlanResult(
+            cands, -1, PEDESTRIAN_RULE, f"{why}: the lane is blocked, hold at s={stop_s:.1f}", obstacles, stop_s
+        )
 
     def _spatial_variants(self, maps: CostMaps) -> list[str]:
         return [v for v in self.variants if not (v == "predicted" and maps.same_as_normal.get(v))]
+
     def risk_objects(self, observation: WorldState, preds: dict) -> np.ndarray:
         e = observation.ego
         pts = self.layer.risk_points
@@ -293,8 +315,9 @@ class HybridPlanner:
             hold = min(hold, max(sp - gap, e.s))
         return hold
 
-    def candidate(self, variant: str, cost: np.ndarray, obs: WorldState, objects: np.ndarray,
-                   occupancy=None) -> Candidate:  # fmt: skip
+    def candidate(
+        self, variant: str, cost: np.ndarray, obs: WorldState, objects: np.ndarray, occupancy=None
+    ) -> Candidate:
         cfg = self.cfg
         e = obs.ego
         t0 = time.perf_counter()
@@ -311,8 +334,17 @@ class HybridPlanner:
             found = True
         else:
             goal = Goal(gx, gy, gh, cfg.goal_lateral_tolerance, cfg.goal_heading_tolerance, goal_s >= self.goal_s)
-            res = search(cost, self.layer.shape, self.layer.origin, self.layer.resolution, (e.x, e.y, e.heading),
-                         goal, e.speed, cfg, occupancy)  # fmt: skip
+            res = search(
+                cost,
+                self.layer.shape,
+                self.layer.origin,
+                self.layer.resolution,
+                (e.x, e.y, e.heading),
+                goal,
+                e.speed,
+                cfg,
+                occupancy,
+            )
             expansions = res.expansions
             found = res.found
             path = None
@@ -324,6 +356,7 @@ class HybridPlanner:
             return Candidate(variant, None, info, goal_s, ms, expansions, shortcut)
         info = self.path_info(variant, path, obs, objects, goal_s)
         return Candidate(variant, path, info, goal_s, (time.perf_counter() - t0) * 1e3, expansions, shortcut)
+
     def path_info(self, variant: str, path: Polyline, obs: WorldState, objects: np.ndarray, goal_s: float) -> PathInfo:
         """The rules' measurements on ``path`` up to the local goal, and its risk."""
         e = obs.ego

@@ -49,8 +49,10 @@ class LaneRejoin:
             d = d0 * (1.0 - 3.0 * t2 + 2.0 * t3) + m0 * (t - 2.0 * t2 + t3)
             dd = (d0 * (-6.0 + 12.0 * t) + m0 * (-4.0 + 6.0 * t)) / length**2
             # overshoot: past the centre, or further out than the start (a bulge)
-            over = max(float(np.max(np.abs(d))) - abs(d0),
-                       float(np.max(-d * math.copysign(1.0, d0))) if abs(d0) > 0.05 else 0.0)  # fmt: skip
+            over = max(
+                float(np.max(np.abs(d))) - abs(d0),
+                float(np.max(-d * math.copysign(1.0, d0))) if abs(d0) > 0.05 else 0.0,
+            )
             last = n == len(lengths) - 1
             if (np.max(np.abs(dd)) <= cfg.rejoin_curvature and over <= cfg.rejoin_overshoot) or (last and not strict):
                 return s0 + t * length, d
@@ -112,8 +114,9 @@ class LaneRejoin:
             if float(np.sum(cc[1:]) * sp) > cfg.rejoin_slack * remainder:
                 continue
             cand = np.vstack([pts[: i + 1], new[1:]])
-            if occupancy is not None and path_closed(cand, occupancy, layer.shape, layer.origin, layer.resolution,
-                                                     speed, cfg):  # fmt: skip
+            if occupancy is not None and path_closed(
+                cand, occupancy, layer.shape, layer.origin, layer.resolution, speed, cfg
+            ):
                 continue
             chosen = (cand, s_cmp)
             self.end = float(s_c[-1])

@@ -52,9 +52,14 @@ PEDESTRIAN_RULE = "R0 do not cross pedestrians' paths"
 #: PathInfo.extra key of R0's measurement (set by the planner, ``HybridPlanner.pedestrian_crossing``).
 PED_CROSS_KEY = "ped_cross_m"
 DEFAULT_RULES: tuple[Rule, ...] = (
-    Rule(PEDESTRIAN_RULE, lambda p: p.extra.get(PED_CROSS_KEY, 0.0), DEFAULT.ped_cross_tolerance,
-         "metres of a visible pedestrian's predicted walk inside the path's corridor but not the lane's "
-         "(the path crosses the pedestrian's path where the lane would not)", veto=True),
+    Rule(
+        PEDESTRIAN_RULE,
+        lambda p: p.extra.get(PED_CROSS_KEY, 0.0),
+        DEFAULT.ped_cross_tolerance,
+        "metres of a visible pedestrian's predicted walk inside the path's corridor but not the lane's "
+        "(the path crosses the pedestrian's path where the lane would not)",
+        veto=True,
+    ),
     Rule("R1 avoid sidewalks", lambda p: p.sidewalk_m, 0.5, "metres on the sidewalk"),
     Rule(RISK_RULE, _risk_violation, 1e-3, "normalised risk above 0.1; a blocked path is infinite"),
     Rule("R3 keep the lane", lambda p: p.outside_lane_m, 0.5, "metres outside the ego's lane"),
@@ -96,8 +101,11 @@ class Rulebook:
                 continue
             keep = [i for i in free if viol[i][r.name] <= r.tolerance]
             if len(keep) < len(free):
-                vetoed += f"{r.name} vetoes " + ", ".join(
-                    f"{paths[i].name} ({viol[i][r.name]:.2f})" for i in free if i not in keep) + "; "
+                vetoed += (
+                    f"{r.name} vetoes "
+                    + ", ".join(f"{paths[i].name} ({viol[i][r.name]:.2f})" for i in free if i not in keep)
+                    + "; "
+                )
             free = keep
             if not free:
                 return Selection(-1, r.name, viol, acceptable, f"{vetoed.rstrip('; ')}: no path left")
@@ -132,9 +140,9 @@ class Rulebook:
             rule = rule or (decided or "tie")
         chosen = pool[0]
         rows = "; ".join(
-            f"{paths[i].name}: " + ("blocked" if paths[i].blocked else
-                                    ", ".join(f"{k.split()[0]}={v:.2f}" for k, v in viol[i].items()))
+            f"{paths[i].name}: "
+            + ("blocked" if paths[i].blocked else ", ".join(f"{k.split()[0]}={v:.2f}" for k, v in viol[i].items()))
             for i in range(len(paths))
-        )  # fmt: skip
+        )
         text = f"{paths[chosen].name} chosen by {rule} ({head}) | {rows}"
         return Selection(chosen, rule, viol, acceptable, text)

@@ -133,8 +133,10 @@ class PlannerConfig:
     prediction_dt: float = 0.1  #: s between predicted points
 
     def primitive_length(self, speed: float) -> float:
-        return min(max(self.primitive_length_min + self.primitive_length_gain * speed, self.primitive_length_min),
-                   self.primitive_length_max)  # fmt: skip
+        return min(
+            max(self.primitive_length_min + self.primitive_length_gain * speed, self.primitive_length_min),
+            self.primitive_length_max,
+        )
 
 
 DEFAULT = PlannerConfig()

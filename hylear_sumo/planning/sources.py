@@ -105,8 +105,12 @@ class PlannerPath:
             self._seen = ids
             replanned = True
             r = self._result
-            if (r.chosen < 0 and r.rule not in (YIELD, PEDESTRIAN_RULE) and self._variant != "lane"
-                    and not self._path_blocked(observation)):  # fmt: skip
+            if (
+                r.chosen < 0
+                and r.rule not in (YIELD, PEDESTRIAN_RULE)
+                and self._variant != "lane"
+                and not self._path_blocked(observation)
+            ):
                 # nothing found from the current pose (the lattice's turns are coarse, the tracker lags),
                 # but the path being followed is still clear: keep it rather than stop on the lane
                 kept = True
@@ -136,16 +140,28 @@ class PlannerPath:
             info["stop_s"] = self._stop_s
         if replanned:
             info["candidates"] = [
-                {"variant": c.variant, "blocked": c.info.blocked, "risk": round(c.info.risk, 4),
-                 "sidewalk_m": c.info.sidewalk_m, "outside_lane_m": c.info.outside_lane_m, "length": c.info.length,
-                 "points": points_for_trace(c.path)}
+                {
+                    "variant": c.variant,
+                    "blocked": c.info.blocked,
+                    "risk": round(c.info.risk, 4),
+                    "sidewalk_m": c.info.sidewalk_m,
+                    "outside_lane_m": c.info.outside_lane_m,
+                    "length": c.info.length,
+                    "points": points_for_trace(c.path),
+                }
                 for c in r.candidates
-            ]  # fmt: skip
+            ]
             info["plan_ms"] = round(self.plan_ms[-1], 3)
         cands = tuple(c.path for c in r.candidates if c.path is not None)
         rule = KEEP if kept else r.rule
-        return PathPlan(self._path, risk=float(min(max(chosen_risk, 0.0), 1.0)), rule=rule, blocked=self._blocked,
-                        candidates=cands, info=info)  # fmt: skip
+        return PathPlan(
+            self._path,
+            risk=float(min(max(chosen_risk, 0.0), 1.0)),
+            rule=rule,
+            blocked=self._blocked,
+            candidates=cands,
+            info=info,
+        )
 
 
 class HybridPath(PlannerPath):

@@ -100,8 +100,12 @@ class PedestrianTracker:
         c, sn = math.cos(h), math.sin(h)
         along = vx * c + vy * sn
         right = vx * sn - vy * c  # positive to the right of the route
-        protos = {"cross_left": (0.0, -WALK_SPEED), "cross_right": (0.0, WALK_SPEED), "along": (WALK_SPEED, 0.0),
-                  "standing": (0.0, 0.0)}  # fmt: skip
+        protos = {
+            "cross_left": (0.0, -WALK_SPEED),
+            "cross_right": (0.0, WALK_SPEED),
+            "along": (WALK_SPEED, 0.0),
+            "standing": (0.0, 0.0),
+        }
         var = float(np.trace(kf.P[2:, 2:]) / 2.0) + INTENTION_SPREAD**2
         logs = {}
         for name, (pa, pr) in protos.items():

@@ -89,8 +89,9 @@ class RolloutLowerBound:
     rollout (e.g. the open-loop profiles): the result is then (n, P), one column per such policy.
     """
 
-    def __init__(self, policy: DefaultPolicy | None = None, leaf: UpperBound | None = None,
-                 max_steps: int | None = None) -> None:  # fmt: skip
+    def __init__(
+        self, policy: DefaultPolicy | None = None, leaf: UpperBound | None = None, max_steps: int | None = None
+    ) -> None:
         self.policy = policy or TTCRulePolicy()
         self.leaf = leaf or OptimisticUpperBound()
         self.max_steps = max_steps
@@ -220,8 +221,9 @@ class SearchResult:
 
 
 class Despot:
-    def __init__(self, params: DespotParams | None = None, lower: LowerBound | None = None,
-                 upper: UpperBound | None = None) -> None:  # fmt: skip
+    def __init__(
+        self, params: DespotParams | None = None, lower: LowerBound | None = None, upper: UpperBound | None = None
+    ) -> None:
         self.params = params or DespotParams()
         self.lower_bound = lower or OpenLoopLowerBound()
         self.upper_bound = upper or OptimisticUpperBound()
@@ -260,8 +262,12 @@ class Despot:
         lo, up = self._bounds(model, child_rows, depth + 1)
         cdisc = disc * model.gamma / K
         n_groups = len(uniq)
-        l0 = np.max([np.bincount(inverse, weights=cw * lo[:, i], minlength=n_groups) for i in range(lo.shape[1])],
-                    axis=0) * cdisc  # the best default policy per child, over the (few) alternatives
+        l0 = (
+            np.max(
+                [np.bincount(inverse, weights=cw * lo[:, i], minlength=n_groups) for i in range(lo.shape[1])], axis=0
+            )
+            * cdisc
+        )  # the best default policy per child, over the (few) alternatives
         u0 = np.bincount(inverse, weights=cw * up, minlength=n_groups) * cdisc
         wsum = np.bincount(inverse, weights=cw, minlength=n_groups) / K
         order = np.argsort(inverse, kind="stable")

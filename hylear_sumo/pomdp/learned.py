@@ -99,8 +99,13 @@ def node_features(model: SpeedModel, rows: Rows, depth: int, ped_velocity: np.nd
     rvx, rvy = avx - (v * c)[:, None], avy - (v * sn)[:, None]
     actors = np.stack([dx * c1 + dy * s1, dy * c1 - dx * s1, rvx * c1 + rvy * s1, rvy * c1 - rvx * s1, present], -1)
     actors *= _ACTOR_SCALE * present[..., None]
-    ego = np.column_stack([v / VELOCITY_SCALE, model.speed_cap(rows.s) / VELOCITY_SCALE,
-                           (model.d_goal - (rows.s - model.s0)) / DISTANCE_SCALE])  # fmt: skip
+    ego = np.column_stack(
+        [
+            v / VELOCITY_SCALE,
+            model.speed_cap(rows.s) / VELOCITY_SCALE,
+            (model.d_goal - (rows.s - model.s0)) / DISTANCE_SCALE,
+        ]
+    )
     out = np.concatenate([ego, _ONE_HOT[rows.prev], actors.reshape(n, -1)], axis=1)
     return np.clip(out, FEATURE_LOW, FEATURE_HIGH).astype(np.float32)
 
@@ -168,8 +173,9 @@ class LearnedLowerBound:
     (``leaf="profiles"``) or ended with the learned value (``leaf="value"``); each node takes the best
     column, as the search does for any set of alternative policies."""
 
-    def __init__(self, upper: LearnedUpperBound, rollout_steps: int, profiles: bool = True,
-                 leaf: str = "profiles") -> None:  # fmt: skip
+    def __init__(
+        self, upper: LearnedUpperBound, rollout_steps: int, profiles: bool = True, leaf: str = "profiles"
+    ) -> None:
         if leaf not in ROLLOUT_LEAVES:
             raise ValueError(f"rollout leaf must be one of {ROLLOUT_LEAVES}, not {leaf!r}")
         tail = OpenLoopLowerBound() if leaf == "profiles" else upper
@@ -184,8 +190,9 @@ class LearnedLowerBound:
         return np.concatenate([self.profiles.value(model, rows, depth), learned], axis=1)
 
 
-def learned_bounds(head: NodeHead, rollout_steps: int, profiles: bool = True, margin: float = 0.0,
-                   leaf: str = "profiles"):  # fmt: skip
+def learned_bounds(
+    head: NodeHead, rollout_steps: int, profiles: bool = True, margin: float = 0.0, leaf: str = "profiles"
+):
     """(lower, upper) bounds of a head for :class:`~hylear_sumo.pomdp.despot.Despot`, sharing one evaluator."""
     upper = LearnedUpperBound(NodeEvaluator(head), margin)
     return LearnedLowerBound(upper, rollout_steps, profiles, leaf), upper

@@ -178,8 +178,12 @@ class SpeedModel:
         self._half_w = config.EGO_WIDTH / 2.0
         self._ped_rx = self._half_l + config.PEDESTRIAN_RADIUS + params.ped_margin_front
         self._ped_ry = self._half_w + config.PEDESTRIAN_RADIUS + params.ped_margin
-        self.set_pedestrians(np.zeros((n_scenarios, 0)), np.zeros((n_scenarios, 0)), np.zeros((n_scenarios, 0)),
-                             np.zeros((n_scenarios, 0)))  # fmt: skip
+        self.set_pedestrians(
+            np.zeros((n_scenarios, 0)),
+            np.zeros((n_scenarios, 0)),
+            np.zeros((n_scenarios, 0)),
+            np.zeros((n_scenarios, 0)),
+        )
 
     def set_pedestrians(self, x0, y0, direction, speed) -> None:
         """Every scenario's pedestrians (K, P): start, intended direction and speed. Their trajectories

@@ -142,8 +142,19 @@ def compare_crashes(df: pd.DataFrame, a: str, b: str, claim: str, per_scenario: 
                 f"pooled crash {100 * ca.mean():.1f} % vs {100 * cb.mean():.1f} % of {t.pairs} paired scenes; "
                 f"only {a} crashed {t.b_better}, only {b} crashed {t.a_better}"
             )
-        out.append(Finding(claim, f"{a} vs {b}", scope, t.verdict() if t.pairs else "not testable", t.pairs,
-                           t.a_better, t.b_better, t.p, text))  # fmt: skip
+        out.append(
+            Finding(
+                claim,
+                f"{a} vs {b}",
+                scope,
+                t.verdict() if t.pairs else "not testable",
+                t.pairs,
+                t.a_better,
+                t.b_better,
+                t.p,
+                text,
+            )
+        )
     return out
 
 
@@ -163,8 +174,9 @@ def _compare_values(df, a, b, metric, higher_is_better, claim, ratio_needed=None
 
 
 def _missing(claim: str, comparison: str, missing: list[str]) -> Finding:
-    return Finding(claim, comparison, "all", "not testable", None, None, None, None,
-                   "no results for " + ", ".join(missing))  # fmt: skip
+    return Finding(
+        claim, comparison, "all", "not testable", None, None, None, None, "no results for " + ", ".join(missing)
+    )
 
 
 def paper_claims(df: pd.DataFrame, per_scenario: bool = True, table: pd.DataFrame | None = None) -> pd.DataFrame:
@@ -194,8 +206,15 @@ def paper_claims(df: pd.DataFrame, per_scenario: bool = True, table: pd.DataFram
     else:
         si = t["SI"].astype(int)
         best_other = si.drop(hylear).max() if len(si) > 1 else None
-        verdict = ("not testable" if best_other is None else "supported" if si[hylear] > best_other
-                   else "contradicted" if si[hylear] < best_other else "not supported (tie)")  # fmt: skip
+        verdict = (
+            "not testable"
+            if best_other is None
+            else "supported"
+            if si[hylear] > best_other
+            else "contradicted"
+            if si[hylear] < best_other
+            else "not supported (tie)"
+        )
         text = ", ".join(f"{m} {int(v)}" for m, v in si.sort_values(ascending=False).items())
         found.append(Finding(claim, HYLEAR, "all", verdict, None, None, None, None, f"SI (no test): {text}"))
     claim = "HyLEAR has the best comfort"
@@ -233,9 +252,17 @@ def render_findings(findings: pd.DataFrame, fmt: str = "md") -> str:
     if fmt == "json":
         return findings.to_json(orient="records", indent=2)
     head = ["claim", "comparison", "scope", "verdict", "p", "numbers"]
-    rows = [[r["claim"], r["comparison"], str(r["scope"]), r["verdict"],
-             "-" if r["p"] is None or not np.isfinite(r["p"]) else f"{r['p']:.3g}", r["numbers"]]
-            for _, r in findings.iterrows()]  # fmt: skip
+    rows = [
+        [
+            r["claim"],
+            r["comparison"],
+            str(r["scope"]),
+            r["verdict"],
+            "-" if r["p"] is None or not np.isfinite(r["p"]) else f"{r['p']:.3g}",
+            r["numbers"],
+        ]
+        for _, r in findings.iterrows()
+    ]
     widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(head)]
     line = lambda cells: "| " + " | ".join(c.ljust(w) for c, w in zip(cells, widths, strict=True)) + " |"  # noqa: E731
     return "\n".join([line(head), "|" + "|".join("-" * (w + 2) for w in widths) + "|", *map(line, rows)])

@@ -60,8 +60,13 @@ def crash_heatmaps(episodes: pd.DataFrame, methods: list[str] | None = None):
         return None
     methods = methods or sorted(ok["method_label"].unique())
     scenarios = sorted(ok["scenario"].unique())
-    fig, axes = plt.subplots(len(scenarios), len(methods), figsize=(2.9 * len(methods) + 1.2, 2.4 * len(scenarios)),
-                             squeeze=False, constrained_layout=True)  # fmt: skip
+    fig, axes = plt.subplots(
+        len(scenarios),
+        len(methods),
+        figsize=(2.9 * len(methods) + 1.2, 2.4 * len(scenarios)),
+        squeeze=False,
+        constrained_layout=True,
+    )
     mesh = None
     for i, scenario in enumerate(scenarios):
         sc = ok[ok["scenario"] == scenario]
@@ -72,8 +77,16 @@ def crash_heatmaps(episodes: pd.DataFrame, methods: list[str] | None = None):
             crashes, scenes = binned_crashes(sc[sc["method_label"] == method], speed_edges, trigger_edges)
             with np.errstate(invalid="ignore", divide="ignore"):
                 rate = np.where(scenes > 0, crashes / scenes, np.nan)
-            mesh = ax.pcolormesh(speed_edges, trigger_edges, np.ma.masked_invalid(rate), cmap="Reds", vmin=0, vmax=1,
-                                 edgecolors="white", linewidth=0.5)  # fmt: skip
+            mesh = ax.pcolormesh(
+                speed_edges,
+                trigger_edges,
+                np.ma.masked_invalid(rate),
+                cmap="Reds",
+                vmin=0,
+                vmax=1,
+                edgecolors="white",
+                linewidth=0.5,
+            )
             cx = (speed_edges[:-1] + speed_edges[1:]) / 2
             cy = (trigger_edges[:-1] + trigger_edges[1:]) / 2
             every = scenes.size <= ANNOTATE_CELLS
@@ -81,8 +94,15 @@ def crash_heatmaps(episodes: pd.DataFrame, methods: list[str] | None = None):
                 for c in range(scenes.shape[1]):
                     if scenes[r, c] and (every or crashes[r, c]):
                         dark = rate[r, c] > 0.6
-                        ax.text(cx[c], cy[r], f"{crashes[r, c]}/{scenes[r, c]}", ha="center", va="center", fontsize=6,
-                                color="white" if dark else "black")  # fmt: skip
+                        ax.text(
+                            cx[c],
+                            cy[r],
+                            f"{crashes[r, c]}/{scenes[r, c]}",
+                            ha="center",
+                            va="center",
+                            fontsize=6,
+                            color="white" if dark else "black",
+                        )
             ax.set_xticks(np.round(speed_edges[:: max(1, n // 4)], 1))
             ax.set_yticks(np.round(trigger_edges[:: max(1, n // 4)], 0))
             ax.tick_params(labelsize=7)
@@ -133,8 +153,14 @@ def scenario_bars(scen: pd.DataFrame):
             s = scen[scen["method"] == method].set_index("scenario").reindex(scenarios)
             pct = s[f"{name}_pct"].to_numpy(dtype=float)
             err = np.vstack([pct - s[f"{name}_lo"].to_numpy(dtype=float), s[f"{name}_hi"].to_numpy(dtype=float) - pct])
-            ax.bar(x + (j - (len(methods) - 1) / 2) * width, pct, width, yerr=np.clip(np.nan_to_num(err), 0, None),
-                   capsize=2, label=method)  # fmt: skip
+            ax.bar(
+                x + (j - (len(methods) - 1) / 2) * width,
+                pct,
+                width,
+                yerr=np.clip(np.nan_to_num(err), 0, None),
+                capsize=2,
+                label=method,
+            )
         ax.axhline(limit, color="grey", ls=":", lw=1)
         ax.set_xticks(x, scenarios)
         ax.set_title(f"{title} (95 % Wilson intervals; dotted: the SI limit)", fontsize=9)

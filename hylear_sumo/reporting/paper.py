@@ -42,8 +42,14 @@ def beside(ours: pd.DataFrame) -> pd.DataFrame:
     for m in list(dict.fromkeys([*mine.index, *(p for p in paper.index if p not in matched)])):
         key = paper_method(m) if m in mine.index else m
         r = {"method": m}
-        for col, ours_col in (("SI", "SI"), ("crash_pct", "crash_pct"), ("near_miss_pct", "near_miss_pct"),
-                              ("ttg", "ttg"), ("comfort", "comfort"), ("exec_ms", "exec_ms")):  # fmt: skip
+        for col, ours_col in (
+            ("SI", "SI"),
+            ("crash_pct", "crash_pct"),
+            ("near_miss_pct", "near_miss_pct"),
+            ("ttg", "ttg"),
+            ("comfort", "comfort"),
+            ("exec_ms", "exec_ms"),
+        ):
             r[f"{col} (ours)"] = mine.loc[m, ours_col] if m in mine.index else None
             r[f"{col} (paper)"] = paper.loc[key, col] if key in paper.index else None
         rows.append(r)

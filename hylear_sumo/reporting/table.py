@@ -73,8 +73,12 @@ def effective_n(counts: Iterable[int]) -> float:
 
 
 # --- loading -------------------------------------------------------------------------------------------
-def load_episodes(store: str | Path | None = None, split: str | None = None, methods: list[str] | None = None,
-                  results: list[str | Path] | None = None) -> pd.DataFrame:  # fmt: skip
+def load_episodes(
+    store: str | Path | None = None,
+    split: str | None = None,
+    methods: list[str] | None = None,
+    results: list[str | Path] | None = None,
+) -> pd.DataFrame:
     """Episode rows of a store, or of a set of results files (``results``: files, folders, globs;
     ``runner.results``), optionally only the scenes of ``split`` and the given methods.
 
@@ -189,9 +193,14 @@ def table1(df: pd.DataFrame, check: bool = True) -> pd.DataFrame:
         g = df[df["method_label"] == label]
         scen = scen[scen["episodes"] > 0]
         n_eff = effective_n(scen["episodes"])
-        row = {"method": label, "SI": safety_index(scen), "scenarios": len(scen),
-               "scenes": len(set(zip(g["scene_key"], g["seed"], strict=True))), "episodes": int(scen["episodes"].sum()),
-               "errors": int((g["status"] == "error").sum())}  # fmt: skip
+        row = {
+            "method": label,
+            "SI": safety_index(scen),
+            "scenarios": len(scen),
+            "scenes": len(set(zip(g["scene_key"], g["seed"], strict=True))),
+            "episodes": int(scen["episodes"].sum()),
+            "errors": int((g["status"] == "error").sum()),
+        }
         for name in ("crash", "near_miss", "goal"):
             pct = float(scen[f"{name}_pct"].mean()) if len(scen) else math.nan
             lo, hi = wilson(pct / 100.0, n_eff)
@@ -222,23 +231,70 @@ def _hours(seconds) -> str:
 
 
 def _display_table1(t: pd.DataFrame) -> tuple[list[str], list[list[str]]]:
-    head = ["method", "SI", "crash % [95% CI]", "near-miss % [95% CI]", "goal %", "TTG s", "TTG all s",
-            "comfort", "training", "exec ms", "scenes"]  # fmt: skip
-    body = [[r["method"], f"{r['SI']}/{r['scenarios']}", _rate(r, "crash"), _rate(r, "near_miss"),
-             fmt_number(r["goal_pct"], 1), fmt_number(r["ttg"]), fmt_number(r["ttg_all"]), fmt_number(r["comfort"]),
-             _hours(r["training_time_s"]), fmt_number(r["exec_ms"], 3),
-             str(r["scenes"]) + (f" ({r['errors']} err)" if r["errors"] else "")]
-            for _, r in t.iterrows()]  # fmt: skip
+    head = [
+        "method",
+        "SI",
+        "crash % [95% CI]",
+        "near-miss % [95% CI]",
+        "goal %",
+        "TTG s",
+        "TTG all s",
+        "comfort",
+        "training",
+        "exec ms",
+        "scenes",
+    ]
+    body = [
+        [
+            r["method"],
+            f"{r['SI']}/{r['scenarios']}",
+            _rate(r, "crash"),
+            _rate(r, "near_miss"),
+            fmt_number(r["goal_pct"], 1),
+            fmt_number(r["ttg"]),
+            fmt_number(r["ttg_all"]),
+            fmt_number(r["comfort"]),
+            _hours(r["training_time_s"]),
+            fmt_number(r["exec_ms"], 3),
+            str(r["scenes"]) + (f" ({r['errors']} err)" if r["errors"] else ""),
+        ]
+        for _, r in t.iterrows()
+    ]
     return head, body
 
 
 def _display_per_scenario(s: pd.DataFrame) -> tuple[list[str], list[list[str]]]:
-    head = ["method", "scenario", "episodes", "crash % [95% CI]", "near-miss % [95% CI]", "goal %", "TTG s",
-            "TTG all s", "jerk", "comfort", "exec ms", "errors"]  # fmt: skip
-    body = [[r["method"], r["scenario"], str(r["episodes"]), _rate(r, "crash"), _rate(r, "near_miss"),
-             fmt_number(r["goal_pct"], 1), fmt_number(r["ttg"]), fmt_number(r["ttg_all"]), fmt_number(r["jerk"]),
-             fmt_number(r["comfort"]), fmt_number(r["exec_ms"], 3), str(r["errors"])]
-            for _, r in s.iterrows()]  # fmt: skip
+    head = [
+        "method",
+        "scenario",
+        "episodes",
+        "crash % [95% CI]",
+        "near-miss % [95% CI]",
+        "goal %",
+        "TTG s",
+        "TTG all s",
+        "jerk",
+        "comfort",
+        "exec ms",
+        "errors",
+    ]
+    body = [
+        [
+            r["method"],
+            r["scenario"],
+            str(r["episodes"]),
+            _rate(r, "crash"),
+            _rate(r, "near_miss"),
+            fmt_number(r["goal_pct"], 1),
+            fmt_number(r["ttg"]),
+            fmt_number(r["ttg_all"]),
+            fmt_number(r["jerk"]),
+            fmt_number(r["comfort"]),
+            fmt_number(r["exec_ms"], 3),
+            str(r["errors"]),
+        ]
+        for _, r in s.iterrows()
+    ]
     return head, body
 
 
@@ -250,9 +306,15 @@ def markdown_table(head, body) -> str:
 
 def _latex(head, body) -> str:
     esc = lambda t: t.replace("%", r"\%").replace("_", r"\_").replace("&", r"\&")  # noqa: E731
-    lines = [r"\begin{tabular}{l" + "r" * (len(head) - 1) + "}", r"\toprule", " & ".join(map(esc, head)) + r" \\",
-             r"\midrule", *(" & ".join(map(esc, r)) + r" \\" for r in body),
-             r"\bottomrule", r"\end{tabular}"]  # fmt: skip
+    lines = [
+        r"\begin{tabular}{l" + "r" * (len(head) - 1) + "}",
+        r"\toprule",
+        " & ".join(map(esc, head)) + r" \\",
+        r"\midrule",
+        *(" & ".join(map(esc, r)) + r" \\" for r in body),
+        r"\bottomrule",
+        r"\end{tabular}",
+    ]
     return "\n".join(lines)
 
 

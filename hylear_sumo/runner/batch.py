@@ -73,7 +73,7 @@ def make_tasks(cfg: BatchConfig) -> list[dict]:
             "scene_key": scene.key,
             "seed": cfg.seed,
             "traces": cfg.traces,
-        }  # fmt: skip
+        }
         for scene in cfg.scenes
         for m in cfg.methods
     ]
@@ -155,8 +155,10 @@ class Progress:
         rate = self.done / elapsed if elapsed > 0 else 0.0
         eta = (self.total - self.done) / rate if rate > 0 else float("nan")
         eta_text = time.strftime("%H:%M:%S", time.gmtime(eta)) if eta == eta else "?"
-        return (f"bench: {self.done}/{self.total} ({100 * self.done / self.total:.0f}%) {rate:.1f} ep/s "
-                f"ETA {eta_text} crashes {self.crashes} errors {self.errors}")  # fmt: skip
+        return (
+            f"bench: {self.done}/{self.total} ({100 * self.done / self.total:.0f}%) {rate:.1f} ep/s "
+            f"ETA {eta_text} crashes {self.crashes} errors {self.errors}"
+        )
 
     def close(self) -> None:
         if self.bar is not None:
@@ -172,8 +174,7 @@ def make_executor(cfg: BatchConfig):
     raise ValueError(f"unknown executor {cfg.executor!r}: choose local or ray")
 
 
-def run_batch(cfg: BatchConfig, progress: bool = True,
-              on_row: Callable[[dict], None] | None = None) -> BatchSummary:  # fmt: skip
+def run_batch(cfg: BatchConfig, progress: bool = True, on_row: Callable[[dict], None] | None = None) -> BatchSummary:
     """Run the batch's missing episodes and store them; returns what happened.
 
     The store is opened and the executor connected before the run is recorded, so a store that cannot
@@ -190,13 +191,11 @@ def run_batch(cfg: BatchConfig, progress: bool = True,
         try:
             if todo:
                 executor.start()
-            run_id = store.start_run(cfg.command, cfg.split, cfg.seed, cfg.executor, cfg.workers, len(todo),
-                                     cfg.traces)  # fmt: skip
+            run_id = store.start_run(cfg.command, cfg.split, cfg.seed, cfg.executor, cfg.workers, len(todo), cfg.traces)
         except BaseException:
             executor.close()
             raise
-        summary = BatchSummary(run_id=run_id, planned=len(tasks), skipped=len(tasks) - len(todo),
-                               workers=cfg.workers)  # fmt: skip
+        summary = BatchSummary(run_id=run_id, planned=len(tasks), skipped=len(tasks) - len(todo), workers=cfg.workers)
         bar = Progress(len(todo), enabled=progress)
         completed = False
         results = executor.run(todo)

@@ -43,8 +43,16 @@ class WorkerInit:
 
 
 def _failure(task: dict, message: str, started: float) -> dict:
-    return {"status": "error", "error": message, "metrics": None, "trace": None, "meta": None,
-            "host": socket.gethostname(), "pid": None, "wall_s": time.monotonic() - started}  # fmt: skip
+    return {
+        "status": "error",
+        "error": message,
+        "metrics": None,
+        "trace": None,
+        "meta": None,
+        "host": socket.gethostname(),
+        "pid": None,
+        "wall_s": time.monotonic() - started,
+    }
 
 
 def _death_text(exitcode: int | None) -> str:
@@ -159,8 +167,9 @@ class LocalExecutor:
                         result = _failure(task, _death_text(slot.proc.exitcode), slot.started)
                         slot = slots[i] = self._replace(slot)
                     elif result is None and self.timeout_s and time.monotonic() - slot.started > self.timeout_s:
-                        result = _failure(task, f"Timeout: no result after {self.timeout_s:g} s; worker killed",
-                                          slot.started)  # fmt: skip
+                        result = _failure(
+                            task, f"Timeout: no result after {self.timeout_s:g} s; worker killed", slot.started
+                        )
                         slot = slots[i] = self._replace(slot)
                     if result is None:
                         continue
@@ -207,9 +216,15 @@ class RayExecutor:
 
     name = "ray"
 
-    def __init__(self, workers: int | None, init: WorkerInit, timeout_s: float | None = None,
-                 address: str | None = None, num_cpus: int | None = None,
-                 connect_timeout_s: float = config.RAY_CONNECT_TIMEOUT_S) -> None:  # fmt: skip
+    def __init__(
+        self,
+        workers: int | None,
+        init: WorkerInit,
+        timeout_s: float | None = None,
+        address: str | None = None,
+        num_cpus: int | None = None,
+        connect_timeout_s: float = config.RAY_CONNECT_TIMEOUT_S,
+    ) -> None:
         try:
             import ray
         except ImportError:
@@ -344,8 +359,9 @@ def _reachable(address: str, timeout_s: float) -> None:
             pass
     except OSError as exc:
         reason = "timed out" if isinstance(exc, TimeoutError) else (exc.strerror or type(exc).__name__)
-        raise ExecutorError(f"cannot reach the Ray cluster at {address} ({reason}, waited up to {timeout_s:g} s)"
-                            ) from None  # fmt: skip
+        raise ExecutorError(
+            f"cannot reach the Ray cluster at {address} ({reason}, waited up to {timeout_s:g} s)"
+        ) from None
 
 
 @contextlib.contextmanager

@@ -29,8 +29,19 @@ IDENTITY_COLUMNS = ("method", "options", "method_label", "method_version", "meth
 SCENE_COLUMNS = ("scenario", "scene_key", "ped_speed", "trigger", "car_speed_kmh", "split", "seed")
 RESULT_COLUMNS = (*IDENTITY_COLUMNS, *SCENE_COLUMNS, "status", "error", *METRIC_COLUMNS, "wall_s")
 BOOL_COLUMNS = ("crash", "near_miss", "goal", "sumo_collision")
-_TEXT = ("method", "options", "method_label", "method_version", "method_meta", "scenario", "scene_key", "split",
-         "status", "error", "crash_with")  # fmt: skip
+_TEXT = (
+    "method",
+    "options",
+    "method_label",
+    "method_version",
+    "method_meta",
+    "scenario",
+    "scene_key",
+    "split",
+    "status",
+    "error",
+    "crash_with",
+)
 
 
 class ResultsError(ValueError):
@@ -55,8 +66,13 @@ def typed_frame(df: pd.DataFrame) -> pd.DataFrame:
     return df
 
 
-def export_results(store: str | os.PathLike, out: str | os.PathLike, scene_keys: Iterable[str] | None = None,
-                   methods: list[str] | None = None, note: dict | None = None) -> int:  # fmt: skip
+def export_results(
+    store: str | os.PathLike,
+    out: str | os.PathLike,
+    scene_keys: Iterable[str] | None = None,
+    methods: list[str] | None = None,
+    note: dict | None = None,
+) -> int:
     """Write the store's episodes (only ``scene_keys`` and ``methods`` when given) to the Parquet file
     ``out`` (temporary name, then renamed); returns the number of rows. ``note`` (JSON-ready) goes into
     the file's metadata beside the layout version, e.g. the split and part it holds."""

@@ -162,8 +162,10 @@ def _sql_problem(path: Path, exc: BaseException) -> str:
     text = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
     low = text.lower()
     if "locked" in low or "busy" in low:
-        return (f"{path}: locked by another writer for more than {BUSY_TIMEOUT_MS / 1000:g} s; try again when it "
-                "has finished (the episodes stored so far are kept)")  # fmt: skip
+        return (
+            f"{path}: locked by another writer for more than {BUSY_TIMEOUT_MS / 1000:g} s; try again when it "
+            "has finished (the episodes stored so far are kept)"
+        )
     if "readonly" in low or "read-only" in low:
         return f"{path}: cannot be written (a read-only file, folder or medium); table and replay can still read it"
     if "not a database" in low:
@@ -271,8 +273,10 @@ class Store:
                 raise StoreError(_sql_problem(self.path, exc)) from None
         wal = self.path.with_name(self.path.name + "-wal")
         if wal.exists() and wal.stat().st_size > 0:
-            raise StoreError(f"{self.path}: cannot be read here: its {wal.name} holds writes that need a writable "
-                             "folder (copy the store, its -wal and -shm files to one)")  # fmt: skip
+            raise StoreError(
+                f"{self.path}: cannot be read here: its {wal.name} holds writes that need a writable "
+                "folder (copy the store, its -wal and -shm files to one)"
+            )
         return self._connect(base + "&immutable=1", uri=True)
 
     def _check_ours(self, new_ok: bool) -> None:
@@ -284,8 +288,10 @@ class Store:
                 return
             if not STORE_TABLES <= tables:
                 shown = ", ".join(sorted(tables)[:5]) or "none"
-                raise StoreError(f"{self.path}: an SQLite database but not a hylear-sumo results store (its tables: "
-                                 f"{shown}); refusing to touch it")  # fmt: skip
+                raise StoreError(
+                    f"{self.path}: an SQLite database but not a hylear-sumo results store (its tables: "
+                    f"{shown}); refusing to touch it"
+                )
             row = self.conn.execute("SELECT value FROM meta WHERE key = 'schema_version'").fetchone()
         try:
             version = int(row[0]) if row is not None else None
@@ -294,8 +300,10 @@ class Store:
         if version is None:
             raise StoreError(f"{self.path}: not a hylear-sumo results store (no schema version in its meta table)")
         if version > SCHEMA_VERSION:
-            raise StoreError(f"{self.path}: written by a newer hylear-sumo (store schema {version}; this version "
-                             f"reads up to {SCHEMA_VERSION})")  # fmt: skip
+            raise StoreError(
+                f"{self.path}: written by a newer hylear-sumo (store schema {version}; this version "
+                f"reads up to {SCHEMA_VERSION})"
+            )
 
     # --- plumbing --------------------------------------------------------------------------------------
     def _add_missing_metric_columns(self) -> None:
@@ -336,15 +344,27 @@ class Store:
         return self.path.with_name(self.path.name + ".traces")
 
     # --- runs ------------------------------------------------------------------------------------------
-    def start_run(self, command: str, split: str | None, seed: int | None, executor: str, workers: int,
-                  planned: int, traces: bool) -> int:  # fmt: skip
+    def start_run(
+        self, command: str, split: str | None, seed: int | None, executor: str, workers: int, planned: int, traces: bool
+    ) -> int:
         with self.transaction() as c:
             cur = c.execute(
                 "INSERT INTO runs (started_at, host, pid, package_version, command, split, seed, executor, workers,"
                 " planned, traces) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)",
-                (time.time(), socket.gethostname(), os.getpid(), package_version(), command, split, seed, executor,
-                 workers, planned, int(traces)),
-            )  # fmt: skip
+                (
+                    time.time(),
+                    socket.gethostname(),
+                    os.getpid(),
+                    package_version(),
+                    command,
+                    split,
+                    seed,
+                    executor,
+                    workers,
+                    planned,
+                    int(traces),
+                ),
+            )
             return int(cur.lastrowid)
 
     def finish_run(self, run_id: int) -> None:
@@ -378,8 +398,10 @@ class Store:
         sql = f"INSERT INTO episodes ({', '.join(cols)}) VALUES ({', '.join('?' for _ in cols)})"
         if replace_error:
             updates = ", ".join(f"{c} = excluded.{c}" for c in cols)
-            sql += (f" ON CONFLICT (method, options, scene_key, seed) DO UPDATE SET {updates}"
-                    " WHERE episodes.status = 'error'")  # fmt: skip
+            sql += (
+                f" ON CONFLICT (method, options, scene_key, seed) DO UPDATE SET {updates}"
+                " WHERE episodes.status = 'error'"
+            )
         else:
             sql += " ON CONFLICT (method, options, scene_key, seed) DO NOTHING"
         with self.transaction() as c:

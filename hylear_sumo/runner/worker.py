@@ -76,8 +76,15 @@ def execute(task: dict) -> dict:
     from hylear_sumo.scenarios.scenes import Scene
 
     t0 = time.perf_counter()
-    out: dict = {"status": "ok", "error": None, "metrics": None, "trace": None, "meta": None,
-                 "host": socket.gethostname(), "pid": os.getpid()}  # fmt: skip
+    out: dict = {
+        "status": "ok",
+        "error": None,
+        "metrics": None,
+        "trace": None,
+        "meta": None,
+        "host": socket.gethostname(),
+        "pid": os.getpid(),
+    }
     try:
         spec = MethodSpec(task["method"], task["options"])
         agent, meta = _agent(spec)

@@ -78,8 +78,10 @@ class Coverage:
         if self.parts is not None:
             idx, n = self.parts
             which = ",".join(map(str, idx))
-            return (f"{self.split} split, stratified part{'s' if len(idx) > 1 else ''} {which} of {n} (every {n}th "
-                    f"scene of each scenario's grid): {share}, not the full split")  # fmt: skip
+            return (
+                f"{self.split} split, stratified part{'s' if len(idx) > 1 else ''} {which} of {n} (every {n}th "
+                f"scene of each scenario's grid): {share}, not the full split"
+            )
         counts = [p for p, _ in self.per_scenario.values()]
         return f"{self.split} split, a subset: {share} ({min(counts)}-{max(counts)} per scenario), not the full split"
 

@@ -26,5 +26,12 @@ class EpisodeContext:
     def of(cls, session, seed: int) -> EpisodeContext:
         """The context of the episode that ``session`` (a CTS :class:`~hylear_sumo.sim.session.Session` or
         a :class:`~hylear_sumo.sim.live.LiveSession`) has just been reset to, with the episode's ``seed``."""
-        return cls(scene=session.scene, scenario=session.scenario, seed=seed, network=session.world.network,
-                   route=session.route, start_s=session.start_s, goal_s=session.goal_s)  # fmt: skip
+        return cls(
+            scene=session.scene,
+            scenario=session.scenario,
+            seed=seed,
+            network=session.world.network,
+            route=session.route,
+            start_s=session.start_s,
+            goal_s=session.goal_s,
+        )

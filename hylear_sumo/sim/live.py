@@ -165,11 +165,21 @@ class LiveSession:
     :func:`hylear_sumo.runner.live.run_live_episode` drives it like the CTS session.
     """
 
-    def __init__(self, sumocfg: str | Path | None = None, ego: str | None = None, ego_type: str | None = None, *,
-                 fcd_file: Path | None = None, log_file: Path | None = None, gui: bool = False,
-                 radius: float = config.LIVE_SUBSCRIPTION_RADIUS, max_steps: int = config.LIVE_MAX_STEPS,
-                 sumo_options: tuple[str, ...] = (), end_on_crash: bool = True,
-                 traci_binary: str | None = None) -> None:  # fmt: skip
+    def __init__(
+        self,
+        sumocfg: str | Path | None = None,
+        ego: str | None = None,
+        ego_type: str | None = None,
+        *,
+        fcd_file: Path | None = None,
+        log_file: Path | None = None,
+        gui: bool = False,
+        radius: float = config.LIVE_SUBSCRIPTION_RADIUS,
+        max_steps: int = config.LIVE_MAX_STEPS,
+        sumo_options: tuple[str, ...] = (),
+        end_on_crash: bool = True,
+        traci_binary: str | None = None,
+    ) -> None:
         self.fcd_file, self.log_file = fcd_file, log_file
         self.radius = float(radius)
         self.max_steps = int(max_steps)
@@ -200,8 +210,15 @@ class LiveSession:
         return cfg
 
     def _args(self, cfg: LiveConfig, seed: int) -> list[str]:
-        args = ["-c", str(cfg.path), "--step-length", str(config.STEP_LENGTH), "--seed", str(int(seed)),
-                *merge_options(config.LIVE_SUMO_OPTIONS, self.sumo_options)]  # fmt: skip
+        args = [
+            "-c",
+            str(cfg.path),
+            "--step-length",
+            str(config.STEP_LENGTH),
+            "--seed",
+            str(int(seed)),
+            *merge_options(config.LIVE_SUMO_OPTIONS, self.sumo_options),
+        ]
         if self.log_file is not None:
             args += ["--error-log", str(self.log_file)]
         if self.fcd_file is not None:
@@ -250,8 +267,9 @@ class LiveSession:
         if scene is None or isinstance(scene, int):
             if self.default_scene is None:
                 raise LiveError("no live scene: give one to reset() or a sumocfg to LiveSession()")
-            scene = LiveScene(self.default_scene.sumocfg, self.default_scene.ego, self.default_scene.ego_type,
-                              int(scene or 0))  # fmt: skip
+            scene = LiveScene(
+                self.default_scene.sumocfg, self.default_scene.ego, self.default_scene.ego_type, int(scene or 0)
+            )
         cfg = self._check(scene)
         self.scene = scene
         self._load(cfg, scene.seed)
@@ -278,8 +296,9 @@ class LiveSession:
             raise LiveError(f"the route of {ego_id} cannot be driven: {exc}") from None
         self.network = self._road_network(cfg.net_file, edges, lane_index, route)
         self.route_edges, self.lane_index = edges, lane_index
-        self._lane_width = min(base.lane(i).width for i in base.route_lanes(edges, lane_index)
-                               if not base.lane(i).function)  # fmt: skip
+        self._lane_width = min(
+            base.lane(i).width for i in base.route_lanes(edges, lane_index) if not base.lane(i).function
+        )
         # the heading of a vehicle SUMO has just inserted is taken from its back, which may hang before
         # its lane's start (77 degrees instead of 90 in the town): the ego starts aligned with its lane
         front_s, front_lat = route.project(fx, fy)
@@ -293,12 +312,19 @@ class LiveSession:
         self.goal_s = route.length
         self.goal_xy = route.pose(self.goal_s)[:2]
         self.scenario = Scenario(
-            id=scene.scenario, title=f"live: SUMO drives {cfg.path.name}, the project drives {ego_id}",
-            gidas="live", layout=self.network.layout,
-            ego=EgoRoute(edges=edges, length=self.goal_s - self.start_s, start=self.start_s,
-                         initial_speed=speed, lane_index=lane_index),
+            id=scene.scenario,
+            title=f"live: SUMO drives {cfg.path.name}, the project drives {ego_id}",
+            gidas="live",
+            layout=self.network.layout,
+            ego=EgoRoute(
+                edges=edges,
+                length=self.goal_s - self.start_s,
+                start=self.start_s,
+                initial_speed=speed,
+                lane_index=lane_index,
+            ),
             ego_sumo_route="",
-        )  # fmt: skip
+        )
         try:
             sumo.vehicle.subscribeContext(ego_id, _tc.CMD_GET_VEHICLE_VARIABLE, self.radius, _VEHICLE_VARS)
             sumo.vehicle.subscribeContext(ego_id, _tc.CMD_GET_PERSON_VARIABLE, self.radius, _PERSON_VARS)
@@ -375,8 +401,9 @@ class LiveSession:
         fx, fy, angle = e.x + half * math.cos(e.heading), e.y + half * math.sin(e.heading), _sumo_angle(e.heading)
         t0 = _clock()
         try:  # SUMO maps the ego onto the lanes within a few metres (cheaper than its 100 m default) ...
-            sumo.vehicle.moveToXY(self.ego_id, "", -1, fx, fy, angle, keepRoute=2,
-                                  matchThreshold=config.LIVE_MATCH_THRESHOLD)  # fmt: skip
+            sumo.vehicle.moveToXY(
+                self.ego_id, "", -1, fx, fy, angle, keepRoute=2, matchThreshold=config.LIVE_MATCH_THRESHOLD
+            )
         except sumo.TraCIException:
             try:  # ... or further away; failing that, SUMO has removed the ego (it arrived, or was teleported)
                 sumo.vehicle.moveToXY(self.ego_id, "", -1, fx, fy, angle, keepRoute=2)
@@ -430,12 +457,21 @@ class LiveSession:
         self.in_radius.append(n)
         if n == 0:
             z = np.zeros(0)
-            return Actors((), (), np.zeros(0, dtype=np.int8), np.zeros((0, 2)), z, np.zeros((0, 2)), z, z,
-                          np.zeros(0, dtype=bool))  # fmt: skip
+            return Actors(
+                (), (), np.zeros(0, dtype=np.int8), np.zeros((0, 2)), z, np.zeros((0, 2)), z, z, np.zeros(0, dtype=bool)
+            )
         roles = tuple("pedestrian" if k == PEDESTRIAN else "vehicle" for k in kind)
-        return Actors(tuple(ids), roles, np.array(kind, dtype=np.int8), np.array(xy), np.array(heading),
-                      np.array(velocity), np.array(length, dtype=float), np.array(width, dtype=float),
-                      np.ones(n, dtype=bool))  # fmt: skip
+        return Actors(
+            tuple(ids),
+            roles,
+            np.array(kind, dtype=np.int8),
+            np.array(xy),
+            np.array(heading),
+            np.array(velocity),
+            np.array(length, dtype=float),
+            np.array(width, dtype=float),
+            np.ones(n, dtype=bool),
+        )
 
     def _within_reach(self, actors: Actors) -> Actors:
         """The pedestrians and the vehicles whose footprint could touch the ego's (centres closer than
@@ -462,8 +498,14 @@ class LiveSession:
         crash_with = safety.crash_check(e.x, e.y, e.heading, self._within_reach(actors), classes, ped_hit=ped.hit)
         if not crash_with and self.step_count > 0:  # a contact between samples; SUMO's road users moved
             prev_xy = actors.xy - actors.velocity * config.STEP_LENGTH  # with their reported velocity
-            crash_with = safety.swept_crash(self._prev_pose, (e.x, e.y, e.heading), actors, prev_xy, actors.heading,
-                                            ped_clearance=ped.clearance if peds.any() else None)  # fmt: skip
+            crash_with = safety.swept_crash(
+                self._prev_pose,
+                (e.x, e.y, e.heading),
+                actors,
+                prev_xy,
+                actors.heading,
+                ped_clearance=ped.clearance if peds.any() else None,
+            )
         sumo_hit = False
         if self.step_count > 0:
             sumo_hit = any(self.ego_id in (c.collider, c.victim) for c in self._sumo.simulation.getCollisions())
@@ -483,6 +525,15 @@ class LiveSession:
         )
         goal = not crash_with and math.hypot(e.x - self.goal_xy[0], e.y - self.goal_xy[1]) <= config.GOAL_TOLERANCE
         ego_state = EgoState(e.x, e.y, e.heading, e.speed, self._accel, self._steer, s, lat)
-        return WorldState(step=self.step_count, time=self.time, ego=ego_state, actors=actors, route=self.route,
-                          goal_s=self.goal_s, start_s=self.start_s, triggered=False, safety=report,
-                          goal=goal)  # fmt: skip
+        return WorldState(
+            step=self.step_count,
+            time=self.time,
+            ego=ego_state,
+            actors=actors,
+            route=self.route,
+            goal_s=self.goal_s,
+            start_s=self.start_s,
+            triggered=False,
+            safety=report,
+            goal=goal,
+        )

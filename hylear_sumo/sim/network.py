@@ -66,12 +66,16 @@ def build_network(layout: str, out_file: Path | None = None) -> Path:
     target = f"{layout}.net.xml" if out_file is None else str(out.resolve())
     cmd = [
         netconvert_binary(),
-        "-n", f"{layout}.nod.xml",
-        "-e", f"{layout}.edg.xml",
-        "-x", f"{layout}.con.xml",
-        "-o", target,
+        "-n",
+        f"{layout}.nod.xml",
+        "-e",
+        f"{layout}.edg.xml",
+        "-x",
+        f"{layout}.con.xml",
+        "-o",
+        target,
         *NETCONVERT_OPTIONS,
-    ]  # fmt: skip
+    ]
     result = subprocess.run(cmd, cwd=src, capture_output=True, text=True, check=False)
     if result.returncode != 0:
         raise NetworkError(f"netconvert failed for {layout}: {result.stderr.strip().splitlines()[-1:]}")

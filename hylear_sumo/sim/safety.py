@@ -110,8 +110,9 @@ def box_clearance(x: float, y: float, heading: float, boxes: np.ndarray) -> np.n
     bx, by, bh, bl, bw = boxes.T
     ego = box_corners(np.float64(x), np.float64(y), np.float64(heading), _L, _W)  # (4, 2)
     theirs = box_corners(bx, by, bh, bl, bw)  # (n, 4, 2)
-    d_ego = disc_box_distance(ego[None, :, 0], ego[None, :, 1], bx[:, None], by[:, None], bh[:, None],
-                              bl[:, None], bw[:, None]).min(axis=1)  # fmt: skip
+    d_ego = disc_box_distance(
+        ego[None, :, 0], ego[None, :, 1], bx[:, None], by[:, None], bh[:, None], bl[:, None], bw[:, None]
+    ).min(axis=1)
     d_theirs = disc_box_distance(theirs[..., 0], theirs[..., 1], x, y, heading, _L, _W).min(axis=1)
     return np.minimum(d_ego, d_theirs)
 
@@ -179,8 +180,9 @@ def swept_crash(
             hit = disc_box_distance(ax, ay, ex, ey, eh, _L, _W) <= config.PEDESTRIAN_RADIUS
         else:
             ah = prev_heading[i] + f * turn[i]
-            hit = _pairs_overlap(box_corners(ex, ey, eh, _L, _W),
-                                 box_corners(ax, ay, ah, actors.length[i], actors.width[i]))  # fmt: skip
+            hit = _pairs_overlap(
+                box_corners(ex, ey, eh, _L, _W), box_corners(ax, ay, ah, actors.length[i], actors.width[i])
+            )
         rows = np.flatnonzero(hit)
         if rows.size and f[rows[0]] < first:
             first, who = float(f[rows[0]]), actors.ids[i]
@@ -211,17 +213,26 @@ def pedestrian_checks(
     fx, fy = dx * c + dy * s, -dx * s + dy * c
     dist = np.hypot(np.maximum(np.abs(fx) - _L / 2, 0.0), np.maximum(np.abs(fy) - _W / 2, 0.0))
     near = speed > config.NEAR_MISS_MIN_SPEED and bool(
-        np.any((fx <= _L / 2 + config.NEAR_MISS_FRONT) & (fx >= -_L / 2 - config.NEAR_MISS_SIDE)
-               & (np.abs(fy) <= _W / 2 + config.NEAR_MISS_SIDE))
-    )  # fmt: skip
+        np.any(
+            (fx <= _L / 2 + config.NEAR_MISS_FRONT)
+            & (fx >= -_L / 2 - config.NEAR_MISS_SIDE)
+            & (np.abs(fy) <= _W / 2 + config.NEAR_MISS_SIDE)
+        )
+    )
     rvx, rvy = vel[:, 0] - speed * c, vel[:, 1] - speed * s
     ttc = ray_box_entry_time(fx, fy, rvx * c + rvy * s, -rvx * s + rvy * c, _L / 2 + r, _W / 2 + r)
     return PedestrianChecks(np.maximum(dist - r, 0.0), dist <= r, near, ttc)
 
 
 def path_conflict_time(
-    path: Polyline, s0: float, speed: float, centres: np.ndarray, velocities: np.ndarray, radii: np.ndarray,
-    horizon: float, dt: float = 0.1,
+    path: Polyline,
+    s0: float,
+    speed: float,
+    centres: np.ndarray,
+    velocities: np.ndarray,
+    radii: np.ndarray,
+    horizon: float,
+    dt: float = 0.1,
 ) -> float:
     """First time within ``horizon`` at which the ego, driving along ``path`` from arc ``s0`` at constant
     ``speed``, meets one of the discs moving at constant velocity; inf if none.

@@ -50,17 +50,27 @@ def vtypes_file() -> Path:
 
 def sumo_args(layout: str, fcd_file: Path | None, log_file: Path | None, seed: int) -> list[str]:
     args = [
-        "-n", str(net_file(layout)),
-        "-a", str(vtypes_file()),
-        "-r", str(routes_file(layout)),
-        "--step-length", str(config.STEP_LENGTH),
-        "--begin", "0",
-        "--no-step-log", "true",
-        "--time-to-teleport", "-1",
-        "--collision.action", "warn",
-        "--collision.check-junctions", "true",
-        "--seed", str(seed),
-    ]  # fmt: skip
+        "-n",
+        str(net_file(layout)),
+        "-a",
+        str(vtypes_file()),
+        "-r",
+        str(routes_file(layout)),
+        "--step-length",
+        str(config.STEP_LENGTH),
+        "--begin",
+        "0",
+        "--no-step-log",
+        "true",
+        "--time-to-teleport",
+        "-1",
+        "--collision.action",
+        "warn",
+        "--collision.check-junctions",
+        "true",
+        "--seed",
+        str(seed),
+    ]
     if log_file is not None:
         args += ["--error-log", str(log_file)]
     if fcd_file is not None:
@@ -209,9 +219,15 @@ class Session:
                 # parked cars ("ignoring" class) wait on the sidewalk lane, moving ones on the driving
                 # lane, in slots 6 m apart, until _push puts them where the scene says
                 parked = car.spec.role == "parked"
-                libsumo.vehicle.add(sumo_id, car.spec.sumo_route, typeID="parked" if parked else "car", depart="now",
-                                    departLane="0" if parked else "1", departPos=str(5.0 + 6.0 * k),
-                                    departSpeed="0")  # fmt: skip
+                libsumo.vehicle.add(
+                    sumo_id,
+                    car.spec.sumo_route,
+                    typeID="parked" if parked else "car",
+                    depart="now",
+                    departLane="0" if parked else "1",
+                    departPos=str(5.0 + 6.0 * k),
+                    departSpeed="0",
+                )
                 self._sumo_ids.append(sumo_id)
                 self._mirror.append((sumo_id, n_ped + j))
             as_persons = config.CTS_PEDESTRIANS_AS_PERSONS
@@ -224,8 +240,15 @@ class Session:
                     libsumo.person.appendWalkingStage(sumo_id, edges, -1.0)
                     self._person_ids.append(sumo_id)
                 else:  # the workaround: small vehicles of type "pedestrian"
-                    libsumo.vehicle.add(sumo_id, f"pedestrians_{self.layout}", typeID="pedestrian", depart="now",
-                                        departLane="1", departPos=str(60.0 + 6.0 * j), departSpeed="0")  # fmt: skip
+                    libsumo.vehicle.add(
+                        sumo_id,
+                        f"pedestrians_{self.layout}",
+                        typeID="pedestrian",
+                        depart="now",
+                        departLane="1",
+                        departPos=str(60.0 + 6.0 * j),
+                        departSpeed="0",
+                    )
                     self._sumo_ids.append(sumo_id)
                 self._mirror.append((sumo_id, j))
             # insert, then place: a vehicle placed off its lanes before its insertion crashes SUMO 1.28's
@@ -265,8 +288,15 @@ class Session:
         e = self.ego
         half = config.EGO_LENGTH / 2.0
         ego_id = self._sumo_ids[0]
-        libsumo.vehicle.moveToXY(ego_id, "", -1, e.x + half * math.cos(e.heading), e.y + half * math.sin(e.heading),
-                                 _sumo_angle(e.heading), keepRoute=2)  # fmt: skip
+        libsumo.vehicle.moveToXY(
+            ego_id,
+            "",
+            -1,
+            e.x + half * math.cos(e.heading),
+            e.y + half * math.sin(e.heading),
+            _sumo_angle(e.heading),
+            keepRoute=2,
+        )
         persons = self._person_set
         for sumo_id, idx in self._mirror:
             if not (all_actors or self._moving[idx]):
@@ -277,8 +307,9 @@ class Session:
                 libsumo.person.moveToXY(sumo_id, "", x, y, _sumo_angle(h), keepRoute=2)
                 continue
             half = self._length[idx] / 2.0
-            libsumo.vehicle.moveToXY(sumo_id, "", -1, x + half * math.cos(h), y + half * math.sin(h),
-                                     _sumo_angle(h), keepRoute=2)  # fmt: skip
+            libsumo.vehicle.moveToXY(
+                sumo_id, "", -1, x + half * math.cos(h), y + half * math.sin(h), _sumo_angle(h), keepRoute=2
+            )
 
     def step(self, action: int, path: Polyline | None = None) -> WorldState:
         """Advance one step with speed ``action`` (0, 1, 2) along ``path`` (default: the lane)."""
@@ -345,8 +376,14 @@ class Session:
         classes = safety.road_classes_under(self.world.network.road_map, e.x, e.y, e.heading)
         crash_with = safety.crash_check(e.x, e.y, e.heading, actors, classes, ped_hit=ped.hit)
         if not crash_with and self.step_count > 0:  # a contact between the last sample and this one
-            crash_with = safety.swept_crash(self._prev_pose, (e.x, e.y, e.heading), actors, self._prev_xy,
-                                            self._prev_heading, ped_clearance=ped.clearance)  # fmt: skip
+            crash_with = safety.swept_crash(
+                self._prev_pose,
+                (e.x, e.y, e.heading),
+                actors,
+                self._prev_xy,
+                self._prev_heading,
+                ped_clearance=ped.clearance,
+            )
         sumo_hit = False
         if self.step_count > 0:
             ego_id = self._sumo_ids[0]

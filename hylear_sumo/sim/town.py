@@ -46,12 +46,18 @@ def write_sources(out: Path, name: str = "town", cols: int = 4, rows: int = 4, b
     note = f"<!-- The live town: {cols} x {rows} junctions {block:g} m apart, written by hylear_sumo/sim/town.py. -->\n"
     (out / f"{name}.nod.xml").write_text(head + note + "<nodes>\n" + "\n".join(nodes) + "\n</nodes>\n")
     (out / f"{name}.edg.xml").write_text(
-        head + note.replace(" -->", " Each direction: lane 0 a 4 m sidewalk, lane 1 a 4 m driving lane. -->")
-        + "<edges>\n" + "\n".join(edges) + "\n</edges>\n"
+        head
+        + note.replace(" -->", " Each direction: lane 0 a 4 m sidewalk, lane 1 a 4 m driving lane. -->")
+        + "<edges>\n"
+        + "\n".join(edges)
+        + "\n</edges>\n"
     )
     (out / f"{name}.con.xml").write_text(
-        head + note.replace(" -->", " Zebra crossings over every road at every junction. -->")
-        + "<connections>\n" + "\n".join(sorted(crossings)) + "\n</connections>\n"
+        head
+        + note.replace(" -->", " Zebra crossings over every road at every junction. -->")
+        + "<connections>\n"
+        + "\n".join(sorted(crossings))
+        + "\n</connections>\n"
     )
 
 
@@ -63,8 +69,18 @@ def build_town(out: Path, name: str, cols: int, rows: int, block: float) -> Path
 
     write_sources(out, name, cols, rows, block)
     net = out / f"{name}.net.xml"
-    cmd = [netconvert_binary(), "-n", f"{name}.nod.xml", "-e", f"{name}.edg.xml", "-x", f"{name}.con.xml",
-           "-o", net.name, *NETCONVERT_OPTIONS]  # fmt: skip
+    cmd = [
+        netconvert_binary(),
+        "-n",
+        f"{name}.nod.xml",
+        "-e",
+        f"{name}.edg.xml",
+        "-x",
+        f"{name}.con.xml",
+        "-o",
+        net.name,
+        *NETCONVERT_OPTIONS,
+    ]
     result = subprocess.run(cmd, cwd=out, capture_output=True, text=True, check=False)
     if result.returncode != 0:
         raise NetworkError(f"netconvert failed for {name}: {result.stderr.strip().splitlines()[-1:]}")

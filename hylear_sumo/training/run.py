@@ -123,8 +123,15 @@ def summarise(results: Sequence[tuple[str, dict]]) -> dict:
         c = 100.0 * sum(m["crash"] for m in ms) / len(ms)
         nm = 100.0 * sum(m["near_miss"] for m in ms) / len(ms)
         si += int(c < config.SI_CRASH_LIMIT and nm < config.SI_NEAR_MISS_LIMIT)
-    return {"episodes": n, "crash_pct": crash, "near_miss_pct": near, "goal_pct": goal, "si": si,
-            "scenarios": len(per), "score": goal - crash - 0.5 * near}  # fmt: skip
+    return {
+        "episodes": n,
+        "crash_pct": crash,
+        "near_miss_pct": near,
+        "goal_pct": goal,
+        "si": si,
+        "scenarios": len(per),
+        "score": goal - crash - 0.5 * near,
+    }
 
 
 class _Progress:
@@ -152,17 +159,32 @@ class _Progress:
         elif self.enabled and time.monotonic() - self.last_print >= 60.0:
             self.last_print = time.monotonic()
             eta = max(total_s - done_s, 0.0)
-            print(f"[{done_s / 60:6.1f} / {total_s / 60:.0f} min, ETA {eta / 60:.1f} min] {text}", file=sys.stderr,
-                  flush=True)  # fmt: skip
+            print(
+                f"[{done_s / 60:6.1f} / {total_s / 60:.0f} min, ETA {eta / 60:.1f} min] {text}",
+                file=sys.stderr,
+                flush=True,
+            )
 
     def close(self) -> None:
         if self.bar is not None:
             self.bar.close()
 
 
-COUNTERS = {"env_steps": 0, "decisions": 0, "updates": 0, "episodes": 0, "training_time_s": 0.0,
-            "time_update_s": 0.0, "time_env_s": 0.0, "time_plan_s": 0.0, "time_act_s": 0.0, "time_eval_s": 0.0,
-            "best_score": -math.inf, "last_eval_at_s": 0.0, "weights_version": 0}  # fmt: skip
+COUNTERS = {
+    "env_steps": 0,
+    "decisions": 0,
+    "updates": 0,
+    "episodes": 0,
+    "training_time_s": 0.0,
+    "time_update_s": 0.0,
+    "time_env_s": 0.0,
+    "time_plan_s": 0.0,
+    "time_act_s": 0.0,
+    "time_eval_s": 0.0,
+    "best_score": -math.inf,
+    "last_eval_at_s": 0.0,
+    "weights_version": 0,
+}
 #: per-session time counters (the shares in train.csv are of this session's time)
 _TIMES = ("time_update_s", "time_env_s", "time_plan_s", "time_act_s", "time_eval_s")
 
@@ -171,9 +193,21 @@ class TrainingRun:
     """The bookkeeping every learner's loop shares: the learner and its buffer, counters, the run's
     folder (checkpoints, logs, curve), validation, the progress display and the time budget."""
 
-    def __init__(self, out: str | Path, run: RunConfig, cfg, *, algorithm: str, resume: bool, progress: bool,
-                 algo, buffer, loss_columns: Sequence[str], extra_config: dict | None = None,
-                 counters: dict | None = None) -> None:  # fmt: skip
+    def __init__(
+        self,
+        out: str | Path,
+        run: RunConfig,
+        cfg,
+        *,
+        algorithm: str,
+        resume: bool,
+        progress: bool,
+        algo,
+        buffer,
+        loss_columns: Sequence[str],
+        extra_config: dict | None = None,
+        counters: dict | None = None,
+    ) -> None:
         """``cfg``: the algorithm's config dataclass (``to_dict`` / ``from_dict``); ``algo``: the learner,
         with ``update(batch) -> losses``, ``state_dict``, ``load_state_dict`` and ``policy_state_dict``
         (what ``best.pt`` holds); ``buffer``: its replay buffer, saved with the checkpoint (None for
@@ -244,9 +278,16 @@ class TrainingRun:
 
     # --- files ------------------------------------------------------------------------------------------------
     def meta(self, validation: dict | None) -> dict:
-        return {"algorithm": self.algorithm, "method": self.run.method, "config": self.cfg.to_dict(),
-                "extra_config": self.extra_config, "run": asdict(self.run), "seed": self.run.seed,
-                **self.counters, "validation": validation}  # fmt: skip
+        return {
+            "algorithm": self.algorithm,
+            "method": self.run.method,
+            "config": self.cfg.to_dict(),
+            "extra_config": self.extra_config,
+            "run": asdict(self.run),
+            "seed": self.run.seed,
+            **self.counters,
+            "validation": validation,
+        }
 
     def checkpoint(self) -> None:
         if self.before_checkpoint is not None:
@@ -272,8 +313,13 @@ class TrainingRun:
         c["time_eval_s"] += seconds
         c["last_eval_at_s"] = self.elapsed()
         self.validation = result
-        row = {"training_time_s": round(self.elapsed(), 1), "env_steps": c["env_steps"], "updates": c["updates"],
-               "episodes": c["episodes"], **result}  # fmt: skip
+        row = {
+            "training_time_s": round(self.elapsed(), 1),
+            "env_steps": c["env_steps"],
+            "updates": c["updates"],
+            "episodes": c["episodes"],
+            **result,
+        }
         self.log.eval(row, c["env_steps"])
         if result["score"] > c["best_score"]:
             c["best_score"] = result["score"]

@@ -24,8 +24,9 @@ def worker_setup(cfg_dict: dict, path: str) -> dict:
     from hylear_sumo.envs import CTSEnv
 
     cfg = A2CConfig.from_dict(cfg_dict)
-    env = CTSEnv(split="train", path=path, observation=OBSERVATION, image=cfg.image,
-                 decision_period=cfg.decision_period)  # fmt: skip
+    env = CTSEnv(
+        split="train", path=path, observation=OBSERVATION, image=cfg.image, decision_period=cfg.decision_period
+    )
     return {"cfg": cfg, "env": env, "net": A2CNet(cfg).eval(), "version": None, "episode": None}
 
 
@@ -56,8 +57,16 @@ def _drive(env, net, obs: dict, state, gen: torch.Generator | None, decisions: i
         seen.append(obs)
         if terminated or truncated:
             break
-    return {"seen": seen, "action": actions, "reward": rewards, "state": state, "terminal": bool(terminated),
-            "ended": bool(terminated or truncated), "info": info, "planner_s": plan_ms / 1e3}  # fmt: skip
+    return {
+        "seen": seen,
+        "action": actions,
+        "reward": rewards,
+        "state": state,
+        "terminal": bool(terminated),
+        "ended": bool(terminated or truncated),
+        "info": info,
+        "planner_s": plan_ms / 1e3,
+    }
 
 
 def worker_segment(worker: dict, job: dict) -> dict:
@@ -71,9 +80,14 @@ def worker_segment(worker: dict, job: dict) -> dict:
     if job["new"]:
         obs, _ = env.reset(seed=int(job["seed"]), options={"scene": job["scene"]})
         zeros = torch.zeros(1, 1, worker["cfg"].lstm_hidden)
-        worker["episode"] = {"obs": obs, "state": (zeros, zeros.clone()), "return": 0.0, "step": 0,
-                             "scenario": job["scene"].scenario,
-                             "gen": torch.Generator().manual_seed(int(job["seed"]))}  # fmt: skip
+        worker["episode"] = {
+            "obs": obs,
+            "state": (zeros, zeros.clone()),
+            "return": 0.0,
+            "step": 0,
+            "scenario": job["scene"].scenario,
+            "gen": torch.Generator().manual_seed(int(job["seed"])),
+        }
     episode = worker["episode"]
     if episode is None:
         raise RuntimeError("worker_segment: no episode in progress (a validation ended it); send new=True")
@@ -81,10 +95,19 @@ def worker_segment(worker: dict, job: dict) -> dict:
     h0, c0 = state[0][0, 0].numpy().copy(), state[1][0, 0].numpy().copy()
     d = _drive(env, net, obs, state, episode["gen"], job["decisions"])
     step = int(d["info"]["step"])
-    out = {**{k: np.stack([o[k] for o in d["seen"]]) for k in OBSERVATION}, "h0": h0, "c0": c0,
-           "action": np.asarray(d["action"], dtype=np.int64), "reward": np.asarray(d["reward"], dtype=np.float32),
-           "terminal": d["terminal"], "ended": d["ended"], "env_steps": step - episode["step"],
-           "wall_s": time.monotonic() - t0, "planner_s": d["planner_s"], "scenario": episode["scenario"]}  # fmt: skip
+    out = {
+        **{k: np.stack([o[k] for o in d["seen"]]) for k in OBSERVATION},
+        "h0": h0,
+        "c0": c0,
+        "action": np.asarray(d["action"], dtype=np.int64),
+        "reward": np.asarray(d["reward"], dtype=np.float32),
+        "terminal": d["terminal"],
+        "ended": d["ended"],
+        "env_steps": step - episode["step"],
+        "wall_s": time.monotonic() - t0,
+        "planner_s": d["planner_s"],
+        "scenario": episode["scenario"],
+    }
     episode.update(obs=d["seen"][-1], state=d["state"], step=step)
     episode["return"] += float(sum(d["reward"]))
     if d["ended"]:
@@ -104,17 +127,24 @@ def worker_episode(worker: dict, job: dict) -> dict:
     gen = torch.Generator().manual_seed(int(job["seed"]))
     obs, _ = env.reset(seed=int(job["seed"]), options={"scene": job["scene"]})
     d = _drive(env, net, obs, None, None if job["greedy"] else gen)
-    out = {"metrics": d["info"]["metrics"], "scenario": job["scene"].scenario, "env_steps": int(d["info"]["step"]),
-           "terminal": d["terminal"], "return": float(sum(d["reward"])), "wall_s": time.monotonic() - t0,
-           "planner_s": d["planner_s"]}  # fmt: skip
+    out = {
+        "metrics": d["info"]["metrics"],
+        "scenario": job["scene"].scenario,
+        "env_steps": int(d["info"]["step"]),
+        "terminal": d["terminal"],
+        "return": float(sum(d["reward"])),
+        "wall_s": time.monotonic() - t0,
+        "planner_s": d["planner_s"],
+    }
     if not job["greedy"]:
         out.update({k: np.stack([o[k] for o in d["seen"]]) for k in OBSERVATION})
         out.update(action=np.asarray(d["action"], dtype=np.int64), reward=np.asarray(d["reward"], dtype=np.float32))
     return out
 
 
-def train_a2c(out: str | Path, run, cfg: A2CConfig | None = None, *, resume: bool = False, progress: bool = True,
-              eval_scenes=None) -> dict:  # fmt: skip
+def train_a2c(
+    out: str | Path, run, cfg: A2CConfig | None = None, *, resume: bool = False, progress: bool = True, eval_scenes=None
+) -> dict:
     """Train (or resume) A2C-CADRL-p in folder ``out``; returns the final counters and validation."""
     cfg = cfg if cfg is not None else A2CConfig()
     from hylear_sumo.scenarios.scenes import split_scenes
@@ -122,8 +152,17 @@ def train_a2c(out: str | Path, run, cfg: A2CConfig | None = None, *, resume: boo
     from hylear_sumo.training.workers import EpisodePool, to_numpy
 
     algo = A2C(cfg, seed=run.seed)
-    tr = TrainingRun(out, run, cfg, algorithm="a2c", resume=resume, progress=progress, algo=algo, buffer=None,
-                     loss_columns=LOSS_COLUMNS)  # fmt: skip
+    tr = TrainingRun(
+        out,
+        run,
+        cfg,
+        algorithm="a2c",
+        resume=resume,
+        progress=progress,
+        algo=algo,
+        buffer=None,
+        loss_columns=LOSS_COLUMNS,
+    )
     c = tr.counters
     scenes = split_scenes(run.split)
     if eval_scenes is None:
@@ -144,8 +183,13 @@ def train_a2c(out: str | Path, run, cfg: A2CConfig | None = None, *, resume: boo
     def validate() -> None:
         t0 = time.monotonic()
         w = weights()
-        results = on_all(worker_episode, [{"scene": s, "seed": 10**9 + i, "greedy": True, "weights": w,
-                                           "version": algo.updates} for i, s in enumerate(eval_scenes)])  # fmt: skip
+        results = on_all(
+            worker_episode,
+            [
+                {"scene": s, "seed": 10**9 + i, "greedy": True, "weights": w, "version": algo.updates}
+                for i, s in enumerate(eval_scenes)
+            ],
+        )
         live[:] = [False] * cfg.collectors
         tr.record_validation(summarise([(r["scenario"], r["metrics"]) for r in results]), time.monotonic() - t0)
 
@@ -172,8 +216,13 @@ def train_a2c(out: str | Path, run, cfg: A2CConfig | None = None, *, resume: boo
         """``episodes_per_update`` whole episodes (the first design)."""
         w = weights()
         first, n = run.seed * 1_000_003 + c["episodes"], cfg.episodes_per_update
-        episodes = on_all(worker_episode, [{"scene": draw(), "seed": first + i, "greedy": False, "weights": w,
-                                            "version": algo.updates} for i in range(n)])  # fmt: skip
+        episodes = on_all(
+            worker_episode,
+            [
+                {"scene": draw(), "seed": first + i, "greedy": False, "weights": w, "version": algo.updates}
+                for i in range(n)
+            ],
+        )
         for e in episodes:
             tr.episode_ended(e["return"], e["metrics"]["crash"], e["metrics"]["goal"])
         return episodes
@@ -190,8 +239,10 @@ def train_a2c(out: str | Path, run, cfg: A2CConfig | None = None, *, resume: boo
                 wall += e["wall_s"]
                 planner += e["planner_s"]
             tr.update(1, lambda batch=batch: pad_episodes(batch))
-            extra = {"segment_len": round(float(np.mean([len(e["action"]) for e in batch])), 1),
-                     "collector_planner_share": round(planner / max(wall, 1e-9), 3)}  # fmt: skip
+            extra = {
+                "segment_len": round(float(np.mean([len(e["action"]) for e in batch])), 1),
+                "collector_planner_share": round(planner / max(wall, 1e-9), 3),
+            }
             tr.periodic(validate, extra)
     except KeyboardInterrupt:
         tr.stop_reason = "interrupted"

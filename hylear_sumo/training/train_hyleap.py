@@ -118,8 +118,15 @@ def play_episode(agent, session, scene, seed: int = 0):
     from hylear_sumo.sim.context import EpisodeContext
 
     state = session.reset(scene)
-    ctx = EpisodeContext(scene=scene, scenario=session.scenario, seed=int(seed), network=session.world.network,
-                         route=session.route, start_s=session.start_s, goal_s=session.goal_s)  # fmt: skip
+    ctx = EpisodeContext(
+        scene=scene,
+        scenario=session.scenario,
+        seed=int(seed),
+        network=session.world.network,
+        route=session.route,
+        start_s=session.start_s,
+        goal_s=session.goal_s,
+    )
     agent.reset(ctx)
     wrapped = _LastState(session)
     trace = drive(agent, wrapped, state, Trace(actor_ids=state.actors.ids))
@@ -146,8 +153,13 @@ def worker_episode(worker: dict, job: dict) -> dict:
     agent.record = bool(job["record"])
     scene = job["scene"]
     _, metrics, final = play_episode(agent, worker["session"], scene, job["seed"])
-    out = {"scenario": scene.scenario, "metrics": metrics, "env_steps": int(final.step),
-           "wall_s": time.monotonic() - t0, "searches": agent.stats["searches"]}  # fmt: skip
+    out = {
+        "scenario": scene.scenario,
+        "metrics": metrics,
+        "env_steps": int(final.step),
+        "wall_s": time.monotonic() - t0,
+        "searches": agent.stats["searches"],
+    }
     if job["record"]:
         samples = agent.finish(final.observed())
         if samples is not None:
@@ -157,8 +169,15 @@ def worker_episode(worker: dict, job: dict) -> dict:
 
 
 # --- training ------------------------------------------------------------------------------------------------
-def train_hyleap(out: str | Path, run, cfg: HyLEAPConfig | None = None, *, resume: bool = False,
-                 progress: bool = True, eval_scenes=None) -> dict:  # fmt: skip
+def train_hyleap(
+    out: str | Path,
+    run,
+    cfg: HyLEAPConfig | None = None,
+    *,
+    resume: bool = False,
+    progress: bool = True,
+    eval_scenes=None,
+) -> dict:
     """Train (or resume) HyLEAP in folder ``out`` in rounds of collect -> train; see the module docstring."""
     cfg = cfg if cfg is not None else HyLEAPConfig()
     from hylear_sumo.scenarios.scenes import split_scenes
@@ -166,10 +185,25 @@ def train_hyleap(out: str | Path, run, cfg: HyLEAPConfig | None = None, *, resum
     from hylear_sumo.training.workers import EpisodePool, to_numpy
 
     algo = HyLEAP(cfg, seed=run.seed)
-    tr = TrainingRun(out, run, cfg, algorithm="hyleap", resume=resume, progress=progress, algo=algo, buffer=None,
-                     loss_columns=LOSS_COLUMNS,
-                     counters={"round": 0, "phase": "collect", "round_episodes": 0, "round_updates": 0,
-                               "data_chunks": 0, "rounds_done": 0})  # fmt: skip
+    tr = TrainingRun(
+        out,
+        run,
+        cfg,
+        algorithm="hyleap",
+        resume=resume,
+        progress=progress,
+        algo=algo,
+        buffer=None,
+        loss_columns=LOSS_COLUMNS,
+        counters={
+            "round": 0,
+            "phase": "collect",
+            "round_episodes": 0,
+            "round_updates": 0,
+            "data_chunks": 0,
+            "rounds_done": 0,
+        },
+    )
     c = tr.counters
     data = EpisodeData(tr.out / "data", cfg)
     data.load_chunks(c["data_chunks"])

@@ -57,8 +57,12 @@ class MixSchedule:
     """The planner's policy: this much on its action a_p, the rest shared by the other two."""
 
     def __post_init__(self) -> None:
-        if not (0.0 <= self.floor <= 1.0 and 0.0 <= self.start <= 1.0 and self.anneal_steps >= 1
-                and 1.0 / N_ACTIONS <= self.planner_confidence <= 1.0):  # fmt: skip
+        if not (
+            0.0 <= self.floor <= 1.0
+            and 0.0 <= self.start <= 1.0
+            and self.anneal_steps >= 1
+            and 1.0 / N_ACTIONS <= self.planner_confidence <= 1.0
+        ):
             raise ValueError(f"MixSchedule out of range: {self}")
 
     def beta(self, env_steps: int) -> float:
@@ -104,8 +108,12 @@ class HyLEARConfig:
     """Options of the IS-DESPOT teacher (as for ``is-despot:...``); its decision period is NavSAC's."""
 
     def __post_init__(self) -> None:
-        if (not 0.0 <= self.brake_fraction < 1.0 or self.collectors < 1 or self.sync_every_updates < 1
-                or self.max_update_backlog < 1):  # fmt: skip
+        if (
+            not 0.0 <= self.brake_fraction < 1.0
+            or self.collectors < 1
+            or self.sync_every_updates < 1
+            or self.max_update_backlog < 1
+        ):
             raise ValueError(f"HyLEARConfig out of range: {self}")
 
     def to_dict(self) -> dict:
@@ -242,13 +250,22 @@ class InterposedCollector:
         terminal = np.zeros(n, dtype=np.float32)
         terminal[-1] = float(state.safety.crash or state.goal)
         return Episode(
-            image=np.stack([o["image"] for o in obs_seen]), vector=np.stack([o["vector"] for o in obs_seen]),
-            action=np.asarray(actions, dtype=np.int64), label=np.asarray(labels, dtype=np.int64),
-            reward=np.asarray(rewards, dtype=np.float32), next_image=np.stack([o["image"] for o in nxt]),
-            next_vector=np.stack([o["vector"] for o in nxt]), terminal=terminal, env_steps=step,
-            crash=bool(state.safety.crash), goal=bool(state.goal), ret=float(np.sum(rewards)),
-            planner_s=planner_s, wall_s=time.monotonic() - t_start, weights_version=self.weights_version,
-        )  # fmt: skip
+            image=np.stack([o["image"] for o in obs_seen]),
+            vector=np.stack([o["vector"] for o in obs_seen]),
+            action=np.asarray(actions, dtype=np.int64),
+            label=np.asarray(labels, dtype=np.int64),
+            reward=np.asarray(rewards, dtype=np.float32),
+            next_image=np.stack([o["image"] for o in nxt]),
+            next_vector=np.stack([o["vector"] for o in nxt]),
+            terminal=terminal,
+            env_steps=step,
+            crash=bool(state.safety.crash),
+            goal=bool(state.goal),
+            ret=float(np.sum(rewards)),
+            planner_s=planner_s,
+            wall_s=time.monotonic() - t_start,
+            weights_version=self.weights_version,
+        )
 
 
 class CollectorAborted(Exception):
@@ -269,8 +286,9 @@ def _die_with_parent() -> None:
         pass
 
 
-def _collector_main(worker: int, seed: int, split: str, cfg_dict: dict, hcfg_dict: dict, weights_q, out_q, stop,
-                    pid_file: str) -> None:  # fmt: skip
+def _collector_main(
+    worker: int, seed: int, split: str, cfg_dict: dict, hcfg_dict: dict, weights_q, out_q, stop, pid_file: str
+) -> None:
     """A collector process: episodes until told to stop or the learner is gone."""
     import multiprocessing as mp
     import signal
@@ -321,9 +339,14 @@ def _collector_main(worker: int, seed: int, split: str, cfg_dict: dict, hcfg_dic
 
 def _add_episode(buffer, ep: Episode) -> None:
     for i in range(len(ep.action)):
-        buffer.add({"image": ep.image[i], "vector": ep.vector[i]}, int(ep.action[i]), float(ep.reward[i]),
-                   {"image": ep.next_image[i], "vector": ep.next_vector[i]}, bool(ep.terminal[i]),
-                   label=int(ep.label[i]))  # fmt: skip
+        buffer.add(
+            {"image": ep.image[i], "vector": ep.vector[i]},
+            int(ep.action[i]),
+            float(ep.reward[i]),
+            {"image": ep.next_image[i], "vector": ep.next_vector[i]},
+            bool(ep.terminal[i]),
+            label=int(ep.label[i]),
+        )
 
 
 def stratified_sample(buffer, batch_size: int, fraction: float, label: int = BRAKE) -> dict:
@@ -338,9 +361,16 @@ def stratified_sample(buffer, batch_size: int, fraction: float, label: int = BRA
     return buffer.batch(idx)
 
 
-def train_hylear(out: str | Path, run: RunConfig, cfg: NavSACConfig = DEFAULT_NAVSAC,
-                 hcfg: HyLEARConfig = DEFAULT_HYLEAR, *, resume: bool = False, progress: bool = True,
-                 eval_scenes=None) -> dict:  # fmt: skip
+def train_hylear(
+    out: str | Path,
+    run: RunConfig,
+    cfg: NavSACConfig = DEFAULT_NAVSAC,
+    hcfg: HyLEARConfig = DEFAULT_HYLEAR,
+    *,
+    resume: bool = False,
+    progress: bool = True,
+    eval_scenes=None,
+) -> dict:
     """Train (or resume) HyLEAR in folder ``out``: collectors in their own processes, the learner here."""
     import multiprocessing as mp
 
@@ -352,9 +382,22 @@ def train_hylear(out: str | Path, run: RunConfig, cfg: NavSACConfig = DEFAULT_NA
     weights_qs, procs = [], []
     for w in range(hcfg.collectors):
         wq = ctx.Queue(maxsize=4)
-        p = ctx.Process(target=_collector_main, daemon=True, name=f"hylear-collector-{w}",
-                        args=(w, run.seed * 1000 + w + 17 * c["episodes"], run.split, cfg.to_dict(), hcfg.to_dict(),
-                              wq, out_q, stop, str(tr.out / f"collector-{w}.pid")))  # fmt: skip
+        p = ctx.Process(
+            target=_collector_main,
+            daemon=True,
+            name=f"hylear-collector-{w}",
+            args=(
+                w,
+                run.seed * 1000 + w + 17 * c["episodes"],
+                run.split,
+                cfg.to_dict(),
+                hcfg.to_dict(),
+                wq,
+                out_q,
+                stop,
+                str(tr.out / f"collector-{w}.pid"),
+            ),
+        )
         p.start()
         weights_qs.append(wq)
         procs.append(p)
@@ -411,11 +454,13 @@ def train_hylear(out: str | Path, run: RunConfig, cfg: NavSACConfig = DEFAULT_NA
                 if since_sync >= hcfg.sync_every_updates:
                     since_sync = 0
                     sync()
-            extra = {"beta": round(hcfg.mix.beta(c["env_steps"]), 4),
-                     "brake_label_pct": round(100.0 * brakes_seen / max(labels_seen, 1), 2),
-                     "collector_steps_per_s": round(collector_steps / max(collector_wall, 1e-9), 1),
-                     "collector_planner_share": round(collector_planner / max(collector_wall, 1e-9), 3),
-                     "weights_version": c["weights_version"]}  # fmt: skip
+            extra = {
+                "beta": round(hcfg.mix.beta(c["env_steps"]), 4),
+                "brake_label_pct": round(100.0 * brakes_seen / max(labels_seen, 1), 2),
+                "collector_steps_per_s": round(collector_steps / max(collector_wall, 1e-9), 1),
+                "collector_planner_share": round(collector_planner / max(collector_wall, 1e-9), 3),
+                "weights_version": c["weights_version"],
+            }
             tr.periodic(validate, extra)
     except KeyboardInterrupt:
         tr.stop_reason = "interrupted"

@@ -21,13 +21,30 @@ DEFAULT_NAVSAC = NavSACConfig()
 LOSS_COLUMNS = ("q_loss", "v_loss", "policy_loss", "imitation_loss", "alpha", "entropy", "q_mean")
 
 
-def navsac_run(out: str | Path, run: RunConfig, cfg: NavSACConfig, *, resume: bool, progress: bool,
-               extra_config: dict | None = None) -> TrainingRun:  # fmt: skip
+def navsac_run(
+    out: str | Path,
+    run: RunConfig,
+    cfg: NavSACConfig,
+    *,
+    resume: bool,
+    progress: bool,
+    extra_config: dict | None = None,
+) -> TrainingRun:
     """A :class:`TrainingRun` of a NavSAC learner with its replay buffer (NavSAC-p's and HyLEAR's)."""
     algo = NavSAC(cfg, seed=run.seed)
     buffer = ReplayBuffer(cfg.buffer_size, cfg.image.shape, VECTOR_SIZE, seed=run.seed)
-    return TrainingRun(out, run, cfg, algorithm="navsac", resume=resume, progress=progress, algo=algo,
-                       buffer=buffer, loss_columns=LOSS_COLUMNS, extra_config=extra_config)  # fmt: skip
+    return TrainingRun(
+        out,
+        run,
+        cfg,
+        algorithm="navsac",
+        resume=resume,
+        progress=progress,
+        algo=algo,
+        buffer=buffer,
+        loss_columns=LOSS_COLUMNS,
+        extra_config=extra_config,
+    )
 
 
 def train_navsac(

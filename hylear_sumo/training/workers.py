@@ -57,8 +57,12 @@ class EpisodePool:
 
     def __init__(self, workers: int, setup: Callable, setup_args: tuple = ()) -> None:
         self.workers = int(workers)
-        self.executor = ProcessPoolExecutor(max_workers=self.workers, mp_context=mp.get_context("spawn"),
-                                            initializer=_init, initargs=(setup, setup_args))  # fmt: skip
+        self.executor = ProcessPoolExecutor(
+            max_workers=self.workers,
+            mp_context=mp.get_context("spawn"),
+            initializer=_init,
+            initargs=(setup, setup_args),
+        )
 
     def submit(self, fn: Callable, job) -> Future:
         return self.executor.submit(_call, fn, job)

@@ -59,16 +59,20 @@ def resimulate(row: dict) -> tuple[pd.DataFrame, str | None]:
 
     load_plugins()
     spec = MethodSpec(row["method"], json.loads(row["options"]))
-    scene = Scene(row["scenario"], ped_speed=row["ped_speed"], trigger=row["trigger"],
-                  car_speed_kmh=row["car_speed_kmh"])  # fmt: skip
+    scene = Scene(
+        row["scenario"], ped_speed=row["ped_speed"], trigger=row["trigger"], car_speed_kmh=row["car_speed_kmh"]
+    )
     recorder = PathRecorder(spec.make())
     with Session(seed=int(row["seed"])) as session:
         result = run_episode(scene, recorder, session, seed=int(row["seed"]))
     m = result.metrics
     mismatch = None
     if row["status"] == "ok":
-        diffs = [f"{k}: stored {row[k]!r}, now {v!r}" for k, v in (("crash", int(m.crash)), ("goal", int(m.goal)),
-                 ("steps", m.steps)) if row[k] is not None and int(row[k]) != int(v)]  # fmt: skip
+        diffs = [
+            f"{k}: stored {row[k]!r}, now {v!r}"
+            for k, v in (("crash", int(m.crash)), ("goal", int(m.goal)), ("steps", m.steps))
+            if row[k] is not None and int(row[k]) != int(v)
+        ]
         mismatch = "; ".join(diffs) or None
     return trace_frame(result, recorder), mismatch
 
@@ -183,8 +187,17 @@ class _TopView:
                 patch = Polygon(np.zeros((4, 2)), closed=True, fc=COLOURS["vehicle"], ec="black", lw=0.6, zorder=7)
             ax.add_patch(patch)
             self.patches[aid] = patch
-        self.label = ax.text(0.01, 0.98, "", transform=ax.transAxes, va="top", ha="left", fontsize=8, zorder=10,
-                             bbox={"fc": "white", "alpha": 0.7, "lw": 0})  # fmt: skip
+        self.label = ax.text(
+            0.01,
+            0.98,
+            "",
+            transform=ax.transAxes,
+            va="top",
+            ha="left",
+            fontsize=8,
+            zorder=10,
+            bbox={"fc": "white", "alpha": 0.7, "lw": 0},
+        )
 
     def draw(self, i: int) -> None:
         r = self.trace.iloc[i]
@@ -233,12 +246,15 @@ def _speed_panel(ax, trace: pd.DataFrame):
 
 def _title(row: dict, info: dict) -> str:
     outcome = "crash" if row.get("crash") else ("goal" if row.get("goal") else "step limit")
-    return (f"episode {row['id']}: {row['method_label']} on {row['scene_key']} seed {row['seed']} - {outcome}"
-            f" ({info['source']})")
+    return (
+        f"episode {row['id']}: {row['method_label']} on {row['scene_key']} seed {row['seed']} - {outcome}"
+        f" ({info['source']})"
+    )
 
 
-def replay_episode(store_path, episode_id: int, out: Path, frames: int = 6, fps: int = 10,
-                   resimulate: bool = False) -> dict:  # fmt: skip
+def replay_episode(
+    store_path, episode_id: int, out: Path, frames: int = 6, fps: int = 10, resimulate: bool = False
+) -> dict:
     """Draw episode ``episode_id`` of the store into ``out`` (.gif or .png).
 
     Returns where the trace came from, the frames drawn and the trace's rows.
