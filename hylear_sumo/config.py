@@ -88,6 +88,8 @@ GOAL_TOLERANCE = 3.0  # m
 #: The largest seed anywhere (the command line, the env, the store): SUMO's ``--seed`` is a signed 32-bit
 #: integer, and seeds also seed numpy generators, which take none below 0.
 SEED_MAX = 2**31 - 1
+#: The scene splits (spec section 4): train, validation, test, and the quick split of the benchmark runs.
+SPLITS = ("train", "validation", "test", "quick")
 
 # --- the results store and the executors (docs/results-store.md, docs/cluster.md) ------------------------
 #: How long a writer of the results store waits for another writer's lock before it gives up (s).
@@ -95,6 +97,9 @@ STORE_BUSY_TIMEOUT_S = 60.0
 #: How long ``bench --executor ray --address X`` tries to reach the cluster before it gives up (s):
 #: a TCP connection to the address first, then Ray's own start-up, each within this time.
 RAY_CONNECT_TIMEOUT_S = 10.0
+#: A batch episode's default wall-clock limit (``bench --timeout``): its worker is killed and replaced
+#: after this long and the episode stored as an error (s; 0 on the command line = none).
+EPISODE_TIMEOUT_S = 600.0
 
 # --- safety and metrics (spec section 6) ----------------------------------------------------------------
 NEAR_MISS_FRONT = 1.5  # m the footprint grows to the front

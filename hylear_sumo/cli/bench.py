@@ -26,8 +26,8 @@ MAX_TIMEOUT_S = 7 * 24 * 3600.0
 
 
 def register(sub, perf_sub, parser_class) -> None:
-    from hylear_sumo.runner.batch import DEFAULT_TIMEOUT_S
-    from hylear_sumo.scenarios.scenes import SPLITS
+    # the parser is built for every command, so it imports nothing heavy (tests/test_cli_imports.py)
+    DEFAULT_TIMEOUT_S, SPLITS = config.EPISODE_TIMEOUT_S, config.SPLITS
 
     b = sub.add_parser("bench", help="run methods over a split in parallel into the results store")
     b.add_argument(

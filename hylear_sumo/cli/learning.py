@@ -26,6 +26,8 @@ TRAIN_PATH = {"navsac-p": "astar", "hylear": "hybrid", "a2c-cadrl-p": "astar", "
 #: the algorithm of each trained method's checkpoints
 ALGORITHM = {"navsac-p": "navsac", "hylear": "navsac", "a2c-cadrl-p": "a2c", "hyleap": "hyleap"}
 #: Most env steps or updates a run may ask for, and most collector processes.
+#: the config dataclass of each algorithm, by name (the parser names it without importing torch)
+CONFIG_NAME = {"navsac": "NavSACConfig", "a2c": "A2CConfig", "hyleap": "HyLEAPConfig"}
 MAX_COUNT = 10**12
 MAX_COLLECTORS = 64
 
@@ -55,7 +57,7 @@ def register_train(tr_sub, parser_class) -> None:
             action="append",
             default=[],
             metavar="KEY=VALUE",
-            help=f"a hyperparameter of {config_class(method).__name__}, e.g. --set gamma=0.99 (see docs/learning.md)",
+            help=f"a hyperparameter of {CONFIG_NAME[ALGORITHM[method]]}, e.g. --set gamma=0.99 (see docs/learning.md)",
         )
         t.add_argument("--no-progress", action="store_true", help="no progress bar")
         if method in ("a2c-cadrl-p", "hyleap"):

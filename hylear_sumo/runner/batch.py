@@ -14,6 +14,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from hylear_sumo import config
 from hylear_sumo.runner.executors import LocalExecutor, RayExecutor, WorkerInit
 from hylear_sumo.runner.methods import MethodSpec, plugin_modules
 from hylear_sumo.runner.store import METRIC_COLUMNS, EpisodeKey, Store, StoreError
@@ -22,7 +23,7 @@ from hylear_sumo.scenarios.scenes import Scene
 #: Without a terminal, a progress line at most this often (s).
 PROGRESS_EVERY_S = 10.0
 #: Default per-episode wall-clock limit (s); an episode has at most 500 steps.
-DEFAULT_TIMEOUT_S = 600.0
+DEFAULT_TIMEOUT_S = config.EPISODE_TIMEOUT_S
 
 
 @dataclass

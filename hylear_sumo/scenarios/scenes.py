@@ -9,9 +9,10 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass
 
+from hylear_sumo import config
 from hylear_sumo.scenarios.catalogue import SCENARIOS, ScenarioError, get_scenario
 
-SPLITS = ("train", "validation", "test", "quick")
+SPLITS = config.SPLITS
 #: The quick split takes every QUICK_STRIDE-th scene of each scenario's test grid (starting with the
 #: first), giving 50 of the 1,242 pedestrian scenes and 6 of the 101 car-speed scenes per scenario (512 in all).
 QUICK_STRIDE_PEDESTRIAN = 25
