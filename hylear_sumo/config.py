@@ -115,6 +115,10 @@ SI_NEAR_MISS_LIMIT = 10.0  # %
 
 # --- reference agents -------------------------------------------------------------------------------------
 TTC_HORIZON = 3.0  # s, the ttc agent brakes for a predicted meeting within this time
+#: The test-time safety shield of the learned methods (``hylear:shield=ttc``, beyond the paper): it brakes
+#: in place of the policy's accelerate or maintain when a visible road user's constant-velocity path meets
+#: the ego's within this time (s), as the ttc agent would; off by default.
+SHIELD_TTC_HORIZON = 3.0
 #: Extra metres an agent keeps before a blocked plan's hold point when it decides to brake for it.
 HOLD_MARGIN = 0.2
 #: Discs that cover a car's footprint in time-to-collision checks (count along its length).

@@ -30,12 +30,12 @@ def _learned(method: str):
     ``identity_options(**options) -> dict`` gives the options the benchmark adds to a method's identity
     in the store (the weights' hash), checked when the command line is parsed."""
 
-    def make(path: str | None = None, checkpoint: str | None = None, weights: str | None = None) -> Agent:
+    def make(path: str | None = None, checkpoint: str | None = None, weights: str | None = None, **shield) -> Agent:
         from hylear_sumo.agents.learned import make_learned
 
-        return make_learned(method, path, checkpoint=checkpoint, weights=weights)
+        return make_learned(method, path, checkpoint=checkpoint, weights=weights, **shield)
 
-    def identity(path: str | None = None, checkpoint: str | None = None, weights: str | None = None) -> dict:
+    def identity(path: str | None = None, checkpoint: str | None = None, weights: str | None = None, **_) -> dict:
         from hylear_sumo.agents.learned import learned_identity
 
         return learned_identity(method, path, checkpoint=checkpoint, weights=weights)

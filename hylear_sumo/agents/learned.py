@@ -16,7 +16,10 @@ from pathlib import Path
 
 import torch
 
+from hylear_sumo import config
+from hylear_sumo.actions import BRAKE
 from hylear_sumo.agents.base import Decision, EpisodeContext
+from hylear_sumo.agents.reference import conflict_time
 from hylear_sumo.learning.policy import ALGORITHMS, DEFAULT_CHECKPOINTS, LoadedPolicy, load_policy
 from hylear_sumo.observation.encoder import ObservationEncoder, ObservationFeed, ObservationSpec
 from hylear_sumo.planning.paths import make_path_source
@@ -26,7 +29,14 @@ from hylear_sumo.sim.world import WorldState
 class PolicyAgent:
     """Greedy actions of a trained policy along a path source's path."""
 
-    def __init__(self, name: str, policy: LoadedPolicy, path: str, keep_observations: bool = False) -> None:
+    def __init__(
+        self,
+        name: str,
+        policy: LoadedPolicy,
+        path: str,
+        keep_observations: bool = False,
+        shield_horizon: float | None = None,
+    ) -> None:
         # one core per agent: a batch runs one worker per core, and torch's own threads on top of them
         # oversubscribe the machine (decision times several times longer under load)
         torch.set_num_threads(1)
@@ -39,16 +49,21 @@ class PolicyAgent:
         self.period = policy.decision_period
         #: with ``keep_observations``, every observation the policy decided on (for tests and analysis)
         self.observations: list[dict] | None = [] if keep_observations else None
+        #: the ttc shield's horizon (s), None without a shield (the paper's method)
+        self.shield_horizon = shield_horizon
 
     def describe(self) -> dict:
         m = self.policy.meta
+        options: dict = {"path": self.path_name}
+        if self.shield_horizon is not None:
+            options.update(shield="ttc", shield_horizon=self.shield_horizon)
         return {
             "checkpoint_hash": self.policy.checkpoint_hash,
             "checkpoint": str(self.policy.path),
             "training_time_s": m.get("training_time_s"),
             "env_steps": m.get("env_steps"),
             "updates": m.get("updates"),
-            "options": {"path": self.path_name},
+            "options": options,
         }
 
     def reset(self, context: EpisodeContext) -> None:
@@ -71,9 +86,16 @@ class PolicyAgent:
         else:
             decided = self._action
         self._action = decided
+        info = plan.trace_info()
+        if self.shield_horizon is not None and decided != BRAKE:
+            soonest = conflict_time(observation, plan.path, self.shield_horizon)
+            shielded = soonest <= self.shield_horizon
+            info["shield"] = float(shielded)
+            if shielded:
+                decided = BRAKE  # this step only: the policy's held action resumes when the conflict clears
         self.feed.acted(decided)
         self._steps += 1
-        return Decision(decided, path=plan.path, info=plan.trace_info())
+        return Decision(decided, path=plan.path, info=info)
 
     def choose(self, obs: dict) -> int:
         """The policy's greedy action on a decision step's observation."""
@@ -85,10 +107,17 @@ class RecurrentPolicyAgent(PolicyAgent):
     """A2C-CADRL-p: the greedy action of a recurrent policy; the LSTM state starts at zero in every
     episode and steps once per decision, as in training."""
 
-    def __init__(self, name: str, policy: LoadedPolicy, path: str, keep_observations: bool = False) -> None:
+    def __init__(
+        self,
+        name: str,
+        policy: LoadedPolicy,
+        path: str,
+        keep_observations: bool = False,
+        shield_horizon: float | None = None,
+    ) -> None:
         from hylear_sumo.learning.a2c import OBSERVATION
 
-        super().__init__(name, policy, path, keep_observations)
+        super().__init__(name, policy, path, keep_observations, shield_horizon)
         self.encoder = ObservationEncoder(ObservationSpec(parts=OBSERVATION, image=policy.config.image))
         self.feed = ObservationFeed(self.encoder)
         self.state = None
@@ -134,7 +163,9 @@ def make_learned(
 
     ``checkpoint``: a weights file (default: the shipped one); ``weights``: the expected checkpoint hash
     (the benchmark adds it to the method's identity, so that other weights are another method);
-    ``options``: HyLEAP's IS-DESPOT options (as for ``is-despot-p``), none for the others."""
+    ``options``: HyLEAP's IS-DESPOT options (as for ``is-despot-p``); for the policy methods
+    ``shield`` ("none" or "ttc", beyond the paper) and ``shield_horizon`` (s), checked by the schema
+    (agents/options.py ``learned_schema``) as every option is."""
     from hylear_sumo.agents.base import AgentError
 
     policy = load_policy(resolve_checkpoint(method, checkpoint), ALGORITHMS[method])
@@ -144,12 +175,16 @@ def make_learned(
         from hylear_sumo.agents.hyleap import HyLEAPAgent
 
         return HyLEAPAgent(policy.config, policy.net, path, options, loaded=policy)
+    shield = options.pop("shield", "none")
+    horizon = options.pop("shield_horizon", config.SHIELD_TTC_HORIZON)
     if options:
         unknown = ", ".join(sorted(options))
-        raise AgentError(f"{method}: unknown option(s) {unknown}: it takes path, checkpoint and weights")
-    if method == "a2c-cadrl-p":
-        return RecurrentPolicyAgent(method, policy, path)
-    return PolicyAgent(method, policy, path)
+        raise AgentError(
+            f"{method}: unknown option(s) {unknown}: it takes path, checkpoint, weights, shield and shield_horizon"
+        )
+    shield_horizon = float(horizon) if shield == "ttc" else None
+    cls = RecurrentPolicyAgent if method == "a2c-cadrl-p" else PolicyAgent
+    return cls(method, policy, path, shield_horizon=shield_horizon)
 
 
 def check_weights(policy: LoadedPolicy, weights: str | None) -> None:

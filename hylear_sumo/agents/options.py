@@ -242,8 +242,22 @@ def learned_schema(default_path: str) -> OptionSchema:
             "path": path_option(default_path),
             "checkpoint": Option(str, None, "weights file (default: the shipped one)", nullable=True),
             "weights": Option(str, None, "the checkpoint hash expected (added by the benchmark)", nullable=True),
+            "shield": Option(str, "none", "test-time safety shield (beyond the paper)", choices=lambda: SHIELDS),
+            "shield_horizon": Option(
+                float,
+                config.SHIELD_TTC_HORIZON,
+                "the shield brakes for a conflict this near in time, s",
+                lo=0.0,
+                hi=EPISODE_S,
+                lo_open=True,
+            ),
         }
     )
+
+
+#: The test-time shields of the learned policy methods: none (the paper's method), or ttc (brake in place
+#: of the policy's action when the ttc agent's conflict test fires within ``shield_horizon``).
+SHIELDS = ("none", "ttc")
 
 
 def hyleap_schema() -> OptionSchema:

@@ -19,6 +19,16 @@ def _checked(agent, options: dict) -> dict:
         raise AgentError(str(exc)) from None
 
 
+def conflict_time(observation: WorldState, path, horizon: float) -> float:
+    """First time within ``horizon`` at which a road user of ``observation`` (pedestrians as discs,
+    vehicles covered by discs) on its constant-velocity path meets the ego driving ``path`` at its
+    current speed; inf if none. The ttc agent's test, and the learned methods' shield."""
+    e = observation.ego
+    centres, velocities, radii, _ = safety.cover_discs(observation.actors)
+    s0, _ = path.project(e.x, e.y)
+    return safety.path_conflict_time(path, s0, e.speed, centres, velocities, radii, horizon)
+
+
 class ConstantAgent:
     """Keeps accelerating to the speed limit and never brakes."""
 
@@ -58,8 +68,6 @@ class TTCAgent:
     def act(self, observation: WorldState) -> Decision:
         plan = self.paths.plan(observation)
         e = observation.ego
-        centres, velocities, radii, _ = safety.cover_discs(observation.actors)
-        s0, _ = plan.path.project(e.x, e.y)
-        soonest = safety.path_conflict_time(plan.path, s0, e.speed, centres, velocities, radii, self.horizon)
+        soonest = conflict_time(observation, plan.path, self.horizon)
         action = BRAKE if soonest <= self.horizon or must_hold(plan, e.s, e.speed) else ACCELERATE
         return Decision(action, path=plan.path, info={"ttc": soonest, **plan.trace_info()})
