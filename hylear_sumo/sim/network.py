@@ -16,7 +16,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from matplotlib.path import Path as MplPath
 
 from hylear_sumo import config
 from hylear_sumo.geometry import Polyline
@@ -201,6 +200,8 @@ def fill_polygon(
     cx = origin[0] + (cols + 0.5) * res
     cy = origin[1] + (rows + 0.5) * res
     gx, gy = np.meshgrid(cx, cy)
+    from matplotlib.path import Path as MplPath  # here, not at the top: the agent registry imports this module
+
     inside = MplPath(polygon).contains_points(np.column_stack([gx.ravel(), gy.ravel()]), radius=1e-9)
     inside = inside.reshape(gx.shape)
     block = grid[lo[1] : hi[1], lo[0] : hi[0]]
