@@ -107,6 +107,12 @@ SWEEP_RESOLUTION = 0.02
 RISK_ACCEPTABLE = 0.1
 SI_CRASH_LIMIT = 5.0  # % per scenario
 SI_NEAR_MISS_LIMIT = 10.0  # %
+#: The SI's interval (``reporting.table.si_bootstrap``, docs/results-store.md): resamples of each scenario's
+#: scenes (with replacement, within the scenario), the generator's seed (with the row's label: the same rows
+#: give the same interval whatever else is in the table) and the interval's level (percentiles).
+SI_BOOTSTRAP_RESAMPLES = 4000
+SI_BOOTSTRAP_SEED = 20231
+SI_BOOTSTRAP_LEVEL = 0.95
 
 # --- reference agents -------------------------------------------------------------------------------------
 TTC_HORIZON = 3.0  # s, the ttc agent brakes for a predicted meeting within this time

@@ -70,6 +70,12 @@ def register(sub, perf_sub, parser_class) -> None:
     _add_source(t)
     t.add_argument("--format", default="md", choices=("md", "csv", "latex", "json"))
     t.add_argument("--per-scenario", action="store_true", help="one row per method and scenario")
+    t.add_argument(
+        "--common",
+        action="store_true",
+        help="rows that ran on different scenes: only the scenes every row ran (said in the first line; "
+        "without it such a table is refused)",
+    )
     t.set_defaults(func=cmd_table)
 
     e = sub.add_parser("export", help="write a store's episodes to a compact results file (Parquet) to commit")
@@ -251,19 +257,31 @@ def cmd_bench(args) -> int:
 
 
 def cmd_table(args) -> int:
-    from hylear_sumo.reporting.table import TableError, render
+    """Table 1; its scope (and, with --common, what was kept) is the first line: of the output in md
+    (and as a LaTeX comment in latex), of stderr in csv and json, whose output stays data."""
+    from hylear_sumo.reporting.table import TableError, common_note, common_scenes, render
     from hylear_sumo.scenarios.coverage import coverage
 
     df = _episodes(args)
+    head = []
+    if args.common:
+        df, left_out = common_scenes(df)
+        if df.empty:
+            raise UsageError("--common: no scene was run by every row")
+        head.append(common_note(df, left_out))
     try:
         text = render(df, args.format, per_scenario_table=args.per_scenario)
     except TableError as exc:
         raise usage_error(exc) from None
-    scope = coverage(df["scene_key"], args.split) if args.split != "live" else None
-    if scope is not None and args.format == "md":
-        print(f"Scenes: {scope.text()}\n")
-    elif scope is not None:
-        print(f"table: {scope.text()}", file=sys.stderr)
+    if args.split != "live":
+        head.insert(0, f"Scenes: {coverage(df['scene_key'], args.split).text()}")
+    line = "; ".join(head)
+    if line and args.format == "md":
+        print(f"{line}\n")
+    elif line and args.format == "latex":
+        print(f"% {line}")
+    elif line:
+        print(f"table: {line}", file=sys.stderr)
     print(text)
     return 0
 

@@ -26,15 +26,28 @@ is exactly the Wilson interval of the pooled counts (n_eff = Σ n_s); with unequ
 and test splits give 11 and 12 far fewer scenes) it stays centred on the reported mean, which a
 pooled-count interval would not.
 
+The SI's uncertainty, two ways (docs/results-store.md). Per scenario, a verdict on the 95 % Wilson
+intervals of its rates: ``passes clearly`` where the crash interval lies entirely below
+``SI_CRASH_LIMIT`` and the near-miss interval entirely below ``SI_NEAR_MISS_LIMIT``, ``fails clearly``
+where either lies entirely at or above its line, else ``within noise``. Per method, ``SI_lo``/``SI_hi``:
+the percentile interval of the SI over a bootstrap that resamples each scenario's scenes with
+replacement, within the scenario (``si_bootstrap``; the numbers of resamples, the seed and the level in
+``config.SI_BOOTSTRAP_*``); a scenario's resampled (crash, near-miss, neither) counts are one multinomial
+draw, so the bootstrap is a few numpy calls, not a loop over episodes. It says how far the SI moves
+when other scenes of the same scenarios had been drawn; a scenario with no crash in its sample never
+crashes in a resample, so read it with the verdicts, which cover that case (0 of 300: Wilson's upper
+bound 1.3 %, a clear pass; 0 of 5: 43 %, within noise).
+
 A table whose methods ran on different sets of (scene, seed) pairs is refused (:class:`TableError`);
-:func:`common_scenes` keeps the pairs they share. Episodes come from a store or from committed results
-files (``runner.results``, docs/results.md), read into the same frame.
+:func:`common_scenes` keeps the pairs they share (``table --common``). Episodes come from a store or
+from committed results files (``runner.results``, docs/results.md), read into the same frame.
 """
 
 from __future__ import annotations
 
 import json
 import math
+import zlib
 from collections.abc import Iterable
 from pathlib import Path
 
@@ -45,6 +58,8 @@ from hylear_sumo import config
 
 Z95 = 1.959963984540054  # two-sided 95 % normal quantile
 FORMATS = ("md", "csv", "latex", "json")
+#: A scenario's SI verdict on the Wilson intervals of its crash and near-miss rates.
+PASSES, NOISE, FAILS = "passes clearly", "within noise", "fails clearly"
 
 
 class TableError(ValueError):
@@ -124,7 +139,7 @@ def check_scene_sets(df: pd.DataFrame) -> None:
         sizes = ", ".join(f"{label} {len(s)}" for label, s in sets.items())
         raise TableError(
             f"methods ran on different scene sets ({sizes} scenes); e.g. {worst} lacks {example[0]} seed {example[1]}"
-            " - finish the runs or pick a split/methods they share"
+            " - finish the runs, pick a split/methods they share, or keep the shared scenes (table --common)"
         )
 
 
@@ -136,6 +151,17 @@ def common_scenes(df: pd.DataFrame) -> tuple[pd.DataFrame, int]:
     shared = set.intersection(*sets) if sets else set()
     keep = pairs.isin(shared)
     return df[keep].reset_index(drop=True), int((~keep).sum())
+
+
+def common_note(df: pd.DataFrame, left_out: int) -> str:
+    """What :func:`common_scenes` kept, for the first line of a table (``df``: what it returned)."""
+    scenes = len(set(zip(df["scene_key"], df["seed"], strict=True)))
+    rows = df["method_label"].nunique()
+    if not left_out:
+        return f"common scenes: all {rows} rows ran the same {scenes:,} scenes, nothing left out"
+    return (
+        f"common scenes only: the {scenes:,} scenes all {rows} rows ran; {left_out:,} episodes on other scenes left out"
+    )
 
 
 # --- aggregation -----------------------------------------------------------------------------------------
@@ -169,7 +195,22 @@ def _scenario_row(label: str, scenario: str, g: pd.DataFrame) -> dict:
     row["exec_ms_p95"] = _mean(ok["exec_ms_p95"])
     row["min_ped_distance"] = _mean(ok["min_ped_distance"])
     row["impact_speed"] = _mean(ok["impact_speed"])
+    row["si_pass"] = bool(
+        n and row["crash_pct"] < config.SI_CRASH_LIMIT and row["near_miss_pct"] < config.SI_NEAR_MISS_LIMIT
+    )
+    row["si_verdict"] = si_verdict(row) if n else None
     return row
+
+
+def si_verdict(row) -> str:
+    """Whether a scenario passes the SI's lines clearly, fails one clearly, or sits within noise of them
+    (on the Wilson intervals of ``per_scenario``'s row, in %)."""
+    crash, near = config.SI_CRASH_LIMIT, config.SI_NEAR_MISS_LIMIT
+    if row["crash_hi"] < crash and row["near_miss_hi"] < near:
+        return PASSES
+    if row["crash_lo"] >= crash or row["near_miss_lo"] >= near:
+        return FAILS
+    return NOISE
 
 
 def per_scenario(df: pd.DataFrame) -> pd.DataFrame:
@@ -183,6 +224,48 @@ def safety_index(scen: pd.DataFrame) -> int:
     return int((ok & (scen["episodes"] > 0)).sum())
 
 
+def si_bootstrap(
+    scen: pd.DataFrame,
+    label: str,
+    resamples: int = config.SI_BOOTSTRAP_RESAMPLES,
+    seed: int = config.SI_BOOTSTRAP_SEED,
+) -> np.ndarray:
+    """The SI of each of ``resamples`` bootstrap resamples of one method's scenes, each scenario's
+    resampled within it (``scen``: that method's ``per_scenario`` rows).
+
+    Drawing n_s episodes with replacement from a scenario's n_s is one multinomial draw of its
+    (crash, near-miss, neither) counts; the generator is seeded with ``seed`` and the label, so a row's
+    interval does not depend on the other rows."""
+    scen = scen[scen["episodes"] > 0]
+    n = scen["episodes"].to_numpy(dtype=np.int64)
+    if not n.size:
+        return np.zeros(resamples, dtype=np.int64)
+    counts = np.column_stack([scen["crash"], scen["near_miss"], n - scen["crash"] - scen["near_miss"]])
+    rng = np.random.default_rng([seed, zlib.crc32(label.encode())])
+    draws = rng.multinomial(n, counts / n[:, None], size=(resamples, n.size))  # (resample, scenario, outcome)
+    crash_pct = 100.0 * draws[..., 0] / n
+    near_pct = 100.0 * draws[..., 1] / n
+    return ((crash_pct < config.SI_CRASH_LIMIT) & (near_pct < config.SI_NEAR_MISS_LIMIT)).sum(axis=1)
+
+
+def si_interval(si: np.ndarray, level: float = config.SI_BOOTSTRAP_LEVEL) -> tuple[int, int]:
+    """The percentile interval of bootstrap SIs (values that occurred)."""
+    lo, hi = np.quantile(si, [(1 - level) / 2, (1 + level) / 2], method="inverted_cdf")
+    return int(lo), int(hi)
+
+
+def verdict_table(scen: pd.DataFrame) -> pd.DataFrame:
+    """Method x scenario: ``pass``/``fail`` where the scenario passes or fails the SI's lines clearly,
+    ``pass?``/``fail?`` (the point estimate's side) where it is within noise of them."""
+    scen = scen[scen["episodes"] > 0]
+    cell = np.where(
+        scen["si_verdict"] == PASSES,
+        "pass",
+        np.where(scen["si_verdict"] == FAILS, "fail", np.where(scen["si_pass"], "pass?", "fail?")),
+    )
+    return scen.assign(cell=cell).pivot(index="method", columns="scenario", values="cell").fillna("-")
+
+
 def table1(df: pd.DataFrame, check: bool = True) -> pd.DataFrame:
     """Table 1: one row per method (see the module docstring for every column)."""
     if check:
@@ -193,9 +276,16 @@ def table1(df: pd.DataFrame, check: bool = True) -> pd.DataFrame:
         g = df[df["method_label"] == label]
         scen = scen[scen["episodes"] > 0]
         n_eff = effective_n(scen["episodes"])
+        si_lo, si_hi = si_interval(si_bootstrap(scen, label))
+        verdicts = scen["si_verdict"]
         row = {
             "method": label,
             "SI": safety_index(scen),
+            "SI_lo": si_lo,
+            "SI_hi": si_hi,
+            "SI_clear": int((verdicts == PASSES).sum()),
+            "SI_noise": int((verdicts == NOISE).sum()),
+            "SI_fail": int((verdicts == FAILS).sum()),
             "scenarios": len(scen),
             "scenes": len(set(zip(g["scene_key"], g["seed"], strict=True))),
             "episodes": int(scen["episodes"].sum()),
@@ -210,6 +300,7 @@ def table1(df: pd.DataFrame, check: bool = True) -> pd.DataFrame:
         row["training_time_s"] = _mean(g["training_time_s"]) if "training_time_s" in g else None
         versions = sorted(set(g["method_version"].dropna()))
         row["method_version"] = ",".join(versions)
+        row["scenario_verdicts"] = dict(zip(scen["scenario"].astype(str), verdicts, strict=True))
         rows.append(row)
     return pd.DataFrame(rows)
 
@@ -234,6 +325,8 @@ def _display_table1(t: pd.DataFrame) -> tuple[list[str], list[list[str]]]:
     head = [
         "method",
         "SI",
+        "SI 95% CI",
+        "clear / noise / fail",
         "crash % [95% CI]",
         "near-miss % [95% CI]",
         "goal %",
@@ -248,6 +341,8 @@ def _display_table1(t: pd.DataFrame) -> tuple[list[str], list[list[str]]]:
         [
             r["method"],
             f"{r['SI']}/{r['scenarios']}",
+            f"[{r['SI_lo']}, {r['SI_hi']}]",
+            f"{r['SI_clear']} / {r['SI_noise']} / {r['SI_fail']}",
             _rate(r, "crash"),
             _rate(r, "near_miss"),
             fmt_number(r["goal_pct"], 1),
@@ -277,6 +372,7 @@ def _display_per_scenario(s: pd.DataFrame) -> tuple[list[str], list[list[str]]]:
         "comfort",
         "exec ms",
         "errors",
+        "SI verdict",
     ]
     body = [
         [
@@ -292,6 +388,7 @@ def _display_per_scenario(s: pd.DataFrame) -> tuple[list[str], list[list[str]]]:
             fmt_number(r["comfort"]),
             fmt_number(r["exec_ms"], 3),
             str(r["errors"]),
+            r["si_verdict"] or "-",
         ]
         for _, r in s.iterrows()
     ]
@@ -341,6 +438,7 @@ def render(df: pd.DataFrame, fmt: str = "md", per_scenario_table: bool = False) 
     if fmt == "json":
         return json.dumps(_json_ready(data), indent=2)
     if fmt == "csv":
-        return data.to_csv(index=False, float_format="%.6g").rstrip("\n")
+        flat = data.drop(columns=["scenario_verdicts"], errors="ignore")  # per scenario: the --per-scenario rows
+        return flat.to_csv(index=False, float_format="%.6g").rstrip("\n")
     head, body = _display_per_scenario(data) if per_scenario_table else _display_table1(data)
     return markdown_table(head, body) if fmt == "md" else _latex(head, body)
