@@ -18,46 +18,57 @@ nbclient = pytest.importorskip("nbclient")
 NOTEBOOK = Path(__file__).resolve().parents[1] / "analysis" / "table1.ipynb"
 
 
+#: (method, crash probability, exec ms, parts of 50 it ran): is-despot-p ran one part more than the others
+PLAN = (("constant", 0.4, 0.01, (0, 1)), ("is-despot-p", 0.08, 9.0, (0, 1, 2)), ("hylear", 0.05, 1.0, (0, 1)))
+
+
 def constructed_results(folder: Path) -> None:
-    """Part 0/50 of the test split for three methods, seeded random outcomes, one file per method
-    (hylear runs one scene fewer: the notebook compares on the shared scenes)."""
+    """Parts 0 and 1 of 50 of the test split for three methods in the committed layout
+    (``test/part-II-of-50/<method>.parquet``), seeded random outcomes; is-despot-p also ran part 2 (the
+    notebook compares on the shared scenes). hylear's weights are named by a hash, as shipped rows are."""
     rng = np.random.default_rng(0)
-    scenes = part_scenes(split_scenes("test"), 0, 50)
-    for method, p_crash, exec_ms in (("constant", 0.4, 0.01), ("is-despot-p", 0.08, 9.0), ("hylear", 0.05, 1.0)):
-        rows = []
-        for scene in scenes[: -1 if method == "hylear" else None]:
-            crash = bool(rng.random() < p_crash)
-            rows.append(
-                {
-                    "method": method,
-                    "options": "{}",
-                    "method_label": method,
-                    "method_version": "t",
-                    "scenario": scene.scenario,
-                    "scene_key": scene.key,
-                    "ped_speed": scene.ped_speed,
-                    "trigger": scene.trigger,
-                    "car_speed_kmh": scene.car_speed_kmh,
-                    "split": "test",
-                    "seed": 0,
-                    "status": "ok",
-                    "crash": crash,
-                    "near_miss": not crash and rng.random() < 0.1,
-                    "goal": not crash,
-                    "ttg": None if crash else 12.0,
-                    "duration": 12.0,
-                    "steps": 240,
-                    "jerk": 1.0,
-                    "jerk_norm": 0.25,
-                    "perceived_risk": 0.1,
-                    "comfort": 1 / 0.35 + rng.random(),
-                    "exec_ms": exec_ms,
-                    "exec_ms_p95": exec_ms,
-                    "wall_s": 1.0,
-                    "training_time_s": 3600.0 if method == "hylear" else None,
-                }
-            )
-        write_results(pd.DataFrame(rows), folder / "test" / "part-00-of-50" / f"{method}.parquet", {"split": "test"})
+    for method, p_crash, exec_ms, parts in PLAN:
+        for part in parts:
+            write_part(folder, method, part, p_crash, exec_ms, rng)
+
+
+def write_part(folder: Path, method: str, part: int, p_crash: float, exec_ms: float, rng) -> None:
+    label = f"{method}:weights=0123456789abcdef" if method == "hylear" else method
+    rows = []
+    for scene in part_scenes(split_scenes("test"), part, 50):
+        crash = bool(rng.random() < p_crash)
+        rows.append(
+            {
+                "method": method,
+                "options": '{"weights": "0123456789abcdef"}' if method == "hylear" else "{}",
+                "method_label": label,
+                "method_version": "t",
+                "scenario": scene.scenario,
+                "scene_key": scene.key,
+                "ped_speed": scene.ped_speed,
+                "trigger": scene.trigger,
+                "car_speed_kmh": scene.car_speed_kmh,
+                "split": "test",
+                "seed": 0,
+                "status": "ok",
+                "crash": crash,
+                "near_miss": not crash and rng.random() < 0.1,
+                "goal": not crash,
+                "ttg": None if crash else 12.0,
+                "duration": 12.0,
+                "steps": 240,
+                "jerk": 1.0,
+                "jerk_norm": 0.25,
+                "perceived_risk": 0.1,
+                "comfort": 1 / 0.35 + rng.random(),
+                "exec_ms": exec_ms,
+                "exec_ms_p95": exec_ms,
+                "wall_s": 1.0,
+                "training_time_s": 3600.0 if method == "hylear" else None,
+            }
+        )
+    out = folder / "test" / f"part-{part:02d}-of-50" / f"{method}.parquet"
+    write_results(pd.DataFrame(rows), out, {"split": "test", "part": f"{part}/50"})
 
 
 @pytest.mark.slow
@@ -72,8 +83,14 @@ def test_notebook_executes(tmp_path, monkeypatch):
     outputs = [o for cell in nb.cells if cell.cell_type == "code" for o in cell.get("outputs", [])]
     assert not [o for o in outputs if o.get("output_type") == "error"]
     text = "".join(str(o.get("data", {}).get("text/markdown", "")) + str(o.get("text", "")) for o in outputs)
-    assert "test split, a subset: 255 of 12,622 scenes" in text and "not the full split" in text  # part 0/50 less one
+    assert "test split, stratified parts 0,1 of 50" in text and "510 of 12,622 scenes, not the full split" in text
+    assert "common scenes only: the 510 scenes all 3 rows ran; 255 episodes on other scenes left out" in text
     assert "| method" in text and "constant" in text and "is-despot-p" in text
+    # the SI with its interval and the per-scenario verdicts (constant crashes 40 %: every scenario fails)
+    assert "SI 95% CI" in text and "clear / noise / fail" in text
+    assert "- **constant**: SI 0/12 [0, 0]; 0 scenarios pass clearly" in text
+    verdicts = next(line for line in text.splitlines() if line.startswith("| constant ") and "fail" in line)
+    assert verdicts.count("fail") >= 9
     assert "ours / paper" in text and "21.01" in text  # the paper's crash % of IS-DESPOT-p beside ours
     assert "hylear vs is-despot-p" in text and "episodes on scenes not every method ran left out" in text
     images = [o for o in outputs if "image/png" in o.get("data", {})]

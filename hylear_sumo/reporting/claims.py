@@ -8,7 +8,8 @@ scenes and per scenario. Comfort and decision time: the exact sign test on the p
 (ties dropped), the same binomial. Each comparison is ``supported`` (the claimed direction, p < alpha),
 ``contradicted`` (the other direction, p < alpha) or ``not significant``; p-values are per comparison,
 not corrected for the number of comparisons (per-scenario rows are twelve tests each). SI (a count
-over scenarios) and training time (one figure per method) have no test: they are compared as numbers.
+over scenarios) and training time (one figure per method) have no test: they are compared as numbers,
+the SI with its bootstrap interval beside it (``reporting.table.si_bootstrap``).
 
 The claims (methods.md, "Anchors"): the hybrids (``hylear``, ``hyleap``) are safer than the single
 methods (``is-despot-p``, ``navsac-p``, ``a2c-cadrl-p``); HyLEAR has the best SI and comfort, trains
@@ -215,8 +216,10 @@ def paper_claims(df: pd.DataFrame, per_scenario: bool = True, table: pd.DataFram
             if si[hylear] < best_other
             else "not supported (tie)"
         )
-        text = ", ".join(f"{m} {int(v)}" for m, v in si.sort_values(ascending=False).items())
-        found.append(Finding(claim, HYLEAR, "all", verdict, None, None, None, None, f"SI (no test): {text}"))
+        text = ", ".join(f"{m} {int(v)}{_si_range(t.loc[m])}" for m, v in si.sort_values(ascending=False).items())
+        found.append(
+            Finding(claim, HYLEAR, "all", verdict, None, None, None, None, f"SI [bootstrap 95 %] (no test): {text}")
+        )
     claim = "HyLEAR has the best comfort"
     for other in others:
         if not has_hylear:
@@ -243,6 +246,12 @@ def paper_claims(df: pd.DataFrame, per_scenario: bool = True, table: pd.DataFram
         else:
             found.append(_compare_values(df, HYLEAR, planner, "exec_ms", False, claim, ratio_needed=FAR_FASTER))
     return pd.DataFrame([asdict(f) for f in found])
+
+
+def _si_range(row) -> str:
+    """`` [lo, hi]``, the SI's bootstrap interval of a Table 1 row (nothing for a table without one)."""
+    lo, hi = row.get("SI_lo"), row.get("SI_hi")
+    return "" if lo is None or pd.isna(lo) else f" [{int(lo)}, {int(hi)}]"
 
 
 def render_findings(findings: pd.DataFrame, fmt: str = "md") -> str:

@@ -305,6 +305,14 @@ def table1(df: pd.DataFrame, check: bool = True) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def render_verdicts(scen: pd.DataFrame) -> str:
+    """:func:`verdict_table` as Markdown, one row per method, one column per scenario."""
+    v = verdict_table(scen)
+    return markdown_table(
+        ["method", *map(str, v.columns)], [[m, *row] for m, row in zip(v.index, v.to_numpy().tolist())]
+    )
+
+
 # --- formatting ----------------------------------------------------------------------------------------
 def fmt_number(value, digits: int = 2) -> str:
     if value is None or (isinstance(value, float) and not math.isfinite(value)):
