@@ -113,6 +113,15 @@ SI_NEAR_MISS_LIMIT = 10.0  # %
 SI_BOOTSTRAP_RESAMPLES = 4000
 SI_BOOTSTRAP_SEED = 20231
 SI_BOOTSTRAP_LEVEL = 0.95
+#: Crash heat maps (``reporting.figures``, docs/results.md "The notebook"): scenes aimed at per cell (the
+#: cells follow the scene grid's values, so that every cell holds the same share of it), the bounds on the
+#: bins per axis, at most this many cells with crashes/scenes written in every cell (beyond it only the cells
+#: with crashes), and the car-speed bins of 11 and 12 (km/h).
+HEATMAP_SCENES_PER_CELL = 6
+HEATMAP_MIN_BINS = 3
+HEATMAP_MAX_BINS = 16
+HEATMAP_ANNOTATE_CELLS = 60
+HEATMAP_CAR_SPEED_BIN = 2.0
 
 # --- reference agents -------------------------------------------------------------------------------------
 TTC_HORIZON = 3.0  # s, the ttc agent brakes for a predicted meeting within this time

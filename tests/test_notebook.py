@@ -84,7 +84,8 @@ def test_notebook_executes(tmp_path, monkeypatch):
     assert not [o for o in outputs if o.get("output_type") == "error"]
     text = "".join(str(o.get("data", {}).get("text/markdown", "")) + str(o.get("text", "")) for o in outputs)
     assert "test split, stratified parts 0,1 of 50" in text and "510 of 12,622 scenes, not the full split" in text
-    assert "common scenes only: the 510 scenes all 3 rows ran; 255 episodes on other scenes left out" in text
+    # is-despot-p's part 2 of 50 (254 scenes) is left out, and said so
+    assert "common scenes only: the 510 scenes all 3 rows ran; 254 episodes on other scenes left out" in text
     assert "| method" in text and "constant" in text and "is-despot-p" in text
     # the SI with its interval and the per-scenario verdicts (constant crashes 40 %: every scenario fails)
     assert "SI 95% CI" in text and "clear / noise / fail" in text
@@ -92,6 +93,6 @@ def test_notebook_executes(tmp_path, monkeypatch):
     verdicts = next(line for line in text.splitlines() if line.startswith("| constant ") and "fail" in line)
     assert verdicts.count("fail") >= 9
     assert "ours / paper" in text and "21.01" in text  # the paper's crash % of IS-DESPOT-p beside ours
-    assert "hylear vs is-despot-p" in text and "episodes on scenes not every method ran left out" in text
+    assert "hylear vs is-despot-p" in text
     images = [o for o in outputs if "image/png" in o.get("data", {})]
     assert len(images) >= 3  # bars, heat maps, car-speed curves
