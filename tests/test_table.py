@@ -346,3 +346,41 @@ def test_si_in_every_format(tmp_path):
     v = verdict_table(per_scenario(df))
     # beta 01: 10 crashes of 20 fails clearly; alpha 02: 1 of 20 (5 %) within noise, the point failing
     assert v.loc["beta", "01"] == "fail" and v.loc["alpha", "02"] == "fail?"
+
+
+def test_rows_split_by_the_training_ranges():
+    """Scenes inside the train split's scenarios, speeds and triggers count as inside; a faster pedestrian,
+    a farther trigger or an untrained scenario as outside; each side's rates are its own episodes'."""
+    from hylear_sumo.reporting.table import by_training_range
+    from hylear_sumo.scenarios.scenes import in_training_ranges, split_scenes
+
+    train = split_scenes("train")
+    assert in_training_ranges(
+        [s.scenario for s in train], [s.ped_speed for s in train], [s.trigger for s in train]
+    ).all()
+    assert not in_training_ranges(["10", "01", "01", "01"], [1.0, 2.85, 0.25, 1.0], [20.0, 20.0, 20.0, 49.75]).any()
+    rows = [
+        # (scenario, speed, trigger, crash): 4 inside with 1 crash, 2 outside with 2 crashes
+        ("01", 1.0, 20.0, True),
+        ("02", 0.6, 40.0, False),
+        ("09", 2.0, 0.0, False),
+        ("03", 1.5, 10.0, False),
+        ("01", 2.85, 20.0, True),
+        ("10", 1.0, 20.0, True),
+    ]
+    df = pd.DataFrame(
+        {
+            "method_label": "m",
+            "status": "ok",
+            "scenario": [r[0] for r in rows],
+            "ped_speed": [r[1] for r in rows],
+            "trigger": [r[2] for r in rows],
+            "crash": [r[3] for r in rows],
+            "near_miss": False,
+            "goal": [not r[3] for r in rows],
+        }
+    )
+    t = by_training_range(df).set_index("training_range")
+    assert t.loc["inside", "episodes"] == 4 and t.loc["inside", "crash_pct"] == 25.0
+    assert t.loc["outside", "episodes"] == 2 and t.loc["outside", "crash_pct"] == 100.0
+    assert t.loc["outside", "goal_pct"] == 0.0 and t.loc["inside", "crash_lo"] < 25.0 < t.loc["inside", "crash_hi"]

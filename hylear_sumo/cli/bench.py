@@ -76,6 +76,11 @@ def register(sub, perf_sub, parser_class) -> None:
         help="rows that ran on different scenes: only the scenes every row ran (said in the first line; "
         "without it such a table is refused)",
     )
+    t.add_argument(
+        "--by-training-range",
+        action="store_true",
+        help="crash, near-miss and goal of each row inside and outside the learners' training ranges",
+    )
     t.set_defaults(func=cmd_table)
 
     e = sub.add_parser("export", help="write a store's episodes to a compact results file (Parquet) to commit")
@@ -270,7 +275,9 @@ def cmd_table(args) -> int:
             raise UsageError("--common: no scene was run by every row")
         head.append(common_note(df, left_out))
     try:
-        text = render(df, args.format, per_scenario_table=args.per_scenario)
+        text = render(
+            df, args.format, per_scenario_table=args.per_scenario, training_range_table=args.by_training_range
+        )
     except TableError as exc:
         raise usage_error(exc) from None
     if args.split != "live":

@@ -305,6 +305,42 @@ def table1(df: pd.DataFrame, check: bool = True) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def by_training_range(df: pd.DataFrame) -> pd.DataFrame:
+    """Crash, near-miss and goal % of each row inside and outside the learners' training ranges
+    (scenarios.scenes.TRAINING_RANGES), pooled over the row's scenes, with Wilson intervals: where a
+    learner generalises and where it does not. Error episodes are left out, as in Table 1."""
+    from hylear_sumo.scenarios.scenes import in_training_ranges
+
+    ok = df[df["status"] == "ok"]
+    inside = in_training_ranges(ok["scenario"].astype(str), ok["ped_speed"], ok["trigger"])
+    where = np.where(inside, "inside", "outside")
+    rows = []
+    for (label, name), g in ok.groupby([ok["method_label"], where], sort=False):
+        row = {"method": label, "training_range": name, "episodes": len(g)}
+        for m in ("crash", "near_miss", "goal"):
+            k = int(g[m].astype(bool).sum())
+            lo, hi = wilson_counts(k, len(g))
+            row[f"{m}_pct"], row[f"{m}_lo"], row[f"{m}_hi"] = 100.0 * k / len(g), 100.0 * lo, 100.0 * hi
+        rows.append(row)
+    return pd.DataFrame(rows).sort_values(["method", "training_range"], kind="stable", ignore_index=True)
+
+
+def _display_by_training_range(t: pd.DataFrame) -> tuple[list[str], list[list[str]]]:
+    head = ["method", "training range", "episodes", "crash % [95% CI]", "near-miss % [95% CI]", "goal % [95% CI]"]
+    body = [
+        [
+            r["method"],
+            r["training_range"],
+            str(r["episodes"]),
+            _rate(r, "crash"),
+            _rate(r, "near_miss"),
+            _rate(r, "goal"),
+        ]
+        for _, r in t.iterrows()
+    ]
+    return head, body
+
+
 def render_verdicts(scen: pd.DataFrame) -> str:
     """:func:`verdict_table` as Markdown, one row per method, one column per scenario."""
     v = verdict_table(scen)
@@ -437,11 +473,22 @@ def _json_ready(df: pd.DataFrame) -> list[dict]:
     return out
 
 
-def render(df: pd.DataFrame, fmt: str = "md", per_scenario_table: bool = False) -> str:
-    """Text of Table 1 (or the per-scenario table) from episode rows, in ``fmt``."""
+def render(
+    df: pd.DataFrame, fmt: str = "md", per_scenario_table: bool = False, training_range_table: bool = False
+) -> str:
+    """Text of Table 1 (or the per-scenario table, or the rows inside / outside the training ranges)
+    from episode rows, in ``fmt``."""
     if fmt not in FORMATS:
         raise TableError(f"unknown format {fmt!r}: choose one of {', '.join(FORMATS)}")
     check_scene_sets(df)
+    if training_range_table:
+        data = by_training_range(df)
+        if fmt == "json":
+            return json.dumps(_json_ready(data), indent=2)
+        if fmt == "csv":
+            return data.to_csv(index=False, float_format="%.6g").rstrip("\n")
+        head, body = _display_by_training_range(data)
+        return markdown_table(head, body) if fmt == "md" else _latex(head, body)
     data = per_scenario(df) if per_scenario_table else table1(df, check=False)
     if fmt == "json":
         return json.dumps(_json_ready(data), indent=2)

@@ -71,6 +71,28 @@ _TEST_CAR_SPEEDS = [v / 10.0 for v in range(100, 201)]
 _TRAINED = [f"{i:02d}" for i in range(1, 10)]
 
 
+#: What the learned rows train on (the train split): these scenarios, pedestrian speeds and triggers.
+#: A test scene outside them (another scenario, a faster or slower pedestrian, a farther trigger) is
+#: one the learners never saw the like of; ``table --by-training-range`` splits the rows by it.
+TRAINING_RANGES = {
+    "scenarios": tuple(_TRAINED),
+    "ped_speed": (_TRAIN_SPEEDS[0], _TRAIN_SPEEDS[-1]),
+    "trigger": (_TRAIN_TRIGGERS[0], _TRAIN_TRIGGERS[-1]),
+}
+
+
+def in_training_ranges(scenario, ped_speed, trigger):
+    """Whether scenes (scalars or numpy/pandas arrays) lie inside :data:`TRAINING_RANGES`."""
+    import numpy as np
+
+    v_lo, v_hi = TRAINING_RANGES["ped_speed"]
+    t_lo, t_hi = TRAINING_RANGES["trigger"]
+    v, t = np.asarray(ped_speed, dtype=float), np.asarray(trigger, dtype=float)
+    known = np.isin(np.asarray(scenario, dtype=str), TRAINING_RANGES["scenarios"])
+    eps = 1e-9  # grid values are exact to the printed decimal: compare with a hair of slack
+    return known & (v >= v_lo - eps) & (v <= v_hi + eps) & (t >= t_lo - eps) & (t <= t_hi + eps)
+
+
 def _ped_scenes(scenarios, speeds, triggers) -> list[Scene]:
     return [Scene(s, ped_speed=v, trigger=t) for s in scenarios for v in speeds for t in triggers]
 
