@@ -338,3 +338,19 @@ def test_the_papers_row_stands_beside_a_learned_method_run_from_its_weights():
     side = beside(ours).set_index("method")
     assert side.loc["navsac-p:weights=abc", "crash_pct (paper)"] == pytest.approx(21.44)
     assert "navsac-p" not in side.index and "hylear" in side.index  # matched once; the paper's others stay
+
+
+def test_export_picks_a_label_alone_and_a_name_with_all_its_labels():
+    """``export --methods ttc`` is the row ``ttc``, not ``ttc:path=hybrid`` too (a file per row);
+    ``--methods a2c-cadrl-p`` is every label of that method (its weights' label)."""
+    from hylear_sumo.runner.results import select_methods
+
+    df = pd.DataFrame(
+        {
+            "method": ["ttc", "ttc", "a2c-cadrl-p", "constant"],
+            "method_label": ["ttc", "ttc:path=hybrid", "a2c-cadrl-p:weights=abc", "constant"],
+        }
+    )
+    assert select_methods(df, ["ttc"]).tolist() == [True, False, False, False]
+    assert select_methods(df, ["ttc:path=hybrid"]).tolist() == [False, True, False, False]
+    assert select_methods(df, ["a2c-cadrl-p", "constant"]).tolist() == [False, False, True, True]

@@ -66,6 +66,16 @@ def typed_frame(df: pd.DataFrame) -> pd.DataFrame:
     return df
 
 
+def select_methods(df: pd.DataFrame, methods: list[str]):
+    """The rows of ``methods``: a text that is some row's label picks that label alone (``ttc`` is the
+    row ``ttc``, not ``ttc:path=hybrid`` too); any other text picks every label of that method name
+    (``a2c-cadrl-p`` picks ``a2c-cadrl-p:weights=<hash>``)."""
+    labels = set(df["method_label"])
+    exact = [m for m in methods if m in labels]
+    by_name = [m for m in methods if m not in labels]
+    return df["method_label"].isin(exact) | df["method"].isin(by_name)
+
+
 def export_results(
     store: str | os.PathLike,
     out: str | os.PathLike,
@@ -82,7 +92,7 @@ def export_results(
         keys = set(scene_keys)
         df = df[df["scene_key"].isin(keys)]
     if methods:
-        df = df[df["method_label"].isin(methods) | df["method"].isin(methods)]
+        df = df[select_methods(df, methods)]
     if df.empty:
         raise ResultsError(
             f"nothing to export from {store}" + (" for those methods/scenes" if methods or scene_keys else "")
