@@ -131,6 +131,10 @@ LIVE_MATCH_THRESHOLD = 20.0
 LIVE_MAX_STEPS = 2400
 #: How long (simulated s) a live reset waits for the ego to depart before it gives up.
 LIVE_MAX_WAIT_S = 3600.0
+#: How long (simulated s) after its departure SUMO may drive the ego until its footprint is wholly on road
+#: cells (a vehicle inserted at departPos="0" has its back hanging off its first lane's start); the
+#: project takes it over from then on, and a reset that waits longer gives up with one line.
+LIVE_TAKEOVER_WAIT_S = 10.0
 #: Margin (m) around the ego's route's bounding box inside which the road raster is built: the raster
 #: of a whole city at 0.1 m would cost more than the episode.
 LIVE_RASTER_MARGIN = 70.0

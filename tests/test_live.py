@@ -306,6 +306,8 @@ def test_bench_live_suite_into_the_store_and_table(tmp_path, capsys):
     ]
     assert main(args) == 0
     assert "live:town" in capsys.readouterr().out
+    assert main(["table", "--store", str(store)]) == 0  # a live store knows it is live, without --split
+    assert capsys.readouterr().out.startswith("Scenes: live split: 2 episodes of 1 live scenario (live:town)")
     assert main(["table", "--store", str(store), "--format", "json"]) == 0
     import json
 
@@ -421,6 +423,8 @@ def test_table_split_live_keeps_the_live_episodes(tmp_path, capsys):
     assert main(["table", "--store", str(store), "--split", "live", "--per-scenario", "--format", "csv"]) == 0
     out = capsys.readouterr().out
     assert "live:town" in out and ",01," not in out
+    assert main(["table", "--store", str(store), "--split", "live"]) == 0
+    assert capsys.readouterr().out.startswith("Scenes: live split: 1 episode of 1 live scenario (live:town)")
 
 
 def _headless_sumo() -> str:
@@ -472,3 +476,146 @@ def test_an_ego_that_never_departs_gives_one_line_and_code_2(tmp_path, monkeypat
     assert main(["run", "--sumocfg", str(late), "--ego", "ego"]) == 2
     lines = capsys.readouterr().err.strip().splitlines()
     assert len(lines) == 1 and "ego did not depart within 5 s" in lines[0]
+
+
+# --- issue 22: the takeover where the vehicle fits, live bad inputs, a live store's table ----------------
+def _line_net(folder: Path, lane_width: float | None = None) -> Path:
+    """A tiny net built by netconvert: two 200 m one-lane edges ab, bc in a row (nothing behind a's end)."""
+    import subprocess
+
+    from hylear_sumo.sim.network import netconvert_binary
+
+    (folder / "n.nod.xml").write_text(
+        '<nodes><node id="a" x="0" y="0"/><node id="b" x="200" y="0"/><node id="c" x="400" y="0"/></nodes>\n'
+    )
+    width = f' width="{lane_width}"' if lane_width is not None else ""
+    (folder / "e.edg.xml").write_text(
+        f'<edges><edge id="ab" from="a" to="b" numLanes="1" speed="13.89"{width}/>'
+        f'<edge id="bc" from="b" to="c" numLanes="1" speed="13.89"{width}/></edges>\n'
+    )
+    net = folder / "line.net.xml"
+    subprocess.run(
+        [netconvert_binary(), "-n", str(folder / "n.nod.xml"), "-e", str(folder / "e.edg.xml"), "-o", str(net)],
+        check=True,
+        capture_output=True,
+    )
+    return net
+
+
+def _line_cfg(folder: Path, vehicles: str, lane_width: float | None = None) -> Path:
+    net = _line_net(folder, lane_width)
+    (folder / "d.rou.xml").write_text(f"<routes>\n{vehicles}</routes>\n")
+    cfg = folder / "d.sumocfg"
+    cfg.write_text(
+        f'<configuration><input><net-file value="{net.name}"/><route-files value="d.rou.xml"/>'
+        "</input></configuration>\n"
+    )
+    return cfg
+
+
+def test_a_vehicle_inserted_at_depart_pos_0_is_taken_over_once_wholly_on_the_road(live, tmp_path):
+    """SUMO inserts a vehicle by its front, so at departPos="0" its back hangs 4 m before the start of its
+    first lane, where this net has no road at all (issue 22: an off-road crash 0.05 s in, every episode).
+    SUMO drives it on until its footprint is on road cells; the episode starts there and reaches the goal."""
+    from hylear_sumo.sim import safety
+    from hylear_sumo.sim.network import OFFROAD
+
+    cfg = _line_cfg(tmp_path, '    <vehicle id="av" depart="0" departPos="0"><route edges="ab bc"/></vehicle>\n')
+    result = run_live_episode(LiveScene(str(cfg), "av"), make_agent("constant"), live)
+    assert not result.metrics.crash and result.metrics.crash_with == "" and result.metrics.goal
+    assert result.metrics.steps > 100 and not any(result.trace.crash)
+    assert live.depart_time > config.STEP_LENGTH  # SUMO drove it a few steps before the takeover
+    state = live.reset(LiveScene(str(cfg), "av"))
+    e = state.ego
+    classes = safety.road_classes_under(live.network.road_map, e.x, e.y, e.heading)
+    assert not (classes == OFFROAD).any() and e.x - config.EGO_LENGTH / 2 >= 0.0
+    assert live.start_s == pytest.approx(e.x) and not live.step(1).safety.crash
+
+
+_ROUTE_ERRORS = [
+    # (vehicles of d.rou.xml, lane width, the ego, the words of the one line)
+    ('<vehicle id="av" depart="0"><route edges="ab zz"/></vehicle>', None, "av", "names edge zz"),
+    (
+        '<vehicle id="other" depart="0"><route edges="bc ab"/></vehicle>\n'
+        '<vehicle id="av" depart="1"><route edges="ab bc"/></vehicle>',
+        None,
+        "av",
+        "the route of other (d.rou.xml) cannot be built: no connection from edge bc to edge ab",
+    ),
+    (
+        '<route id="back" edges="bc ab"/><vehicle id="other" depart="0" route="back"/>\n'
+        '<vehicle id="av" depart="1"><route edges="ab bc"/></vehicle>',
+        None,
+        "av",
+        "no connection from edge bc to edge ab",
+    ),
+    (  # a trip SUMO routes itself: it stops at the insertion, which is reported in one line
+        '<trip id="other" depart="0" from="bc" to="ab"/>\n<vehicle id="av" depart="1"><route edges="ab bc"/></vehicle>',
+        None,
+        "av",
+        "SUMO stopped the simulation of d.sumocfg",
+    ),
+    (  # lanes narrower than the ego: it is never wholly on road cells
+        '<vehicle id="av" depart="0" departPos="0"><route edges="ab bc"/></vehicle>',
+        1.2,
+        "av",
+        "av did not get wholly onto the road within",
+    ),
+]
+
+
+@pytest.mark.parametrize(("vehicles", "lane_width", "ego", "words"), _ROUTE_ERRORS)
+def test_live_routes_sumo_cannot_build_give_one_line_and_code_2(vehicles, lane_width, ego, words, tmp_path, capsys):
+    cfg = _line_cfg(tmp_path, vehicles + "\n", lane_width)
+    assert main(["run", "--sumocfg", str(cfg), "--ego", ego]) == 2
+    out = capsys.readouterr()
+    lines = out.err.strip().splitlines()
+    assert out.out == "" and len(lines) == 1 and lines[0].startswith("hylear-sumo: error:"), out.err
+    assert words in lines[0]
+    # the session is usable afterwards (a fatal SUMO error closed it; the next run starts afresh)
+    (tmp_path / "ok").mkdir()
+    ok = _line_cfg(tmp_path / "ok", _OK_VEHICLE)
+    assert main(["run", "--sumocfg", str(ok), "--ego", "av", "--agent", "constant"]) == 0
+    assert ": goal" in capsys.readouterr().out
+
+
+_OK_VEHICLE = '<vehicle id="av" depart="0" departPos="50"><route edges="ab bc"/></vehicle>\n'
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "error", "words"),
+    [
+        ({"sumocfg": "no/such.sumocfg"}, "LiveError", "--sumocfg no/such.sumocfg: no such file"),
+        ({"sumocfg": "no/such.sumocfg", "ego": "x", "ego_type": "y"}, "LiveError", "no such file"),
+        ({"sumocfg": "TOWN", "ego": "nobody"}, "LiveError", "--ego nobody"),
+        ({"sumocfg": "TOWN"}, "LiveError", "exactly one of"),
+        ({"sumocfg": "BACKWARDS", "ego": "av"}, "LiveRouteError", "no connection from edge bc to edge ab"),
+    ],
+)
+def test_sumo_live_env_bad_inputs_name_what_is_wrong(kwargs, error, words, tmp_path):
+    from hylear_sumo.envs.live_env import SumoLiveEnv
+    from hylear_sumo.sim import live_config
+
+    backwards = _line_cfg(tmp_path, '<vehicle id="av" depart="0"><route edges="bc ab"/></vehicle>\n')
+    named = {"TOWN": str(town_config()), "BACKWARDS": str(backwards)}
+    kwargs = {k: named.get(v, v) for k, v in kwargs.items()}
+    with pytest.raises(live_config.LiveError) as info:
+        SumoLiveEnv(**kwargs)
+    assert type(info.value).__name__ == error and words in str(info.value) and "\n" not in str(info.value)
+
+
+def test_run_with_a_missing_sumocfg_and_no_ego_names_the_file(capsys):
+    assert main(["run", "--sumocfg", "no/such.sumocfg"]) == 2
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1 and "--sumocfg no/such.sumocfg: no such file" in lines[0]
+    assert main(["bench", "--suite", "live", "--sumocfg", "no/such.sumocfg", "--methods", "constant"]) == 2
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1 and "--sumocfg no/such.sumocfg: no such file" in lines[0]
+
+
+def test_a_store_of_live_episodes_is_the_live_split_in_the_table_head():
+    from hylear_sumo.sim.live_config import live_scope
+
+    keys = ["live:town/ego/seed0", "live:town/ego/seed1", "live:city/type=av/seed0"]
+    assert live_scope(keys) == "live split: 3 episodes of 2 live scenarios (live:city, live:town)"
+    assert live_scope(keys + ["01/v1.25/t10.75"]) is None and live_scope([]) is None

@@ -253,17 +253,20 @@ def cmd_bench(args) -> int:
 def cmd_table(args) -> int:
     from hylear_sumo.reporting.table import TableError, render
     from hylear_sumo.scenarios.coverage import coverage
+    from hylear_sumo.sim.live_config import live_scope
 
     df = _episodes(args)
     try:
         text = render(df, args.format, per_scenario_table=args.per_scenario)
     except TableError as exc:
         raise usage_error(exc) from None
-    scope = coverage(df["scene_key"], args.split) if args.split != "live" else None
+    scope = live_scope(df["scene_key"]) if args.split in (None, "live") else None
+    if scope is None and args.split != "live":
+        scope = coverage(df["scene_key"], args.split).text()
     if scope is not None and args.format == "md":
-        print(f"Scenes: {scope.text()}\n")
+        print(f"Scenes: {scope}\n")
     elif scope is not None:
-        print(f"table: {scope.text()}", file=sys.stderr)
+        print(f"table: {scope}", file=sys.stderr)
     print(text)
     return 0
 

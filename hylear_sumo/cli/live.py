@@ -104,6 +104,9 @@ def _check_live_args(args) -> None:
     ]
     if cts:
         raise UsageError(f"--sumocfg runs a live SUMO scenario: {', '.join(cts)} belong to the CTS scenarios")
+    from hylear_sumo.sim.live_config import read_sumocfg
+
+    read_sumocfg(args.sumocfg)  # a missing or broken file is named before the ego choice
     if (args.ego is None) == (args.ego_type is None):
         raise UsageError("--sumocfg needs exactly one of --ego ID and --ego-type TYPE")
 
@@ -229,7 +232,7 @@ def cmd_bench_live(args) -> int:
     from hylear_sumo.runner.live import LIVE_SPLIT, live_scenes
     from hylear_sumo.runner.methods import MethodError, parse_methods
     from hylear_sumo.runner.store import StoreError
-    from hylear_sumo.sim.live import LiveSession, town_config
+    from hylear_sumo.sim.live import LiveSession, read_sumocfg, town_config
 
     if args.address is not None and args.executor != "ray":
         raise UsageError("--address names a Ray cluster: it goes with --executor ray")
@@ -248,6 +251,7 @@ def cmd_bench_live(args) -> int:
         raise usage_error(exc) from None
     sumocfg = args.sumocfg or town_config()
     ego, ego_type = args.ego, args.ego_type
+    read_sumocfg(sumocfg)  # a missing or broken file is named before the ego choice
     if ego is None and ego_type is None:
         if args.sumocfg is not None:
             raise UsageError("--suite live with --sumocfg needs --ego ID or --ego-type TYPE")

@@ -42,7 +42,7 @@ from hylear_sumo.observation.reward import REWARD, TERMS, RewardConfig
 from hylear_sumo.planning.paths import make_path_source
 from hylear_sumo.sim import session as session_module
 from hylear_sumo.sim.context import EpisodeContext
-from hylear_sumo.sim.live import LiveScene, LiveSession, town_config
+from hylear_sumo.sim.live import LiveScene, LiveSession, read_sumocfg, town_config
 
 
 class _LiveShared:
@@ -91,6 +91,7 @@ class SumoLiveEnv(CTSEnv):
             sumocfg = town_config()
             if ego is None and ego_type is None:
                 ego = config.LIVE_TOWN_EGO
+        read_sumocfg(sumocfg)  # LiveError naming a missing or broken file, before the ego choice
         self.template = LiveScene(str(sumocfg), ego, ego_type)  # LiveError for a bad ego choice
         LiveSession()._check(self.template)  # LiveError for a missing or broken configuration or ego
         self.decision_period = int(decision_period)

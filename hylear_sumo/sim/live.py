@@ -40,13 +40,15 @@ from hylear_sumo.sim.live_config import (  # noqa: F401 - re-exported
     Demand,
     LiveConfig,
     LiveError,
+    LiveRouteError,
     LiveScene,
+    LiveSumoError,
     gui_binary,
     read_demand,
     read_sumocfg,
     town_config,
 )
-from hylear_sumo.sim.network import ROAD, SIDEWALK, Network, NetworkError
+from hylear_sumo.sim.network import OFFROAD, ROAD, SIDEWALK, Network, NetworkError
 from hylear_sumo.sim.session import SessionError
 from hylear_sumo.sim.world import PEDESTRIAN, VEHICLE, Actors, EgoState, Safety, WorldState
 
@@ -74,6 +76,35 @@ def _sumolib_net(path: Path):
         _NETS.clear()  # one city at a time
         _NETS[key] = sumolib.net.readNet(str(path), withInternal=True, withPedestrianConnections=True)
     return _NETS[key]
+
+
+_ROUTES_CHECKED: dict[tuple, Demand] = {}  # the value keeps the keyed demand (and so its id) alive
+
+
+def check_routes(cfg: LiveConfig, demand: Demand) -> None:
+    """:class:`LiveRouteError` for the first explicit route of ``demand`` that names an edge the net lacks
+    or two consecutive edges without a connection: SUMO would stop at that vehicle's insertion (a
+    traceback in the middle of a run), so it is found before SUMO starts. Trips SUMO routes itself, and
+    connections closed to a vehicle's class, are SUMO's to report (:class:`LiveSumoError`)."""
+    key = (str(cfg.net_file), cfg.net_file.stat().st_mtime_ns, id(demand))
+    if key in _ROUTES_CHECKED or not demand.routes:
+        return
+    net = _sumolib_net(cfg.net_file)
+    for edges, vid, fname in demand.routes:
+        for a, b in zip(edges, edges[1:] + (None,)):
+            if not net.hasEdge(a):
+                raise LiveRouteError(
+                    f"--sumocfg {cfg.path.name}: the route of {vid} ({fname}) names edge {a}, which "
+                    f"{cfg.net_file.name} does not have"
+                )
+            if b is not None and net.hasEdge(b) and net.getEdge(b) not in net.getEdge(a).getOutgoing():
+                raise LiveRouteError(
+                    f"--sumocfg {cfg.path.name}: the route of {vid} ({fname}) cannot be built: no "
+                    f"connection from edge {a} to edge {b}"
+                )
+    if len(_ROUTES_CHECKED) > 16:
+        _ROUTES_CHECKED.clear()
+    _ROUTES_CHECKED[key] = demand
 
 
 class LiveNetwork(Network):
@@ -207,6 +238,7 @@ class LiveSession:
                 raise LiveError(f"--ego {scene.ego}: no vehicle, trip or flow of {cfg.path.name} has that id")
             if scene.ego_type is not None and scene.ego_type not in demand.types:
                 raise LiveError(f"--ego-type {scene.ego_type}: no vType of that id in {cfg.path.name}'s files")
+            check_routes(cfg, demand)
         return cfg
 
     def _args(self, cfg: LiveConfig, seed: int) -> list[str]:
@@ -255,6 +287,12 @@ class LiveSession:
         if self in session_module._ACTIVE:
             session_module._ACTIVE.remove(self)
 
+    def _fatal(self, exc: Exception) -> LiveSumoError:
+        """SUMO's fatal error (its simulation is gone) as one line; the session is closed."""
+        name = Path(self.scene.sumocfg).name if self.scene is not None else "the configuration"
+        self.close()
+        return LiveSumoError(f"SUMO stopped the simulation of {name}: {str(exc).strip()}")
+
     def __enter__(self) -> LiveSession:
         return self
 
@@ -276,38 +314,31 @@ class LiveSession:
         sumo = self._sumo
         ego_id = self._wait_for_departure(scene)
         self.ego_id = ego_id
-        self.depart_time = sumo.simulation.getTime()
         try:
-            sumo.vehicle.setSpeedMode(ego_id, 0)
             sumo.vehicle.setLaneChangeMode(ego_id, 0)
             sumo.vehicle.setLength(ego_id, config.EGO_LENGTH)
             sumo.vehicle.setWidth(ego_id, config.EGO_WIDTH)
             edges = tuple(sumo.vehicle.getRoute(ego_id))
             lane_index = int(sumo.vehicle.getLaneIndex(ego_id))
-            fx, fy = sumo.vehicle.getPosition(ego_id)
-            heading = math.radians(90.0 - sumo.vehicle.getAngle(ego_id))
-            speed = float(sumo.vehicle.getSpeed(ego_id))
         except sumo.TraCIException as exc:
             raise SessionError(f"SUMO refused the takeover of {ego_id}: {exc}") from exc
         base = LiveNetwork(cfg.net_file)
         try:
             route = base.centre_line(edges, lane_index)
+            route_lanes = base.route_lanes(edges, lane_index)
         except NetworkError as exc:
             raise LiveError(f"the route of {ego_id} cannot be driven: {exc}") from None
         self.network = self._road_network(cfg.net_file, edges, lane_index, route)
         self.route_edges, self.lane_index = edges, lane_index
-        self._lane_width = min(
-            base.lane(i).width for i in base.route_lanes(edges, lane_index) if not base.lane(i).function
-        )
-        # the heading of a vehicle SUMO has just inserted is taken from its back, which may hang before
-        # its lane's start (77 degrees instead of 90 in the town): the ego starts aligned with its lane
-        front_s, front_lat = route.project(fx, fy)
-        if abs(front_lat) < base.lane(base.route_lanes(edges, lane_index)[0]).width:
-            heading = route.pose(front_s)[2]
-        half = config.EGO_LENGTH / 2.0
-        x, y = fx - half * math.cos(heading), fy - half * math.sin(heading)
-        self.ego = EgoKinematics(x, y, heading, speed)
+        self._lane_width = min(base.lane(i).width for i in route_lanes if not base.lane(i).function)
         self.route = route
+        x, y, heading, speed = self._wait_until_on_road(base.lane(route_lanes[0]).width)
+        try:
+            sumo.vehicle.setSpeedMode(ego_id, 0)
+        except sumo.TraCIException as exc:
+            raise SessionError(f"SUMO refused the takeover of {ego_id}: {exc}") from exc
+        self.depart_time = sumo.simulation.getTime()
+        self.ego = EgoKinematics(x, y, heading, speed)
         self.start_s, _ = route.project(x, y)
         self.goal_s = route.length
         self.goal_xy = route.pose(self.goal_s)[:2]
@@ -340,6 +371,46 @@ class LiveSession:
         self.sumo_s = 0.0  # wall-clock seconds inside SUMO's calls of this episode's steps (perf live)
         return self._state(sumo.vehicle.getContextSubscriptionResults(ego_id))
 
+    def _takeover_pose(self, first_lane_width: float) -> tuple[float, float, float, float]:
+        """The ego's centre, heading and speed as SUMO has it now (SUMO places a vehicle by its front)."""
+        sumo, ego_id = self._sumo, self.ego_id
+        fx, fy = sumo.vehicle.getPosition(ego_id)
+        heading = math.radians(90.0 - sumo.vehicle.getAngle(ego_id))
+        speed = float(sumo.vehicle.getSpeed(ego_id))
+        # the heading of a vehicle SUMO has just inserted is taken from its back, which may hang before
+        # its lane's start (77 degrees instead of 90 in the town): the ego starts aligned with its lane
+        front_s, front_lat = self.route.project(fx, fy)
+        if abs(front_lat) < first_lane_width:
+            heading = self.route.pose(front_s)[2]
+        half = config.EGO_LENGTH / 2.0
+        return fx - half * math.cos(heading), fy - half * math.sin(heading), heading, speed
+
+    def _wait_until_on_road(self, first_lane_width: float) -> tuple[float, float, float, float]:
+        """The takeover pose, once the ego's footprint is wholly on road cells: SUMO inserts a vehicle with
+        its front at ``departPos``, so at departPos="0" its back hangs off its first lane's start, and SUMO
+        drives it on until it fits (at most ``LIVE_TAKEOVER_WAIT_S``). Where SUMO put it is never charged
+        to the agent as an off-road crash."""
+        sumo, ego_id = self._sumo, self.ego_id
+        limit = sumo.simulation.getTime() + config.LIVE_TAKEOVER_WAIT_S
+        try:
+            while True:
+                x, y, heading, speed = self._takeover_pose(first_lane_width)
+                classes = safety.road_classes_under(self.network.road_map, x, y, heading)
+                if not (classes == OFFROAD).any():
+                    return x, y, heading, speed
+                if sumo.simulation.getTime() >= limit:
+                    raise LiveError(
+                        f"{ego_id} did not get wholly onto the road within {config.LIVE_TAKEOVER_WAIT_S:g} s of "
+                        f"its departure (its footprint is partly off the road at x = {x:.1f}, y = {y:.1f} m)"
+                    )
+                sumo.simulationStep()
+                if ego_id not in sumo.vehicle.getIDList():
+                    raise LiveError(f"{ego_id} left the simulation before it was wholly on the road")
+        except sumo.TraCIException as exc:
+            raise SessionError(f"SUMO failed before the takeover of {ego_id}: {exc}") from exc
+        except sumo.FatalTraCIError as exc:
+            raise self._fatal(exc) from None
+
     def _wait_for_departure(self, scene: LiveScene) -> str:
         sumo = self._sumo
         limit = sumo.simulation.getTime() + config.LIVE_MAX_WAIT_S
@@ -363,6 +434,8 @@ class LiveSession:
                 sumo.simulationStep()
         except sumo.TraCIException as exc:
             raise SessionError(f"SUMO failed before the ego departed: {exc}") from exc
+        except sumo.FatalTraCIError as exc:
+            raise self._fatal(exc) from None
 
     def _road_network(self, net_file: Path, edges, lane_index: int, route: Polyline) -> LiveNetwork:
         key = (str(net_file), edges, lane_index)
@@ -414,6 +487,8 @@ class LiveSession:
             results = sumo.vehicle.getContextSubscriptionResults(self.ego_id) if not self.ego_lost else {}
         except sumo.TraCIException as exc:
             raise SessionError(f"SUMO failed in {self.scene.key} at step {self.step_count}: {exc}") from exc
+        except sumo.FatalTraCIError as exc:
+            raise self._fatal(exc) from None
         self.sumo_s += _clock() - t0  # SUMO's share of the step: the move, its step, the subscription
         if self.ego_id not in results:
             self.ego_lost = True
@@ -509,10 +584,6 @@ class LiveSession:
         sumo_hit = False
         if self.step_count > 0:
             sumo_hit = any(self.ego_id in (c.collider, c.victim) for c in self._sumo.simulation.getCollisions())
-        elif crash_with == "offroad":
-            # SUMO inserts a vehicle with its front at the lane's start, so its back may hang over the
-            # rounded corner of a junction: where SUMO put the ego is not the agent's doing
-            crash_with = ""
         report = Safety(
             crash=bool(crash_with),
             crash_with=crash_with,

@@ -23,6 +23,16 @@ class LiveError(ValueError):
     """Bad live input: a configuration that is missing or does not parse, an ego that is not there."""
 
 
+class LiveRouteError(LiveError):
+    """A route of the configuration's demand that SUMO cannot build (an unknown edge, two consecutive
+    edges without a connection), found before SUMO is started."""
+
+
+class LiveSumoError(LiveError):
+    """SUMO stopped a live simulation with a fatal error (a vehicle without a valid route, say): the
+    configuration's fault, reported in one line; the session is closed."""
+
+
 def town_config() -> Path:
     """The shipped live scenario's configuration (routes/town.sumocfg)."""
     return config.data_root() / "routes" / config.LIVE_TOWN_CONFIG
@@ -78,6 +88,9 @@ class Demand:
     vehicles: frozenset[str]
     flows: frozenset[str]
     types: frozenset[str]
+    #: The edges of each distinct explicit route a vehicle or flow drives (embedded or named), with the
+    #: first vehicle that drives it and its file: what :func:`hylear_sumo.sim.live.check_routes` checks.
+    routes: tuple[tuple[tuple[str, ...], str, str], ...] = ()
 
     def has_vehicle(self, vid: str) -> bool:
         return vid in self.vehicles or any(vid.startswith(f + ".") for f in self.flows)
@@ -99,20 +112,43 @@ def read_demand(cfg: LiveConfig) -> Demand | None:
 
 def _read_demand(files: tuple[Path, ...]) -> Demand | None:
     vehicles, flows, types = set(), set(), {"DEFAULT_VEHTYPE"}
+    named: dict[str, tuple[str, ...]] = {}
+    driven: dict[tuple[str, ...], tuple[str, str]] = {}
+    references: list[tuple[str, str, str]] = []  # (route id, vehicle, file)
     try:
         for f in files:
-            for _, el in ET.iterparse(f):
-                if el.tag in ("vehicle", "trip") and el.get("id"):
-                    vehicles.add(el.get("id"))
-                elif el.tag == "flow" and el.get("id"):
-                    flows.add(el.get("id"))
-                elif el.tag == "vType" and el.get("id"):
+            owner = embedded = None
+            for event, el in ET.iterparse(f, events=("start", "end")):
+                tag = el.tag
+                if event == "start":
+                    if tag in ("vehicle", "trip", "flow", "person", "personFlow", "container"):
+                        owner, embedded = tag, None
+                    continue
+                if tag == "route" and el.get("edges") is not None:
+                    edges = tuple(el.get("edges").split())
+                    if owner is None and el.get("id"):
+                        named[el.get("id")] = edges
+                    elif owner in ("vehicle", "flow"):
+                        embedded = edges
+                elif tag in ("vehicle", "trip", "flow") and el.get("id"):
+                    vid = el.get("id")
+                    (flows if tag == "flow" else vehicles).add(vid)
+                    if embedded is not None:
+                        driven.setdefault(embedded, (vid, f.name))
+                    elif el.get("route"):
+                        references.append((el.get("route"), vid, f.name))
+                elif tag == "vType" and el.get("id"):
                     types.add(el.get("id"))
-                if el.tag in ("vehicle", "trip", "flow", "person", "personFlow"):
+                if tag in ("vehicle", "trip", "flow", "person", "personFlow", "container"):
+                    owner = None
                     el.clear()  # a city's demand file need not stay in memory
     except (ET.ParseError, OSError):  # compressed or unusual files: SUMO will judge them
         return None
-    return Demand(frozenset(vehicles), frozenset(flows), frozenset(types))
+    for route_id, vid, fname in references:  # a route id SUMO does not know is its to report
+        if route_id in named:
+            driven.setdefault(named[route_id], (vid, fname))
+    routes = tuple((edges, vid, fname) for edges, (vid, fname) in driven.items())
+    return Demand(frozenset(vehicles), frozenset(flows), frozenset(types), routes)
 
 
 @dataclass(frozen=True)
@@ -139,6 +175,17 @@ class LiveScene:
 
     def to_dict(self) -> dict:
         return {"scenario": self.scenario, **asdict(self)}
+
+
+def live_scope(scene_keys) -> str | None:
+    """The head line of a table whose rows are all live episodes (their scene keys start with ``live:``),
+    or None when some are not: a live store is the live split, whatever ``--split`` says."""
+    keys = set(map(str, scene_keys))
+    if not keys or not all(k.startswith(LIVE_PREFIX) for k in keys):
+        return None
+    scenarios = sorted({k.split("/", 1)[0] for k in keys})
+    n, m = len(keys), len(scenarios)
+    return f"live split: {n:,} episode{'s' * (n > 1)} of {m} live scenario{'s' * (m > 1)} ({', '.join(scenarios)})"
 
 
 # --- the GUI ---------------------------------------------------------------------------------------------
