@@ -619,3 +619,19 @@ def test_a_store_of_live_episodes_is_the_live_split_in_the_table_head():
     keys = ["live:town/ego/seed0", "live:town/ego/seed1", "live:city/type=av/seed0"]
     assert live_scope(keys) == "live split: 3 episodes of 2 live scenarios (live:city, live:town)"
     assert live_scope(keys + ["01/v1.25/t10.75"]) is None and live_scope([]) is None
+
+
+def test_the_cts_and_live_sessions_are_both_the_runners_sim_session(live):
+    """The runner types against SimSession (issue 22, item 5); both sessions conform and share one base."""
+    from hylear_sumo.scenarios.scenes import split_scenes
+    from hylear_sumo.sim.base import SessionBase, SimSession
+    from hylear_sumo.sim.session import Session
+
+    live.reset(LiveScene(str(town_config()), "ego", seed=0))
+    assert isinstance(live, SimSession) and isinstance(live, SessionBase) and not live.fixed_actors
+    with Session() as cts:
+        cts.reset(split_scenes("quick")[0])
+        assert isinstance(cts, SimSession) and isinstance(cts, SessionBase) and cts.fixed_actors
+    from hylear_sumo.sim.base import ACTIVE
+
+    assert live not in ACTIVE and not live._started  # one simulation a process: the CTS session took it

@@ -10,33 +10,35 @@ from hylear_sumo.metrics import perceived_risk
 from hylear_sumo.metrics.episode import EpisodeMetrics, episode_metrics
 from hylear_sumo.metrics.trace import Trace
 from hylear_sumo.scenarios.scenes import Scene
+from hylear_sumo.sim.base import SimSession
 from hylear_sumo.sim.context import EpisodeContext
-from hylear_sumo.sim.session import Session
+from hylear_sumo.sim.live_config import LiveScene
 from hylear_sumo.sim.world import WorldState
 
 
 @dataclass
 class EpisodeResult:
-    scene: Scene
+    scene: Scene | LiveScene
     agent: str
     seed: int
     metrics: EpisodeMetrics
     trace: Trace
 
 
-def run_episode(scene: Scene, agent: Agent, session: Session, seed: int = 0) -> EpisodeResult:
-    """Run ``agent`` on ``scene`` until goal, crash or the step limit."""
+def run_episode(scene: Scene | LiveScene, agent: Agent, session: SimSession, seed: int = 0) -> EpisodeResult:
+    """Run ``agent`` on ``scene`` in ``session`` (CTS or live) until goal, crash or the step limit (or,
+    live, until SUMO removes the ego). The trace has per-actor columns where the actors are fixed."""
     state = session.reset(scene)
     context = EpisodeContext.of(session, seed)
     agent.reset(context)
-    trace = Trace(actor_ids=state.actors.ids, static_risk=perceived_risk.static_points(context))
+    actor_ids = state.actors.ids if session.fixed_actors else ()
+    trace = Trace(actor_ids=actor_ids, static_risk=perceived_risk.static_points(context))
     trace = drive(agent, session, state, trace)
     return EpisodeResult(scene=scene, agent=agent.name, seed=seed, metrics=episode_metrics(trace), trace=trace)
 
 
-def drive(agent: Agent, session, state: WorldState, trace: Trace) -> Trace:
-    """The control loop of an episode: observe, decide (timed), step, record, until the session is done.
-    ``session`` is any session with ``step``, ``done`` and ``last_executed_action`` (CTS or live)."""
+def drive(agent: Agent, session: SimSession, state: WorldState, trace: Trace) -> Trace:
+    """The control loop of an episode: observe, decide (timed), step, record, until the session is done."""
     trace.record(state, state.ego.speed, -1, -1, 0.0)
     clock = time.perf_counter
     while not session.done:

@@ -1,8 +1,9 @@
 """Live episodes (docs/live.md): a SUMO scenario with SUMO's own traffic, the ego driven by an agent.
 
 ``run_live_episode`` is :func:`hylear_sumo.runner.episode.run_episode` for a
-:class:`~hylear_sumo.sim.live.LiveSession`: the same agents, the same trace (without per-actor
-columns: the actors near the ego change from step to step) and the same metrics. ``live_tasks`` and
+:class:`~hylear_sumo.sim.live.LiveSession`, with the scene's seed as the agent's: the same agents, the
+same trace (without per-actor columns: the actors near the ego change from step to step) and the same
+metrics. ``live_tasks`` and
 ``execute_live`` are the live suite of ``hylear-sumo bench``: N seeded episodes of a scenario into the
 same results store and the same Table 1.
 """
@@ -10,26 +11,18 @@ same results store and the same Table 1.
 from __future__ import annotations
 
 from hylear_sumo.agents.base import Agent
-from hylear_sumo.metrics import perceived_risk
-from hylear_sumo.metrics.episode import episode_metrics
-from hylear_sumo.metrics.trace import Trace
-from hylear_sumo.runner.episode import EpisodeResult, drive
-from hylear_sumo.sim.context import EpisodeContext
+from hylear_sumo.runner.episode import EpisodeResult, run_episode
+from hylear_sumo.sim.base import SimSession
 from hylear_sumo.sim.live import LiveScene, LiveSession
 
 #: The ``split`` recorded with live bench runs and their episodes.
 LIVE_SPLIT = "live"
 
 
-def run_live_episode(scene: LiveScene, agent: Agent, session: LiveSession, seed: int | None = None) -> EpisodeResult:
+def run_live_episode(scene: LiveScene, agent: Agent, session: SimSession, seed: int | None = None) -> EpisodeResult:
     """Run ``agent`` on the live ``scene`` (its seed is SUMO's and the agent's) until goal, crash or the
     step limit, or until SUMO removes the ego."""
-    seed = scene.seed if seed is None else seed
-    state = session.reset(scene)
-    context = EpisodeContext.of(session, seed)
-    agent.reset(context)
-    trace = drive(agent, session, state, Trace(static_risk=perceived_risk.static_points(context)))
-    return EpisodeResult(scene=scene, agent=agent.name, seed=seed, metrics=episode_metrics(trace), trace=trace)
+    return run_episode(scene, agent, session, scene.seed if seed is None else seed)
 
 
 _live_session: dict = {"session": None}

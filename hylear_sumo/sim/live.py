@@ -34,6 +34,7 @@ from hylear_sumo.geometry import Polyline
 from hylear_sumo.scenarios.catalogue import EgoRoute, Scenario
 from hylear_sumo.sim import safety
 from hylear_sumo.sim import session as session_module
+from hylear_sumo.sim.base import SessionBase
 from hylear_sumo.sim.ego import EgoKinematics
 from hylear_sumo.sim.live_config import (  # noqa: F401 - re-exported
     LIVE_PREFIX,
@@ -48,16 +49,15 @@ from hylear_sumo.sim.live_config import (  # noqa: F401 - re-exported
     read_sumocfg,
     town_config,
 )
-from hylear_sumo.sim.network import OFFROAD, ROAD, SIDEWALK, Network, NetworkError
+from hylear_sumo.sim.network import OFFROAD, Network, NetworkError
 from hylear_sumo.sim.session import SessionError
-from hylear_sumo.sim.world import PEDESTRIAN, VEHICLE, Actors, EgoState, Safety, WorldState
+from hylear_sumo.sim.world import PEDESTRIAN, VEHICLE, Actors, WorldState
 
 libsumo = session_module.libsumo  # imported there with the quiet environment setting
 _tc = libsumo.constants
 _POS, _ANGLE, _SPEED, _LENGTH, _WIDTH = _tc.VAR_POSITION, _tc.VAR_ANGLE, _tc.VAR_SPEED, _tc.VAR_LENGTH, _tc.VAR_WIDTH
 _VEHICLE_VARS = [_POS, _ANGLE, _SPEED, _LENGTH, _WIDTH]
 _PERSON_VARS = [_POS, _ANGLE, _SPEED]
-_EMPTY, _EMPTY_BOOL = np.zeros(0), np.zeros(0, dtype=bool)
 _clock = time.perf_counter
 _EGO_HALF_DIAGONAL = math.hypot(config.EGO_LENGTH / 2.0, config.EGO_WIDTH / 2.0)
 #: The vehicle class whose lanes the ego's route follows (the ego model is a car).
@@ -178,23 +178,21 @@ def merge_options(defaults: tuple[str, ...], extra: tuple[str, ...]) -> list[str
 
 
 # --- the session -----------------------------------------------------------------------------------------
-def _sumo_angle(heading: float) -> float:
-    return 90.0 - math.degrees(heading)
-
-
 @dataclass
 class _LiveWorld:
     network: LiveNetwork
 
 
-class LiveSession:
-    """Runs a SUMO scenario live. ``reset(LiveScene)`` waits for the ego's departure and takes it over;
-    ``step(action, path)`` until ``done`` (goal = end of the ego's route, crash, step limit, or the ego
-    gone from SUMO).
+class LiveSession(SessionBase):
+    """Runs a SUMO scenario live (a :class:`~hylear_sumo.sim.base.SimSession`). ``reset(LiveScene)`` waits
+    for the ego's departure and takes it over; ``step(action, path)`` until ``done`` (goal = end of the
+    ego's route, crash, step limit, or the ego gone from SUMO).
 
     ``reset`` accepts a :class:`LiveScene` (or a seed for the scene given here), so that
-    :func:`hylear_sumo.runner.live.run_live_episode` drives it like the CTS session.
+    :func:`hylear_sumo.runner.episode.run_episode` drives it like the CTS session.
     """
+
+    fixed_actors = False  # SUMO's road users come and go: no per-actor trace columns
 
     def __init__(
         self,
@@ -260,9 +258,7 @@ class LiveSession:
         return args
 
     def _load(self, cfg: LiveConfig, seed: int) -> None:
-        for other in list(session_module._ACTIVE):  # libsumo runs one simulation per process
-            if other is not self:
-                other.close()
+        self._claim_simulation()
         args = self._args(cfg, seed)
         try:
             if not self._started:
@@ -273,8 +269,6 @@ class LiveSession:
         except self._sumo.TraCIException as exc:
             self._started = False
             raise LiveError(f"SUMO could not load {cfg.path.name}: {str(exc).strip()}") from None
-        if self not in session_module._ACTIVE:
-            session_module._ACTIVE.append(self)
 
     def close(self) -> None:
         if self._started:
@@ -284,20 +278,13 @@ class LiveSession:
                 pass
             self._started = False
         self._done = True
-        if self in session_module._ACTIVE:
-            session_module._ACTIVE.remove(self)
+        self._release_simulation()
 
     def _fatal(self, exc: Exception) -> LiveSumoError:
         """SUMO's fatal error (its simulation is gone) as one line; the session is closed."""
         name = Path(self.scene.sumocfg).name if self.scene is not None else "the configuration"
         self.close()
         return LiveSumoError(f"SUMO stopped the simulation of {name}: {str(exc).strip()}")
-
-    def __enter__(self) -> LiveSession:
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()
 
     # --- episodes ----------------------------------------------------------------------------------------
     def reset(self, scene: LiveScene | int | None = None) -> WorldState:
@@ -449,29 +436,16 @@ class LiveSession:
     def world(self) -> _LiveWorld:
         return _LiveWorld(self.network)
 
-    @property
-    def done(self) -> bool:
-        return self._done
-
-    @property
-    def last_executed_action(self) -> int:
-        return self._executed
-
     def executed_action(self, action: int) -> int:
-        return action  # live scenarios have no speed band
+        return int(action)  # live scenarios have no speed band
 
     def step(self, action: int, path: Polyline | None = None) -> WorldState:
         """Advance one step with speed ``action`` (0, 1, 2) along ``path`` (default: the route's lanes)."""
         if self._done:
             raise SessionError("the episode has ended; call reset()")
         sumo = self._sumo
-        self._executed = int(action)
-        accel = config.ACTION_ACCELERATIONS[self._executed]
-        self._prev_pose = (self.ego.x, self.ego.y, self.ego.heading)
-        self._accel, self._steer = self.ego.step(accel, path if path is not None else self.route)
-        e = self.ego
-        half = config.EGO_LENGTH / 2.0
-        fx, fy, angle = e.x + half * math.cos(e.heading), e.y + half * math.sin(e.heading), _sumo_angle(e.heading)
+        self._drive_ego(action, path)
+        fx, fy, angle = self._ego_front()
         t0 = _clock()
         try:  # SUMO maps the ego onto the lanes within a few metres (cheaper than its 100 m default) ...
             sumo.vehicle.moveToXY(
@@ -563,48 +537,15 @@ class LiveSession:
         e = self.ego
         s, lat = self.route.project(e.x, e.y)
         actors = self._actors(results)
-        peds = actors.pedestrians
-        if peds.any():
-            actors.visible[peds] = safety.pedestrian_visibility(e.x, e.y, e.heading, actors)
-            ped = safety.pedestrian_checks(e.x, e.y, e.heading, e.speed, actors.xy[peds], actors.velocity[peds])
-        else:  # what pedestrian_checks gives for none, without its numpy calls
-            ped = safety.PedestrianChecks(_EMPTY, _EMPTY_BOOL, False, _EMPTY)
-        classes = safety.road_classes_under(self.network.road_map, e.x, e.y, e.heading)
-        crash_with = safety.crash_check(e.x, e.y, e.heading, self._within_reach(actors), classes, ped_hit=ped.hit)
-        if not crash_with and self.step_count > 0:  # a contact between samples; SUMO's road users moved
-            prev_xy = actors.xy - actors.velocity * config.STEP_LENGTH  # with their reported velocity
-            crash_with = safety.swept_crash(
-                self._prev_pose,
-                (e.x, e.y, e.heading),
-                actors,
-                prev_xy,
-                actors.heading,
-                ped_clearance=ped.clearance if peds.any() else None,
-            )
-        sumo_hit = False
-        if self.step_count > 0:
-            sumo_hit = any(self.ego_id in (c.collider, c.victim) for c in self._sumo.simulation.getCollisions())
-        report = Safety(
-            crash=bool(crash_with),
-            crash_with=crash_with,
-            near_miss=not crash_with and ped.near_miss,
-            ped_distance=ped.clearance,
-            ped_ttc=ped.ttc,
-            on_sidewalk=bool((classes == SIDEWALK).any()),
-            in_oncoming=lat < -(self._lane_width - config.EGO_WIDTH / 2.0) and bool((classes == ROAD).any()),
-            sumo_collision=sumo_hit,
-        )
-        goal = not crash_with and math.hypot(e.x - self.goal_xy[0], e.y - self.goal_xy[1]) <= config.GOAL_TOLERANCE
-        ego_state = EgoState(e.x, e.y, e.heading, e.speed, self._accel, self._steer, s, lat)
-        return WorldState(
-            step=self.step_count,
-            time=self.time,
-            ego=ego_state,
-            actors=actors,
-            route=self.route,
-            goal_s=self.goal_s,
-            start_s=self.start_s,
-            triggered=False,
-            safety=report,
-            goal=goal,
+        return self._checked_state(
+            actors,
+            s,
+            lat,
+            self.network.road_map,
+            self._lane_width,
+            actors.xy - actors.velocity * config.STEP_LENGTH,  # SUMO's road users moved back along
+            actors.heading,  # their reported velocity, for the check between samples
+            self._sumo_collision(self._sumo, self.ego_id),
+            False,
+            crash_candidates=self._within_reach(actors),
         )

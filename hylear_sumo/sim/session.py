@@ -13,7 +13,6 @@ restarted, and only a change of layout reloads the network (``simulation.load``)
 
 from __future__ import annotations
 
-import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -25,15 +24,15 @@ from hylear_sumo.geometry import Polyline
 from hylear_sumo.scenarios.catalogue import Scenario, get_scenario
 from hylear_sumo.scenarios.scenes import Scene
 from hylear_sumo.scenarios.scripts import ScriptedActors
-from hylear_sumo.sim import safety
+from hylear_sumo.sim.base import ACTIVE, SessionBase, front_bumper, sumo_angle
 from hylear_sumo.sim.ego import EgoKinematics
-from hylear_sumo.sim.network import ROAD, SIDEWALK, Network, net_file
-from hylear_sumo.sim.world import PEDESTRIAN, VEHICLE, Actors, EgoState, Safety, WorldState
+from hylear_sumo.sim.network import Network, net_file
+from hylear_sumo.sim.world import PEDESTRIAN, VEHICLE, Actors, WorldState
 
 os.environ.setdefault("LIBSUMO_AS_TRACI", "quiet")  # silences libsumo's pyarrow version notice
 import libsumo  # noqa: E402
 
-_ACTIVE: list[Session] = []
+_ACTIVE = ACTIVE  # the sessions holding this process's simulation (sim.base; the envs check it)
 
 
 class SessionError(RuntimeError):
@@ -92,19 +91,15 @@ class LayoutWorld:
         return self.routes[key]
 
 
-def _sumo_angle(heading: float) -> float:
-    return 90.0 - math.degrees(heading)
-
-
-class Session:
-    """Runs scenes on libsumo. ``reset(scene)`` then ``step(action, path)`` until the episode ends."""
+class Session(SessionBase):
+    """Runs scenes on libsumo. ``reset(scene)`` then ``step(action, path)`` until the episode ends
+    (a :class:`~hylear_sumo.sim.base.SimSession`)."""
 
     def __init__(self, fcd_file: Path | None = None, log_file: Path | None = None, seed: int = 0) -> None:
         """``seed``: SUMO's, a whole number in [0, ``config.SEED_MAX``] (``ValueError`` otherwise)."""
         if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed <= config.SEED_MAX:
             raise ValueError(f"a SUMO seed is a whole number in [0, {config.SEED_MAX}], got {seed!r}")
-        for other in list(_ACTIVE):  # libsumo runs one simulation per process
-            other.close()
+        self._claim_simulation()
         self.fcd_file = fcd_file
         self.log_file = log_file
         self.seed = int(seed)
@@ -116,7 +111,6 @@ class Session:
         self._episode = 0
         self.scenario: Scenario | None = None
         self.scene: Scene | None = None
-        _ACTIVE.append(self)
 
     # --- life cycle ------------------------------------------------------------------------------------
     def _load_layout(self, layout: str) -> None:
@@ -143,14 +137,7 @@ class Session:
         self.layout = None
         self._sumo_ids = []
         self._person_ids = []
-        if self in _ACTIVE:
-            _ACTIVE.remove(self)
-
-    def __enter__(self) -> Session:
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()
+        self._release_simulation()
 
     @property
     def world(self) -> LayoutWorld:
@@ -160,10 +147,8 @@ class Session:
     # --- episodes --------------------------------------------------------------------------------------
     def reset(self, scene: Scene) -> WorldState:
         scenario = get_scenario(scene.scenario)
-        if self not in _ACTIVE:  # another Session took libsumo over: take it back
-            for other in list(_ACTIVE):
-                other.close()
-            _ACTIVE.append(self)
+        if self not in ACTIVE:  # another session took libsumo over: take it back
+            self._claim_simulation()
         if scenario.layout != self.layout:
             self._load_layout(scenario.layout)
         else:
@@ -190,6 +175,7 @@ class Session:
         self._length = np.array([2 * config.PEDESTRIAN_RADIUS] * n_ped + [config.CAR_LENGTH] * len(self.actors.cars))
         self._width = np.array([2 * config.PEDESTRIAN_RADIUS] * n_ped + [config.CAR_WIDTH] * len(self.actors.cars))
         self._xy, self._heading = self.actors.poses()
+        self._prev_xy, self._prev_heading = self._xy, self._heading
         self._velocity = np.zeros_like(self._xy)
         self._moving = np.array([True] * n_ped + [c.spec.role != "parked" for c in self.actors.cars])
         self._insert_actors()
@@ -285,18 +271,8 @@ class Session:
 
     def _push(self, all_actors: bool = False) -> None:
         """Mirror the project's poses into SUMO (vehicles by their front bumper, as SUMO places them)."""
-        e = self.ego
-        half = config.EGO_LENGTH / 2.0
-        ego_id = self._sumo_ids[0]
-        libsumo.vehicle.moveToXY(
-            ego_id,
-            "",
-            -1,
-            e.x + half * math.cos(e.heading),
-            e.y + half * math.sin(e.heading),
-            _sumo_angle(e.heading),
-            keepRoute=2,
-        )
+        fx, fy, angle = self._ego_front()
+        libsumo.vehicle.moveToXY(self._sumo_ids[0], "", -1, fx, fy, angle, keepRoute=2)
         persons = self._person_set
         for sumo_id, idx in self._mirror:
             if not (all_actors or self._moving[idx]):
@@ -304,22 +280,17 @@ class Session:
             x, y = self._xy[idx]
             h = self._heading[idx]
             if sumo_id in persons:  # a person is placed by its centre
-                libsumo.person.moveToXY(sumo_id, "", x, y, _sumo_angle(h), keepRoute=2)
+                libsumo.person.moveToXY(sumo_id, "", x, y, sumo_angle(h), keepRoute=2)
                 continue
-            half = self._length[idx] / 2.0
-            libsumo.vehicle.moveToXY(
-                sumo_id, "", -1, x + half * math.cos(h), y + half * math.sin(h), _sumo_angle(h), keepRoute=2
-            )
+            fx, fy, angle = front_bumper(x, y, h, self._length[idx])
+            libsumo.vehicle.moveToXY(sumo_id, "", -1, fx, fy, angle, keepRoute=2)
 
     def step(self, action: int, path: Polyline | None = None) -> WorldState:
         """Advance one step with speed ``action`` (0, 1, 2) along ``path`` (default: the lane)."""
         if self._done:
             raise SessionError("the episode has ended; call reset()")
-        self._executed = self.executed_action(action)
-        accel = config.ACTION_ACCELERATIONS[self._executed]
-        self._prev_pose = (self.ego.x, self.ego.y, self.ego.heading)
         self._prev_heading = self._heading
-        self._accel, self._steer = self.ego.step(accel, path if path is not None else self.route)
+        self._drive_ego(action, path)
         prev = self._prev_xy = self._xy
         ego_s, ego_lat = self.route.project(self.ego.x, self.ego.y)
         self.actors.step(ego_s, config.STEP_LENGTH)
@@ -348,17 +319,11 @@ class Session:
             return 2
         return action
 
-    @property
-    def done(self) -> bool:
-        return self._done
-
     def _state(self, s: float | None = None, lat: float | None = None) -> WorldState:
         """The world as it is now; ``s`` and ``lat`` are the ego's route frame when already known."""
         e = self.ego
         if s is None or lat is None:
             s, lat = self.route.project(e.x, e.y)
-        peds = self._kind == PEDESTRIAN
-        visible = np.ones(len(self._ids), dtype=bool)
         actors = Actors(
             ids=self._ids,
             roles=self._roles,
@@ -368,51 +333,16 @@ class Session:
             velocity=self._velocity,
             length=self._length,
             width=self._width,
-            visible=visible,
+            visible=np.ones(len(self._ids), dtype=bool),
         )
-        if peds.any():
-            visible[peds] = safety.pedestrian_visibility(e.x, e.y, e.heading, actors)
-        ped = safety.pedestrian_checks(e.x, e.y, e.heading, e.speed, self._xy[peds], self._velocity[peds])
-        classes = safety.road_classes_under(self.world.network.road_map, e.x, e.y, e.heading)
-        crash_with = safety.crash_check(e.x, e.y, e.heading, actors, classes, ped_hit=ped.hit)
-        if not crash_with and self.step_count > 0:  # a contact between the last sample and this one
-            crash_with = safety.swept_crash(
-                self._prev_pose,
-                (e.x, e.y, e.heading),
-                actors,
-                self._prev_xy,
-                self._prev_heading,
-                ped_clearance=ped.clearance,
-            )
-        sumo_hit = False
-        if self.step_count > 0:
-            ego_id = self._sumo_ids[0]
-            sumo_hit = any(ego_id in (c.collider, c.victim) for c in libsumo.simulation.getCollisions())
-        report = Safety(
-            crash=bool(crash_with),
-            crash_with=crash_with,
-            near_miss=not crash_with and ped.near_miss,
-            ped_distance=ped.clearance,
-            ped_ttc=ped.ttc,
-            on_sidewalk=bool((classes == SIDEWALK).any()),
-            in_oncoming=lat < -(config.LANE_WIDTH - config.EGO_WIDTH / 2.0) and bool((classes == ROAD).any()),
-            sumo_collision=sumo_hit,
+        return self._checked_state(
+            actors,
+            s,
+            lat,
+            self.world.network.road_map,
+            config.LANE_WIDTH,
+            self._prev_xy,
+            self._prev_heading,
+            self._sumo_collision(libsumo, self._sumo_ids[0]),
+            self.actors.any_triggered(),
         )
-        goal = not crash_with and math.hypot(e.x - self.goal_xy[0], e.y - self.goal_xy[1]) <= config.GOAL_TOLERANCE
-        ego_state = EgoState(e.x, e.y, e.heading, e.speed, self._accel, self._steer, s, lat)
-        return WorldState(
-            step=self.step_count,
-            time=self.time,
-            ego=ego_state,
-            actors=actors,
-            route=self.route,
-            goal_s=self.goal_s,
-            start_s=self.start_s,
-            triggered=self.actors.any_triggered(),
-            safety=report,
-            goal=goal,
-        )
-
-    @property
-    def last_executed_action(self) -> int:
-        return self._executed
