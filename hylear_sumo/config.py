@@ -104,6 +104,10 @@ JERK_COMFORT_BOUND = 4.13  # m/s^3, nuPlan's longitudinal-jerk bound
 #: Contacts between two samples (``sim.safety.swept_crash``): where footprints come within what they
 #: can move in a step, the step is sub-sampled so that no point of either moves more than this (m).
 SWEEP_RESOLUTION = 0.02
+#: Metres added to the reach of the distance pre-filters that skip the exact footprint, sweep and
+#: line-of-sight checks where nothing can be near: any positive value gives the same results (it only
+#: absorbs rounding between the pre-filter's and the check's arithmetic).
+CHECK_PREFILTER_MARGIN = 0.01
 RISK_ACCEPTABLE = 0.1
 SI_CRASH_LIMIT = 5.0  # % per scenario
 SI_NEAR_MISS_LIMIT = 10.0  # %

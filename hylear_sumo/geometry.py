@@ -167,18 +167,21 @@ def segments_hit_boxes(p0: np.ndarray, p1: np.ndarray, boxes: np.ndarray) -> np.
 
 
 def ray_box_entry_time(rel_x, rel_y, vel_x, vel_y, half_length: float, half_width: float) -> np.ndarray:
-    """First time t >= 0 at which points p + v t (in a box's frame) enter the box; inf if never."""
-    rel_x, rel_y = np.asarray(rel_x, dtype=float), np.asarray(rel_y, dtype=float)
-    vel_x, vel_y = np.asarray(vel_x, dtype=float), np.asarray(vel_y, dtype=float)
-    t0 = np.zeros_like(rel_x)
-    t1 = np.full_like(rel_x, np.inf)
-    for a, d, half in ((rel_x, vel_x, half_length), (rel_y, vel_y, half_width)):
-        with np.errstate(divide="ignore", invalid="ignore"):
-            ta = (-half - a) / d
-            tb = (half - a) / d
-        inside = np.abs(a) <= half
-        lo = np.where(d == 0.0, np.where(inside, 0.0, np.inf), np.minimum(ta, tb))
-        hi = np.where(d == 0.0, np.where(inside, np.inf, -np.inf), np.maximum(ta, tb))
-        t0 = np.maximum(t0, lo)
-        t1 = np.minimum(t1, hi)
+    """First time t >= 0 at which points p + v t (in a box's frame) enter the box; inf if never.
+
+    Slab clipping along both axes at once (rows 0 and 1 of the stacked arrays): the entry is the latest
+    slab entry (and not before 0), the exit the earliest slab exit.
+    """
+    a = np.array([rel_x, rel_y], dtype=float)
+    d = np.array([vel_x, vel_y], dtype=float)
+    half = np.array([half_length, half_width], dtype=float).reshape((2,) + (1,) * (a.ndim - 1))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ta = (-half - a) / d
+        tb = (half - a) / d
+    inside = np.abs(a) <= half
+    still = d == 0.0
+    lo = np.where(still, np.where(inside, 0.0, np.inf), np.minimum(ta, tb))
+    hi = np.where(still, np.where(inside, np.inf, -np.inf), np.maximum(ta, tb))
+    t0 = np.maximum(0.0, lo.max(axis=0))
+    t1 = hi.min(axis=0)
     return np.where(t0 <= t1, t0, np.inf)

@@ -9,7 +9,9 @@ departs at 40 s along the middle row, then drives the ego with the ``constant`` 
 on through crashes (the session's ``end_on_crash=False``), the flags still computed; then, from a
 fresh reset, as many bare ``simulationStep`` calls (the ego standing, the subscriptions on). The best
 of ``repeats`` interleaved rounds of each is reported, with the steps per second of every round, the
-actors in the network and within the subscription radius.
+actors in the network and within the subscription radius, and the env's share of bare SUMO's rate both
+per second of wall-clock and per second of the process's CPU time (on a shared machine the wall-clock
+rates move with the other load, the CPU-time ones much less).
 """
 
 from __future__ import annotations
@@ -116,6 +118,7 @@ def _episode_round(session: LiveSession, cfg: Path, steps: int) -> dict:
     clock = time.perf_counter
     done = 0
     session.sumo_s = 0.0
+    cpu0 = time.process_time()
     t0 = clock()
     while done < steps and not session.done:
         t1 = clock()
@@ -126,10 +129,12 @@ def _episode_round(session: LiveSession, cfg: Path, steps: int) -> dict:
         trace.record(state, speed_before, decision.action, session.last_executed_action, exec_ms, decision.info)
         done += 1
     wall = clock() - t0
+    cpu = time.process_time() - cpu0
     in_network.append(_count_in_network(sumo))
     return {
         "steps": done,
         "wall": wall,
+        "cpu": cpu,
         "sumo_s": session.sumo_s,
         "in_network": in_network,
         "crashes": int(np.sum(trace.crash)),
@@ -138,15 +143,17 @@ def _episode_round(session: LiveSession, cfg: Path, steps: int) -> dict:
     }
 
 
-def _bare_round(session: LiveSession, cfg: Path, steps: int) -> float:
-    """Bare ``simulationStep`` calls per second from the same start (the ego taken over, standing,
-    the subscriptions on)."""
+def _bare_round(session: LiveSession, cfg: Path, steps: int) -> tuple[float, float]:
+    """Bare ``simulationStep`` calls per second of wall-clock and of CPU time from the same start (the
+    ego taken over, standing, the subscriptions on)."""
     session.reset(LiveScene(str(cfg), "ego", seed=PERF_SEED))
     sumo = session._sumo
+    cpu0 = time.process_time()
     t0 = time.perf_counter()
     for _ in range(steps):
         sumo.simulationStep()
-    return steps / (time.perf_counter() - t0)
+    wall, cpu = time.perf_counter() - t0, time.process_time() - cpu0
+    return steps / wall, steps / max(cpu, 1e-9)
 
 
 def measure_one(cfg: Path, steps: int, sumo_options: tuple[str, ...] = (), repeats: int = 3) -> dict:
@@ -158,6 +165,10 @@ def measure_one(cfg: Path, steps: int, sumo_options: tuple[str, ...] = (), repea
             bares.append(_bare_round(session, cfg, steps))
     best = min(drives, key=lambda d: d["wall"] / d["steps"])
     in_radius = best["in_radius"]
+    env_rate = best["steps"] / best["wall"]
+    bare_rate = max(b[0] for b in bares)
+    env_cpu = max(d["steps"] / max(d["cpu"], 1e-9) for d in drives)
+    bare_cpu = max(b[1] for b in bares)
     return {
         "steps": best["steps"],
         "env_steps_per_s": round(best["steps"] / best["wall"], 1),
@@ -171,7 +182,12 @@ def measure_one(cfg: Path, steps: int, sumo_options: tuple[str, ...] = (), repea
         "in_radius_max": int(max(in_radius, default=0)),
         "crash_steps": best["crashes"],
         "reset_s": round(min(d["reset_s"] for d in drives), 2),
-        "bare_sumo_steps_per_s": round(max(bares), 1),
+        "bare_sumo_steps_per_s": round(bare_rate, 1),
+        "share_of_bare": round(env_rate / bare_rate, 3),
+        # the same per second of this process's CPU time: what the machine's other load does not move
+        "env_cpu_steps_per_s": round(env_cpu, 1),
+        "bare_sumo_cpu_steps_per_s": round(bare_cpu, 1),
+        "share_of_bare_cpu": round(env_cpu / bare_cpu, 3),
     }
 
 
@@ -207,14 +223,15 @@ def format_live(result: dict) -> str:
     lines = [
         f"perf live: constant agent, {result['town']}, subscription radius {result['radius_m']:g} m{extra}",
         "| actors | in network (start / end) | within radius (mean / max) | env steps/s | ms/step "
-        "| of which SUMO / project | bare SUMO steps/s | crash steps |",
-        "|---|---|---|---|---|---|---|---|",
+        "| of which SUMO / project | bare SUMO steps/s | env / bare (wall) | env / bare (CPU) | crash steps |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in result["rows"]:
         lines.append(
             f"| {r['actors']} | {r['actors_in_network_start']} / {r['actors_in_network_end']} "
             f"| {r['in_radius_mean']} / {r['in_radius_max']} | {r['env_steps_per_s']:,.0f} "
             f"| {r['step_ms']:.3f} | {r['sumo_ms']:.3f} / {r['project_ms']:.3f} "
-            f"| {r['bare_sumo_steps_per_s']:,.0f} | {r['crash_steps']} |"
+            f"| {r['bare_sumo_steps_per_s']:,.0f} | {r['share_of_bare']:.0%} | {r['share_of_bare_cpu']:.0%} "
+            f"| {r['crash_steps']} |"
         )
     return "\n".join(lines)

@@ -157,33 +157,35 @@ class SessionBase:
         prev_heading: np.ndarray,
         sumo_collision: bool,
         triggered: bool,
-        crash_candidates: Actors | None = None,
+        crash_vehicles: np.ndarray | None = None,
+        sweep: bool = True,
     ) -> WorldState:
         """The world now, with the project's checks on the ego's footprint (hylear_sumo.sim.safety).
 
         Sets the pedestrians' line-of-sight flags in ``actors.visible``. ``prev_xy`` and ``prev_heading``
-        are the actors' poses at the last sample (for the check between samples); ``crash_candidates``
-        the actors the sample's crash check needs (those within reach; default all); ``lane_width`` the
-        ego lane's, for the oncoming-lane flag.
+        are the actors' poses at the last sample (for the check between samples); ``lane_width`` the ego
+        lane's, for the oncoming-lane flag. Pre-filters a session may give, which skip only what cannot
+        change a result: ``crash_vehicles``, a mask of the vehicles that can touch the footprint now
+        (default all); ``sweep=False`` where no actor can have come near the ego between the samples.
         """
         e = self.ego
         peds = actors.pedestrians
-        if peds.any():
+        any_peds = bool(peds.any())
+        if any_peds:
             actors.visible[peds] = safety.pedestrian_visibility(e.x, e.y, e.heading, actors)
             ped = safety.pedestrian_checks(e.x, e.y, e.heading, e.speed, actors.xy[peds], actors.velocity[peds])
         else:  # what pedestrian_checks gives for none, without its numpy calls
             ped = _NO_PEDESTRIANS
         classes = safety.road_classes_under(road_map, e.x, e.y, e.heading)
-        candidates = actors if crash_candidates is None else crash_candidates
-        crash_with = safety.crash_check(e.x, e.y, e.heading, candidates, classes, ped_hit=ped.hit)
-        if not crash_with and self.step_count > 0:  # a contact between the last sample and this one
+        crash_with = safety.crash_check(e.x, e.y, e.heading, actors, classes, ped_hit=ped.hit, vehicles=crash_vehicles)
+        if not crash_with and sweep and self.step_count > 0:  # a contact between the last sample and this one
             crash_with = safety.swept_crash(
                 self._prev_pose,
                 (e.x, e.y, e.heading),
                 actors,
                 prev_xy,
                 prev_heading,
-                ped_clearance=ped.clearance if peds.any() else None,
+                ped_clearance=ped.clearance if any_peds else None,
             )
         report = Safety(
             crash=bool(crash_with),

@@ -475,12 +475,26 @@ class LiveSession(SessionBase):
         return state
 
     # --- the world as SUMO hands it back ---------------------------------------------------------------
-    def _actors(self, results: dict) -> Actors:
+    def _actors(self, results: dict) -> tuple[Actors, np.ndarray, bool]:
         """The road users of the subscription results, in SUMO's order (plain Python per actor: there
-        are a few dozen at most, and numpy's call overhead would dominate)."""
-        ids, kind, xy, heading, velocity, length, width = [], [], [], [], [], [], []
+        are a few dozen at most, and numpy's call overhead would dominate), with the pre-filters of the
+        checks (:meth:`SessionBase._checked_state`): the mask of the vehicles whose footprint could touch
+        the ego's now (centres closer than the two half-diagonals), and whether any actor could have come
+        near it since the last sample (its move and the ego's within their gap)."""
+        ids, kind, xy, heading, velocity, length, width, reach = [], [], [], [], [], [], [], []
         ego, disc = self.ego_id, 2 * config.PEDESTRIAN_RADIUS
-        cos, sin, rad = math.cos, math.sin, math.radians
+        cos, sin, rad, hypot = math.cos, math.sin, math.radians, math.hypot
+        e = self.ego
+        ex, ey = e.x, e.y
+        margin = config.CHECK_PREFILTER_MARGIN
+        if self.step_count > 0:  # what the ego's footprint moved in the step (safety.swept_crash)
+            px, py, ph = self._prev_pose
+            turn = abs((e.heading - ph + math.pi) % (2 * math.pi) - math.pi)
+            sweep_reach = hypot(ex - px, ey - py) + turn * _EGO_HALF_DIAGONAL + config.SWEEP_RESOLUTION + margin
+        else:
+            sweep_reach = -math.inf
+        ped_reach = hypot(disc / 2.0, disc / 2.0)
+        sweep = False
         for oid, v in results.items():
             if oid == ego:
                 continue
@@ -493,11 +507,17 @@ class LiveSession(SessionBase):
                 kind.append(PEDESTRIAN)
                 length.append(disc)
                 width.append(disc)
+                r = ped_reach
             else:  # a vehicle, placed by SUMO by its front bumper
+                wd = v[_WIDTH]
                 kind.append(VEHICLE)
                 length.append(ln)
-                width.append(v[_WIDTH])
+                width.append(wd)
                 x, y = x - 0.5 * ln * c, y - 0.5 * ln * s
+                r = hypot(ln / 2.0, wd / 2.0)
+            gap = hypot(x - ex, y - ey) - _EGO_HALF_DIAGONAL - r
+            reach.append(gap <= margin)
+            sweep = sweep or gap <= sweep_reach + abs(speed) * config.STEP_LENGTH
             ids.append(oid)
             xy.append((x, y))
             heading.append(h)
@@ -506,14 +526,16 @@ class LiveSession(SessionBase):
         self.in_radius.append(n)
         if n == 0:
             z = np.zeros(0)
-            return Actors(
+            empty = Actors(
                 (), (), np.zeros(0, dtype=np.int8), np.zeros((0, 2)), z, np.zeros((0, 2)), z, z, np.zeros(0, dtype=bool)
             )
+            return empty, np.zeros(0, dtype=bool), False
         roles = tuple("pedestrian" if k == PEDESTRIAN else "vehicle" for k in kind)
-        return Actors(
+        kinds = np.array(kind, dtype=np.int8)
+        actors = Actors(
             tuple(ids),
             roles,
-            np.array(kind, dtype=np.int8),
+            kinds,
             np.array(xy),
             np.array(heading),
             np.array(velocity),
@@ -521,22 +543,12 @@ class LiveSession(SessionBase):
             np.array(width, dtype=float),
             np.ones(n, dtype=bool),
         )
-
-    def _within_reach(self, actors: Actors) -> Actors:
-        """The pedestrians and the vehicles whose footprint could touch the ego's (centres closer than
-        the two half-diagonals): the crash check's answer on them is its answer on all, at less cost."""
-        veh = actors.vehicles
-        if not veh.any():
-            return actors
-        d = np.hypot(actors.xy[:, 0] - self.ego.x, actors.xy[:, 1] - self.ego.y)
-        reach = np.hypot(actors.length / 2.0, actors.width / 2.0) + _EGO_HALF_DIAGONAL
-        keep = actors.pedestrians | (d <= reach)
-        return actors if keep.all() else actors.subset(keep)
+        return actors, (kinds == VEHICLE) & np.array(reach), sweep
 
     def _state(self, results: dict) -> WorldState:
         e = self.ego
         s, lat = self.route.project(e.x, e.y)
-        actors = self._actors(results)
+        actors, within_reach, sweep = self._actors(results)
         return self._checked_state(
             actors,
             s,
@@ -547,5 +559,6 @@ class LiveSession(SessionBase):
             actors.heading,  # their reported velocity, for the check between samples
             self._sumo_collision(self._sumo, self.ego_id),
             False,
-            crash_candidates=self._within_reach(actors),
+            crash_vehicles=within_reach,
+            sweep=sweep,
         )

@@ -125,6 +125,15 @@ class RoadMap:
         out[inside] = self.classes[row[inside], col[inside]]
         return out
 
+    def lookup_points(self, points: np.ndarray) -> np.ndarray:
+        """:meth:`lookup` of an (n, 2) array of points, in fewer array operations (the per-step footprint)."""
+        cells = np.floor((points - self.origin) / self.resolution).astype(np.int64)  # (n, 2): column, row
+        ny, nx = self.classes.shape
+        inside = ((cells >= 0) & (cells < (nx, ny))).all(axis=1)
+        out = np.zeros(len(points), dtype=np.uint8)
+        out[inside] = self.classes[cells[inside, 1], cells[inside, 0]]
+        return out
+
 
 class Network:
     """A layout's lanes (through sumolib) and the helpers built on them."""

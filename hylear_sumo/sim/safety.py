@@ -56,8 +56,7 @@ def footprint_samples(x: float, y: float, heading: float) -> np.ndarray:
 
 
 def road_classes_under(road: RoadMap, x: float, y: float, heading: float) -> np.ndarray:
-    pts = footprint_samples(x, y, heading)
-    return road.lookup(pts[:, 0], pts[:, 1])
+    return road.lookup_points(footprint_samples(x, y, heading))
 
 
 def vehicle_boxes(actors: Actors) -> np.ndarray:
@@ -67,12 +66,19 @@ def vehicle_boxes(actors: Actors) -> np.ndarray:
 
 
 def crash_check(
-    x: float, y: float, heading: float, actors: Actors, road_classes: np.ndarray, ped_hit: np.ndarray | None = None
+    x: float,
+    y: float,
+    heading: float,
+    actors: Actors,
+    road_classes: np.ndarray,
+    ped_hit: np.ndarray | None = None,
+    vehicles: np.ndarray | None = None,
 ) -> str:
     """The id of what the ego footprint hits ("offroad" for leaving road and sidewalk), or "".
 
     ``road_classes`` are the road-raster classes under the footprint outline; ``ped_hit`` the
-    pedestrian overlaps when :func:`pedestrian_checks` already has them.
+    pedestrian overlaps when :func:`pedestrian_checks` already has them; ``vehicles`` a mask of the
+    vehicles that can touch the footprint at all (default: every vehicle), the others left unchecked.
     """
     peds = actors.pedestrians
     if peds.any():
@@ -81,7 +87,7 @@ def crash_check(
         hit = np.flatnonzero(ped_hit)
         if hit.size:
             return actors.ids[np.flatnonzero(peds)[hit[0]]]
-    veh = actors.vehicles
+    veh = actors.vehicles if vehicles is None else vehicles
     if veh.any():
         corners = box_corners(
             actors.xy[veh, 0], actors.xy[veh, 1], actors.heading[veh], actors.length[veh], actors.width[veh]
@@ -301,10 +307,34 @@ def pedestrian_visibility(x: float, y: float, heading: float, actors: Actors) ->
     ex, ey = driver_eye(x, y, heading)
     centres = actors.xy[peds]
     in_range = np.hypot(centres[:, 0] - ex, centres[:, 1] - ey) <= config.VISIBILITY_RANGE
-    boxes = vehicle_boxes(actors)
-    if boxes.shape[0] == 0:
+    veh = actors.vehicles
+    if not (veh.any() and in_range.any()):
         return in_range
-    targets = (centres[:, None, :] + config.PEDESTRIAN_RADIUS * _RIM[None, :, :]).reshape(-1, 2)
+    # only a box that comes within a disc's radius of the sight line to its centre can block a line to
+    # its rim: the exact test runs for the pedestrians in range with such a box, against those boxes
+    near = _boxes_near_sight_lines(ex, ey, centres, actors.xy[veh], actors.length[veh], actors.width[veh])
+    near &= in_range[:, None]
+    looked = np.flatnonzero(near.any(axis=1))
+    if looked.size == 0:
+        return in_range
+    boxes = vehicle_boxes(actors)[near[looked].any(axis=0)]
+    targets = (centres[looked, None, :] + config.PEDESTRIAN_RADIUS * _RIM[None, :, :]).reshape(-1, 2)
     eye = np.broadcast_to(np.array([ex, ey]), targets.shape)
-    blocked = segments_hit_boxes(eye, targets, boxes).reshape(len(peds), len(_RIM))
-    return in_range & ~blocked.all(axis=1)
+    blocked = segments_hit_boxes(eye, targets, boxes).reshape(looked.size, len(_RIM))
+    visible = in_range.copy()
+    visible[looked] &= ~blocked.all(axis=1)
+    return visible
+
+
+def _boxes_near_sight_lines(
+    ex: float, ey: float, centres: np.ndarray, box_xy: np.ndarray, length: np.ndarray, width: np.ndarray
+) -> np.ndarray:
+    """(pedestrians, boxes): whether the box's circumscribed disc comes within a pedestrian's radius (and
+    the pre-filter margin) of the segment from the eye to the pedestrian's centre."""
+    dx, dy = centres[:, 0:1] - ex, centres[:, 1:2] - ey  # (p, 1)
+    bx, by = box_xy[None, :, 0] - ex, box_xy[None, :, 1] - ey  # (1, b)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.clip((bx * dx + by * dy) / (dx * dx + dy * dy), 0.0, 1.0)
+    t = np.where(np.isfinite(t), t, 0.0)
+    gap = np.hypot(bx - t * dx, by - t * dy) - 0.5 * np.hypot(length, width)[None, :]
+    return gap <= config.PEDESTRIAN_RADIUS + config.CHECK_PREFILTER_MARGIN

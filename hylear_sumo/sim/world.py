@@ -11,6 +11,11 @@ from hylear_sumo.geometry import Polyline
 PEDESTRIAN, VEHICLE = 0, 1
 
 
+def _read_only(mask: np.ndarray) -> np.ndarray:
+    mask.flags.writeable = False
+    return mask
+
+
 @dataclass(frozen=True)
 class EgoState:
     x: float  # footprint centre
@@ -42,11 +47,18 @@ class Actors:
 
     @property
     def pedestrians(self) -> np.ndarray:
-        return self.kind == PEDESTRIAN
+        """Mask of the pedestrians, computed once (read-only: every check of a step asks for it)."""
+        mask = self.__dict__.get("_pedestrians")
+        if mask is None:  # a cache beside the frozen fields (functools.cached_property locks on 3.11)
+            mask = self.__dict__["_pedestrians"] = _read_only(self.kind == PEDESTRIAN)
+        return mask
 
     @property
     def vehicles(self) -> np.ndarray:
-        return self.kind == VEHICLE
+        mask = self.__dict__.get("_vehicles")
+        if mask is None:
+            mask = self.__dict__["_vehicles"] = _read_only(self.kind == VEHICLE)
+        return mask
 
     def subset(self, mask: np.ndarray) -> Actors:
         idx = np.flatnonzero(mask)
@@ -91,5 +103,7 @@ class WorldState:
     goal: bool
 
     def observed(self) -> WorldState:
-        """What the agent may see: every vehicle, and the pedestrians in line of sight."""
-        return replace(self, actors=self.actors.subset(self.actors.vehicles | self.actors.visible))
+        """What the agent may see: every vehicle, and the pedestrians in line of sight (the state itself
+        where nothing is hidden)."""
+        seen = self.actors.vehicles | self.actors.visible
+        return self if seen.all() else replace(self, actors=self.actors.subset(seen))
