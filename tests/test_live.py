@@ -635,3 +635,67 @@ def test_the_cts_and_live_sessions_are_both_the_runners_sim_session(live):
     from hylear_sumo.sim.base import ACTIVE
 
     assert live not in ACTIVE and not live._started  # one simulation a process: the CTS session took it
+
+
+def test_the_checks_pre_filters_give_the_plain_checks_answers():
+    """Issue 20 item 5: pedestrian_visibility tests only the sight lines a box can come near, and
+    ray_box_entry_time clips both slabs at once; on random scenes both answer exactly as the plain
+    definitions (every pedestrian's rim against every box; one slab after the other)."""
+    from hylear_sumo.geometry import ray_box_entry_time, segments_hit_boxes
+    from hylear_sumo.sim import safety
+    from hylear_sumo.sim.world import Actors
+
+    def plain_visibility(x, y, heading, actors):
+        peds = np.flatnonzero(actors.pedestrians)
+        ex, ey = safety.driver_eye(x, y, heading)
+        centres = actors.xy[peds]
+        in_range = np.hypot(centres[:, 0] - ex, centres[:, 1] - ey) <= config.VISIBILITY_RANGE
+        boxes = safety.vehicle_boxes(actors)
+        if boxes.shape[0] == 0:
+            return in_range
+        targets = (centres[:, None, :] + config.PEDESTRIAN_RADIUS * safety._RIM[None, :, :]).reshape(-1, 2)
+        blocked = segments_hit_boxes(np.broadcast_to([ex, ey], targets.shape), targets, boxes)
+        return in_range & ~blocked.reshape(len(peds), -1).all(axis=1)
+
+    def plain_entry(rel_x, rel_y, vel_x, vel_y, hl, hw):
+        t0, t1 = np.zeros_like(rel_x), np.full_like(rel_x, np.inf)
+        for a, d, half in ((rel_x, vel_x, hl), (rel_y, vel_y, hw)):
+            with np.errstate(divide="ignore", invalid="ignore"):
+                ta, tb = (-half - a) / d, (half - a) / d
+            inside = np.abs(a) <= half
+            t0 = np.maximum(t0, np.where(d == 0.0, np.where(inside, 0.0, np.inf), np.minimum(ta, tb)))
+            t1 = np.minimum(t1, np.where(d == 0.0, np.where(inside, np.inf, -np.inf), np.maximum(ta, tb)))
+        return np.where(t0 <= t1, t0, np.inf)
+
+    rng = np.random.default_rng(20)
+    blocked_seen = 0
+    for _ in range(400):
+        n_ped, n_veh = int(rng.integers(1, 8)), int(rng.integers(0, 8))
+        n = n_ped + n_veh
+        kind = np.array([0] * n_ped + [1] * n_veh, dtype=np.int8)
+        length = np.where(kind == 0, 0.5, rng.uniform(3.0, 12.0, n))
+        width = np.where(kind == 0, 0.5, rng.uniform(1.5, 2.6, n))
+        xy = rng.uniform(-40.0, 40.0, (n, 2))
+        actors = Actors(
+            tuple(f"a{i}" for i in range(n)),
+            ("x",) * n,
+            kind,
+            xy,
+            rng.uniform(-np.pi, np.pi, n),
+            rng.normal(0.0, 2.0, (n, 2)),
+            length,
+            width,
+            np.ones(n, dtype=bool),
+        )
+        pose = (*rng.uniform(-5.0, 5.0, 2), rng.uniform(-np.pi, np.pi))
+        fast, plain = safety.pedestrian_visibility(*pose, actors), plain_visibility(*pose, actors)
+        assert np.array_equal(fast, plain)
+        ex, ey = safety.driver_eye(*pose)
+        in_range = np.hypot(*(xy[:n_ped] - (ex, ey)).T) <= config.VISIBILITY_RANGE
+        blocked_seen += int((in_range & ~plain).sum())
+        args = [rng.normal(0.0, 5.0, n) for _ in range(4)]
+        for a in args:
+            a[rng.random(n) < 0.2] = 0.0  # standing still along an axis, on a slab's centre
+        args[0][rng.random(n) < 0.2] = 2.34  # on a slab's edge
+        assert np.array_equal(ray_box_entry_time(*args, 2.34, 1.15), plain_entry(*args, 2.34, 1.15))
+    assert blocked_seen > 20  # the scenes do hide pedestrians behind boxes
