@@ -109,6 +109,10 @@ JERK_COMFORT_BOUND = 4.13  # m/s^3, nuPlan's longitudinal-jerk bound
 #: Contacts between two samples (``sim.safety.swept_crash``): where footprints come within what they
 #: can move in a step, the step is sub-sampled so that no point of either moves more than this (m).
 SWEEP_RESOLUTION = 0.02
+#: Metres added to the reach of the distance pre-filters that skip the exact footprint, sweep and
+#: line-of-sight checks where nothing can be near: any positive value gives the same results (it only
+#: absorbs rounding between the pre-filter's and the check's arithmetic).
+CHECK_PREFILTER_MARGIN = 0.01
 RISK_ACCEPTABLE = 0.1
 SI_CRASH_LIMIT = 5.0  # % per scenario
 SI_NEAR_MISS_LIMIT = 10.0  # %
@@ -155,6 +159,10 @@ LIVE_MATCH_THRESHOLD = 20.0
 LIVE_MAX_STEPS = 2400
 #: How long (simulated s) a live reset waits for the ego to depart before it gives up.
 LIVE_MAX_WAIT_S = 3600.0
+#: How long (simulated s) after its departure SUMO may drive the ego until its footprint is wholly on road
+#: cells (a vehicle inserted at departPos="0" has its back hanging off its first lane's start); the
+#: project takes it over from then on, and a reset that waits longer gives up with one line.
+LIVE_TAKEOVER_WAIT_S = 10.0
 #: Margin (m) around the ego's route's bounding box inside which the road raster is built: the raster
 #: of a whole city at 0.1 m would cost more than the episode.
 LIVE_RASTER_MARGIN = 70.0

@@ -266,6 +266,7 @@ def cmd_table(args) -> int:
     (and as a LaTeX comment in latex), of stderr in csv and json, whose output stays data."""
     from hylear_sumo.reporting.table import TableError, common_note, common_scenes, render
     from hylear_sumo.scenarios.coverage import coverage
+    from hylear_sumo.sim.live_config import live_scope
 
     df = _episodes(args)
     head = []
@@ -280,8 +281,11 @@ def cmd_table(args) -> int:
         )
     except TableError as exc:
         raise usage_error(exc) from None
-    if args.split != "live":
-        head.insert(0, f"Scenes: {coverage(df['scene_key'], args.split).text()}")
+    scope = live_scope(df["scene_key"]) if args.split in (None, "live") else None
+    if scope is None and args.split != "live":
+        scope = coverage(df["scene_key"], args.split).text()
+    if scope is not None:
+        head.insert(0, f"Scenes: {scope}")
     line = "; ".join(head)
     if line and args.format == "md":
         print(f"{line}\n")

@@ -34,28 +34,30 @@ from hylear_sumo.geometry import Polyline
 from hylear_sumo.scenarios.catalogue import EgoRoute, Scenario
 from hylear_sumo.sim import safety
 from hylear_sumo.sim import session as session_module
+from hylear_sumo.sim.base import SessionBase
 from hylear_sumo.sim.ego import EgoKinematics
 from hylear_sumo.sim.live_config import (  # noqa: F401 - re-exported
     LIVE_PREFIX,
     Demand,
     LiveConfig,
     LiveError,
+    LiveRouteError,
     LiveScene,
+    LiveSumoError,
     gui_binary,
     read_demand,
     read_sumocfg,
     town_config,
 )
-from hylear_sumo.sim.network import ROAD, SIDEWALK, Network, NetworkError
+from hylear_sumo.sim.network import OFFROAD, Network, NetworkError
 from hylear_sumo.sim.session import SessionError
-from hylear_sumo.sim.world import PEDESTRIAN, VEHICLE, Actors, EgoState, Safety, WorldState
+from hylear_sumo.sim.world import PEDESTRIAN, VEHICLE, Actors, WorldState
 
 libsumo = session_module.libsumo  # imported there with the quiet environment setting
 _tc = libsumo.constants
 _POS, _ANGLE, _SPEED, _LENGTH, _WIDTH = _tc.VAR_POSITION, _tc.VAR_ANGLE, _tc.VAR_SPEED, _tc.VAR_LENGTH, _tc.VAR_WIDTH
 _VEHICLE_VARS = [_POS, _ANGLE, _SPEED, _LENGTH, _WIDTH]
 _PERSON_VARS = [_POS, _ANGLE, _SPEED]
-_EMPTY, _EMPTY_BOOL = np.zeros(0), np.zeros(0, dtype=bool)
 _clock = time.perf_counter
 _EGO_HALF_DIAGONAL = math.hypot(config.EGO_LENGTH / 2.0, config.EGO_WIDTH / 2.0)
 #: The vehicle class whose lanes the ego's route follows (the ego model is a car).
@@ -74,6 +76,35 @@ def _sumolib_net(path: Path):
         _NETS.clear()  # one city at a time
         _NETS[key] = sumolib.net.readNet(str(path), withInternal=True, withPedestrianConnections=True)
     return _NETS[key]
+
+
+_ROUTES_CHECKED: dict[tuple, Demand] = {}  # the value keeps the keyed demand (and so its id) alive
+
+
+def check_routes(cfg: LiveConfig, demand: Demand) -> None:
+    """:class:`LiveRouteError` for the first explicit route of ``demand`` that names an edge the net lacks
+    or two consecutive edges without a connection: SUMO would stop at that vehicle's insertion (a
+    traceback in the middle of a run), so it is found before SUMO starts. Trips SUMO routes itself, and
+    connections closed to a vehicle's class, are SUMO's to report (:class:`LiveSumoError`)."""
+    key = (str(cfg.net_file), cfg.net_file.stat().st_mtime_ns, id(demand))
+    if key in _ROUTES_CHECKED or not demand.routes:
+        return
+    net = _sumolib_net(cfg.net_file)
+    for edges, vid, fname in demand.routes:
+        for a, b in zip(edges, edges[1:] + (None,)):
+            if not net.hasEdge(a):
+                raise LiveRouteError(
+                    f"--sumocfg {cfg.path.name}: the route of {vid} ({fname}) names edge {a}, which "
+                    f"{cfg.net_file.name} does not have"
+                )
+            if b is not None and net.hasEdge(b) and net.getEdge(b) not in net.getEdge(a).getOutgoing():
+                raise LiveRouteError(
+                    f"--sumocfg {cfg.path.name}: the route of {vid} ({fname}) cannot be built: no "
+                    f"connection from edge {a} to edge {b}"
+                )
+    if len(_ROUTES_CHECKED) > 16:
+        _ROUTES_CHECKED.clear()
+    _ROUTES_CHECKED[key] = demand
 
 
 class LiveNetwork(Network):
@@ -147,23 +178,21 @@ def merge_options(defaults: tuple[str, ...], extra: tuple[str, ...]) -> list[str
 
 
 # --- the session -----------------------------------------------------------------------------------------
-def _sumo_angle(heading: float) -> float:
-    return 90.0 - math.degrees(heading)
-
-
 @dataclass
 class _LiveWorld:
     network: LiveNetwork
 
 
-class LiveSession:
-    """Runs a SUMO scenario live. ``reset(LiveScene)`` waits for the ego's departure and takes it over;
-    ``step(action, path)`` until ``done`` (goal = end of the ego's route, crash, step limit, or the ego
-    gone from SUMO).
+class LiveSession(SessionBase):
+    """Runs a SUMO scenario live (a :class:`~hylear_sumo.sim.base.SimSession`). ``reset(LiveScene)`` waits
+    for the ego's departure and takes it over; ``step(action, path)`` until ``done`` (goal = end of the
+    ego's route, crash, step limit, or the ego gone from SUMO).
 
     ``reset`` accepts a :class:`LiveScene` (or a seed for the scene given here), so that
-    :func:`hylear_sumo.runner.live.run_live_episode` drives it like the CTS session.
+    :func:`hylear_sumo.runner.episode.run_episode` drives it like the CTS session.
     """
+
+    fixed_actors = False  # SUMO's road users come and go: no per-actor trace columns
 
     def __init__(
         self,
@@ -207,6 +236,7 @@ class LiveSession:
                 raise LiveError(f"--ego {scene.ego}: no vehicle, trip or flow of {cfg.path.name} has that id")
             if scene.ego_type is not None and scene.ego_type not in demand.types:
                 raise LiveError(f"--ego-type {scene.ego_type}: no vType of that id in {cfg.path.name}'s files")
+            check_routes(cfg, demand)
         return cfg
 
     def _args(self, cfg: LiveConfig, seed: int) -> list[str]:
@@ -228,9 +258,7 @@ class LiveSession:
         return args
 
     def _load(self, cfg: LiveConfig, seed: int) -> None:
-        for other in list(session_module._ACTIVE):  # libsumo runs one simulation per process
-            if other is not self:
-                other.close()
+        self._claim_simulation()
         args = self._args(cfg, seed)
         try:
             if not self._started:
@@ -241,8 +269,6 @@ class LiveSession:
         except self._sumo.TraCIException as exc:
             self._started = False
             raise LiveError(f"SUMO could not load {cfg.path.name}: {str(exc).strip()}") from None
-        if self not in session_module._ACTIVE:
-            session_module._ACTIVE.append(self)
 
     def close(self) -> None:
         if self._started:
@@ -252,14 +278,13 @@ class LiveSession:
                 pass
             self._started = False
         self._done = True
-        if self in session_module._ACTIVE:
-            session_module._ACTIVE.remove(self)
+        self._release_simulation()
 
-    def __enter__(self) -> LiveSession:
-        return self
-
-    def __exit__(self, *exc) -> None:
+    def _fatal(self, exc: Exception) -> LiveSumoError:
+        """SUMO's fatal error (its simulation is gone) as one line; the session is closed."""
+        name = Path(self.scene.sumocfg).name if self.scene is not None else "the configuration"
         self.close()
+        return LiveSumoError(f"SUMO stopped the simulation of {name}: {str(exc).strip()}")
 
     # --- episodes ----------------------------------------------------------------------------------------
     def reset(self, scene: LiveScene | int | None = None) -> WorldState:
@@ -276,38 +301,31 @@ class LiveSession:
         sumo = self._sumo
         ego_id = self._wait_for_departure(scene)
         self.ego_id = ego_id
-        self.depart_time = sumo.simulation.getTime()
         try:
-            sumo.vehicle.setSpeedMode(ego_id, 0)
             sumo.vehicle.setLaneChangeMode(ego_id, 0)
             sumo.vehicle.setLength(ego_id, config.EGO_LENGTH)
             sumo.vehicle.setWidth(ego_id, config.EGO_WIDTH)
             edges = tuple(sumo.vehicle.getRoute(ego_id))
             lane_index = int(sumo.vehicle.getLaneIndex(ego_id))
-            fx, fy = sumo.vehicle.getPosition(ego_id)
-            heading = math.radians(90.0 - sumo.vehicle.getAngle(ego_id))
-            speed = float(sumo.vehicle.getSpeed(ego_id))
         except sumo.TraCIException as exc:
             raise SessionError(f"SUMO refused the takeover of {ego_id}: {exc}") from exc
         base = LiveNetwork(cfg.net_file)
         try:
             route = base.centre_line(edges, lane_index)
+            route_lanes = base.route_lanes(edges, lane_index)
         except NetworkError as exc:
             raise LiveError(f"the route of {ego_id} cannot be driven: {exc}") from None
         self.network = self._road_network(cfg.net_file, edges, lane_index, route)
         self.route_edges, self.lane_index = edges, lane_index
-        self._lane_width = min(
-            base.lane(i).width for i in base.route_lanes(edges, lane_index) if not base.lane(i).function
-        )
-        # the heading of a vehicle SUMO has just inserted is taken from its back, which may hang before
-        # its lane's start (77 degrees instead of 90 in the town): the ego starts aligned with its lane
-        front_s, front_lat = route.project(fx, fy)
-        if abs(front_lat) < base.lane(base.route_lanes(edges, lane_index)[0]).width:
-            heading = route.pose(front_s)[2]
-        half = config.EGO_LENGTH / 2.0
-        x, y = fx - half * math.cos(heading), fy - half * math.sin(heading)
-        self.ego = EgoKinematics(x, y, heading, speed)
+        self._lane_width = min(base.lane(i).width for i in route_lanes if not base.lane(i).function)
         self.route = route
+        x, y, heading, speed = self._wait_until_on_road(base.lane(route_lanes[0]).width)
+        try:
+            sumo.vehicle.setSpeedMode(ego_id, 0)
+        except sumo.TraCIException as exc:
+            raise SessionError(f"SUMO refused the takeover of {ego_id}: {exc}") from exc
+        self.depart_time = sumo.simulation.getTime()
+        self.ego = EgoKinematics(x, y, heading, speed)
         self.start_s, _ = route.project(x, y)
         self.goal_s = route.length
         self.goal_xy = route.pose(self.goal_s)[:2]
@@ -340,6 +358,46 @@ class LiveSession:
         self.sumo_s = 0.0  # wall-clock seconds inside SUMO's calls of this episode's steps (perf live)
         return self._state(sumo.vehicle.getContextSubscriptionResults(ego_id))
 
+    def _takeover_pose(self, first_lane_width: float) -> tuple[float, float, float, float]:
+        """The ego's centre, heading and speed as SUMO has it now (SUMO places a vehicle by its front)."""
+        sumo, ego_id = self._sumo, self.ego_id
+        fx, fy = sumo.vehicle.getPosition(ego_id)
+        heading = math.radians(90.0 - sumo.vehicle.getAngle(ego_id))
+        speed = float(sumo.vehicle.getSpeed(ego_id))
+        # the heading of a vehicle SUMO has just inserted is taken from its back, which may hang before
+        # its lane's start (77 degrees instead of 90 in the town): the ego starts aligned with its lane
+        front_s, front_lat = self.route.project(fx, fy)
+        if abs(front_lat) < first_lane_width:
+            heading = self.route.pose(front_s)[2]
+        half = config.EGO_LENGTH / 2.0
+        return fx - half * math.cos(heading), fy - half * math.sin(heading), heading, speed
+
+    def _wait_until_on_road(self, first_lane_width: float) -> tuple[float, float, float, float]:
+        """The takeover pose, once the ego's footprint is wholly on road cells: SUMO inserts a vehicle with
+        its front at ``departPos``, so at departPos="0" its back hangs off its first lane's start, and SUMO
+        drives it on until it fits (at most ``LIVE_TAKEOVER_WAIT_S``). Where SUMO put it is never charged
+        to the agent as an off-road crash."""
+        sumo, ego_id = self._sumo, self.ego_id
+        limit = sumo.simulation.getTime() + config.LIVE_TAKEOVER_WAIT_S
+        try:
+            while True:
+                x, y, heading, speed = self._takeover_pose(first_lane_width)
+                classes = safety.road_classes_under(self.network.road_map, x, y, heading)
+                if not (classes == OFFROAD).any():
+                    return x, y, heading, speed
+                if sumo.simulation.getTime() >= limit:
+                    raise LiveError(
+                        f"{ego_id} did not get wholly onto the road within {config.LIVE_TAKEOVER_WAIT_S:g} s of "
+                        f"its departure (its footprint is partly off the road at x = {x:.1f}, y = {y:.1f} m)"
+                    )
+                sumo.simulationStep()
+                if ego_id not in sumo.vehicle.getIDList():
+                    raise LiveError(f"{ego_id} left the simulation before it was wholly on the road")
+        except sumo.TraCIException as exc:
+            raise SessionError(f"SUMO failed before the takeover of {ego_id}: {exc}") from exc
+        except sumo.FatalTraCIError as exc:
+            raise self._fatal(exc) from None
+
     def _wait_for_departure(self, scene: LiveScene) -> str:
         sumo = self._sumo
         limit = sumo.simulation.getTime() + config.LIVE_MAX_WAIT_S
@@ -363,6 +421,8 @@ class LiveSession:
                 sumo.simulationStep()
         except sumo.TraCIException as exc:
             raise SessionError(f"SUMO failed before the ego departed: {exc}") from exc
+        except sumo.FatalTraCIError as exc:
+            raise self._fatal(exc) from None
 
     def _road_network(self, net_file: Path, edges, lane_index: int, route: Polyline) -> LiveNetwork:
         key = (str(net_file), edges, lane_index)
@@ -376,29 +436,16 @@ class LiveSession:
     def world(self) -> _LiveWorld:
         return _LiveWorld(self.network)
 
-    @property
-    def done(self) -> bool:
-        return self._done
-
-    @property
-    def last_executed_action(self) -> int:
-        return self._executed
-
     def executed_action(self, action: int) -> int:
-        return action  # live scenarios have no speed band
+        return int(action)  # live scenarios have no speed band
 
     def step(self, action: int, path: Polyline | None = None) -> WorldState:
         """Advance one step with speed ``action`` (0, 1, 2) along ``path`` (default: the route's lanes)."""
         if self._done:
             raise SessionError("the episode has ended; call reset()")
         sumo = self._sumo
-        self._executed = int(action)
-        accel = config.ACTION_ACCELERATIONS[self._executed]
-        self._prev_pose = (self.ego.x, self.ego.y, self.ego.heading)
-        self._accel, self._steer = self.ego.step(accel, path if path is not None else self.route)
-        e = self.ego
-        half = config.EGO_LENGTH / 2.0
-        fx, fy, angle = e.x + half * math.cos(e.heading), e.y + half * math.sin(e.heading), _sumo_angle(e.heading)
+        self._drive_ego(action, path)
+        fx, fy, angle = self._ego_front()
         t0 = _clock()
         try:  # SUMO maps the ego onto the lanes within a few metres (cheaper than its 100 m default) ...
             sumo.vehicle.moveToXY(
@@ -414,6 +461,8 @@ class LiveSession:
             results = sumo.vehicle.getContextSubscriptionResults(self.ego_id) if not self.ego_lost else {}
         except sumo.TraCIException as exc:
             raise SessionError(f"SUMO failed in {self.scene.key} at step {self.step_count}: {exc}") from exc
+        except sumo.FatalTraCIError as exc:
+            raise self._fatal(exc) from None
         self.sumo_s += _clock() - t0  # SUMO's share of the step: the move, its step, the subscription
         if self.ego_id not in results:
             self.ego_lost = True
@@ -426,12 +475,26 @@ class LiveSession:
         return state
 
     # --- the world as SUMO hands it back ---------------------------------------------------------------
-    def _actors(self, results: dict) -> Actors:
+    def _actors(self, results: dict) -> tuple[Actors, np.ndarray, bool]:
         """The road users of the subscription results, in SUMO's order (plain Python per actor: there
-        are a few dozen at most, and numpy's call overhead would dominate)."""
-        ids, kind, xy, heading, velocity, length, width = [], [], [], [], [], [], []
+        are a few dozen at most, and numpy's call overhead would dominate), with the pre-filters of the
+        checks (:meth:`SessionBase._checked_state`): the mask of the vehicles whose footprint could touch
+        the ego's now (centres closer than the two half-diagonals), and whether any actor could have come
+        near it since the last sample (its move and the ego's within their gap)."""
+        ids, kind, xy, heading, velocity, length, width, reach = [], [], [], [], [], [], [], []
         ego, disc = self.ego_id, 2 * config.PEDESTRIAN_RADIUS
-        cos, sin, rad = math.cos, math.sin, math.radians
+        cos, sin, rad, hypot = math.cos, math.sin, math.radians, math.hypot
+        e = self.ego
+        ex, ey = e.x, e.y
+        margin = config.CHECK_PREFILTER_MARGIN
+        if self.step_count > 0:  # what the ego's footprint moved in the step (safety.swept_crash)
+            px, py, ph = self._prev_pose
+            turn = abs((e.heading - ph + math.pi) % (2 * math.pi) - math.pi)
+            sweep_reach = hypot(ex - px, ey - py) + turn * _EGO_HALF_DIAGONAL + config.SWEEP_RESOLUTION + margin
+        else:
+            sweep_reach = -math.inf
+        ped_reach = hypot(disc / 2.0, disc / 2.0)
+        sweep = False
         for oid, v in results.items():
             if oid == ego:
                 continue
@@ -444,11 +507,17 @@ class LiveSession:
                 kind.append(PEDESTRIAN)
                 length.append(disc)
                 width.append(disc)
+                r = ped_reach
             else:  # a vehicle, placed by SUMO by its front bumper
+                wd = v[_WIDTH]
                 kind.append(VEHICLE)
                 length.append(ln)
-                width.append(v[_WIDTH])
+                width.append(wd)
                 x, y = x - 0.5 * ln * c, y - 0.5 * ln * s
+                r = hypot(ln / 2.0, wd / 2.0)
+            gap = hypot(x - ex, y - ey) - _EGO_HALF_DIAGONAL - r
+            reach.append(gap <= margin)
+            sweep = sweep or gap <= sweep_reach + abs(speed) * config.STEP_LENGTH
             ids.append(oid)
             xy.append((x, y))
             heading.append(h)
@@ -457,14 +526,16 @@ class LiveSession:
         self.in_radius.append(n)
         if n == 0:
             z = np.zeros(0)
-            return Actors(
+            empty = Actors(
                 (), (), np.zeros(0, dtype=np.int8), np.zeros((0, 2)), z, np.zeros((0, 2)), z, z, np.zeros(0, dtype=bool)
             )
+            return empty, np.zeros(0, dtype=bool), False
         roles = tuple("pedestrian" if k == PEDESTRIAN else "vehicle" for k in kind)
-        return Actors(
+        kinds = np.array(kind, dtype=np.int8)
+        actors = Actors(
             tuple(ids),
             roles,
-            np.array(kind, dtype=np.int8),
+            kinds,
             np.array(xy),
             np.array(heading),
             np.array(velocity),
@@ -472,68 +543,22 @@ class LiveSession:
             np.array(width, dtype=float),
             np.ones(n, dtype=bool),
         )
-
-    def _within_reach(self, actors: Actors) -> Actors:
-        """The pedestrians and the vehicles whose footprint could touch the ego's (centres closer than
-        the two half-diagonals): the crash check's answer on them is its answer on all, at less cost."""
-        veh = actors.vehicles
-        if not veh.any():
-            return actors
-        d = np.hypot(actors.xy[:, 0] - self.ego.x, actors.xy[:, 1] - self.ego.y)
-        reach = np.hypot(actors.length / 2.0, actors.width / 2.0) + _EGO_HALF_DIAGONAL
-        keep = actors.pedestrians | (d <= reach)
-        return actors if keep.all() else actors.subset(keep)
+        return actors, (kinds == VEHICLE) & np.array(reach), sweep
 
     def _state(self, results: dict) -> WorldState:
         e = self.ego
         s, lat = self.route.project(e.x, e.y)
-        actors = self._actors(results)
-        peds = actors.pedestrians
-        if peds.any():
-            actors.visible[peds] = safety.pedestrian_visibility(e.x, e.y, e.heading, actors)
-            ped = safety.pedestrian_checks(e.x, e.y, e.heading, e.speed, actors.xy[peds], actors.velocity[peds])
-        else:  # what pedestrian_checks gives for none, without its numpy calls
-            ped = safety.PedestrianChecks(_EMPTY, _EMPTY_BOOL, False, _EMPTY)
-        classes = safety.road_classes_under(self.network.road_map, e.x, e.y, e.heading)
-        crash_with = safety.crash_check(e.x, e.y, e.heading, self._within_reach(actors), classes, ped_hit=ped.hit)
-        if not crash_with and self.step_count > 0:  # a contact between samples; SUMO's road users moved
-            prev_xy = actors.xy - actors.velocity * config.STEP_LENGTH  # with their reported velocity
-            crash_with = safety.swept_crash(
-                self._prev_pose,
-                (e.x, e.y, e.heading),
-                actors,
-                prev_xy,
-                actors.heading,
-                ped_clearance=ped.clearance if peds.any() else None,
-            )
-        sumo_hit = False
-        if self.step_count > 0:
-            sumo_hit = any(self.ego_id in (c.collider, c.victim) for c in self._sumo.simulation.getCollisions())
-        elif crash_with == "offroad":
-            # SUMO inserts a vehicle with its front at the lane's start, so its back may hang over the
-            # rounded corner of a junction: where SUMO put the ego is not the agent's doing
-            crash_with = ""
-        report = Safety(
-            crash=bool(crash_with),
-            crash_with=crash_with,
-            near_miss=not crash_with and ped.near_miss,
-            ped_distance=ped.clearance,
-            ped_ttc=ped.ttc,
-            on_sidewalk=bool((classes == SIDEWALK).any()),
-            in_oncoming=lat < -(self._lane_width - config.EGO_WIDTH / 2.0) and bool((classes == ROAD).any()),
-            sumo_collision=sumo_hit,
-        )
-        goal = not crash_with and math.hypot(e.x - self.goal_xy[0], e.y - self.goal_xy[1]) <= config.GOAL_TOLERANCE
-        ego_state = EgoState(e.x, e.y, e.heading, e.speed, self._accel, self._steer, s, lat)
-        return WorldState(
-            step=self.step_count,
-            time=self.time,
-            ego=ego_state,
-            actors=actors,
-            route=self.route,
-            goal_s=self.goal_s,
-            start_s=self.start_s,
-            triggered=False,
-            safety=report,
-            goal=goal,
+        actors, within_reach, sweep = self._actors(results)
+        return self._checked_state(
+            actors,
+            s,
+            lat,
+            self.network.road_map,
+            self._lane_width,
+            actors.xy - actors.velocity * config.STEP_LENGTH,  # SUMO's road users moved back along
+            actors.heading,  # their reported velocity, for the check between samples
+            self._sumo_collision(self._sumo, self.ego_id),
+            False,
+            crash_vehicles=within_reach,
+            sweep=sweep,
         )
