@@ -20,11 +20,12 @@ import subprocess
 from pathlib import Path
 
 from hylear_sumo import config
+from hylear_sumo.errors import UserError
 
 FORMAT = "hylear-sumo-checkpoint/1"
 
 
-class CheckpointError(ValueError):
+class CheckpointError(UserError, ValueError):
     """A checkpoint that is missing, unreadable, corrupt, truncated or made for something else."""
 
 

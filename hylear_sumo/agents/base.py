@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Protocol
 
+from hylear_sumo.errors import UserError
 from hylear_sumo.geometry import Polyline
 from hylear_sumo.sim.context import EpisodeContext
 from hylear_sumo.sim.world import WorldState
@@ -17,7 +18,7 @@ from hylear_sumo.sim.world import WorldState
 __all__ = ["Agent", "AgentError", "Decision", "EpisodeContext"]
 
 
-class AgentError(ValueError):
+class AgentError(UserError, ValueError):
     """An unknown agent or a bad agent option."""
 
 

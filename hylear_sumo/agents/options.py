@@ -17,12 +17,13 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 
 from hylear_sumo import config
+from hylear_sumo.errors import UserError
 
 _TRUE = {"1", "true", "yes", "on"}
 _FALSE = {"0", "false", "no", "off"}
 
 
-class OptionError(ValueError):
+class OptionError(UserError, ValueError):
     """A bad agent option: unknown, of the wrong type, out of range, not finite."""
 
 

@@ -19,7 +19,7 @@ import math
 import os
 from pathlib import Path
 
-from hylear_sumo import config
+from hylear_sumo import config, outputs
 
 #: SQLite's INTEGER: an episode id fits in 64 bits.
 STORE_INT_MAX = 2**63 - 1
@@ -90,17 +90,8 @@ def output_file(text: str) -> Path:
 
 
 def output_problem(path: Path) -> str | None:
-    """Why ``path`` cannot be written as a file, or None."""
-    if path.is_dir():
-        return "is a folder"
-    parent = path.parent if str(path.parent) else Path(".")
-    if not parent.is_dir():
-        return f"folder {parent} does not exist"
-    if not os.access(parent, os.W_OK | os.X_OK):
-        return f"folder {parent} is not writable"
-    if path.exists() and not os.access(path, os.W_OK):
-        return "is not writable"
-    return None
+    """Why ``path`` cannot be written as a file, or None (:func:`hylear_sumo.outputs.output_problem`)."""
+    return outputs.output_problem(path)
 
 
 def creatable_file(text: str) -> Path:

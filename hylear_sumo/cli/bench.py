@@ -157,17 +157,12 @@ def _add_source(p) -> None:
 
 def _episodes(args):
     """The episodes that ``table`` and ``claims`` read: from ``--results`` or ``--store``."""
-    from hylear_sumo.reporting.table import TableError, load_episodes
-    from hylear_sumo.runner.results import ResultsError
-    from hylear_sumo.runner.store import StoreError
+    from hylear_sumo.reporting.table import load_episodes
 
     if args.results and args.store:
         raise UsageError("give --store or --results, not both")
     methods = [m.strip() for m in args.methods.split(",") if m.strip()] if args.methods else None
-    try:
-        return load_episodes(args.store or DEFAULT_STORE, args.split, methods, results=args.results)
-    except (TableError, StoreError, ResultsError) as exc:
-        raise usage_error(exc) from None
+    return load_episodes(args.store or DEFAULT_STORE, args.split, methods, results=args.results)
 
 
 def select_scenes(
@@ -200,13 +195,9 @@ def select_scenes(
 def cmd_bench(args) -> int:
     from hylear_sumo.reporting.table import per_scenario, render
     from hylear_sumo.runner.batch import BatchConfig, batch_frame, run_batch
-    from hylear_sumo.runner.methods import MethodError, parse_methods
-    from hylear_sumo.runner.store import StoreError
+    from hylear_sumo.runner.methods import parse_methods
 
-    try:
-        methods = parse_methods(args.methods)
-    except MethodError as exc:
-        raise usage_error(exc) from None
+    methods = parse_methods(args.methods)
     if args.address is not None and args.executor != "ray":
         raise UsageError("--address names a Ray cluster: it goes with --executor ray")
     scenes = select_scenes(args.split, args.scenarios, args.max_scenes, args.part)
@@ -230,8 +221,6 @@ def cmd_bench(args) -> int:
     )
     try:
         summary = run_batch(cfg, progress=not args.no_progress)
-    except StoreError as exc:
-        raise usage_error(exc) from None
     except RuntimeError as exc:
         if "needs Ray" in str(exc):
             raise usage_error(exc) from None
@@ -251,14 +240,11 @@ def cmd_bench(args) -> int:
 
 
 def cmd_table(args) -> int:
-    from hylear_sumo.reporting.table import TableError, render
+    from hylear_sumo.reporting.table import render
     from hylear_sumo.scenarios.coverage import coverage
 
     df = _episodes(args)
-    try:
-        text = render(df, args.format, per_scenario_table=args.per_scenario)
-    except TableError as exc:
-        raise usage_error(exc) from None
+    text = render(df, args.format, per_scenario_table=args.per_scenario)
     scope = coverage(df["scene_key"], args.split) if args.split != "live" else None
     if scope is not None and args.format == "md":
         print(f"Scenes: {scope.text()}\n")
@@ -269,8 +255,7 @@ def cmd_table(args) -> int:
 
 
 def cmd_export(args) -> int:
-    from hylear_sumo.runner.results import ResultsError, export_results
-    from hylear_sumo.runner.store import StoreError
+    from hylear_sumo.runner.results import export_results
 
     if args.part is not None and args.split is None:
         raise UsageError("--part needs --split")
@@ -281,10 +266,7 @@ def cmd_export(args) -> int:
         keys = [scene.key for scene in select_scenes(args.split, part=args.part)]
         note = {"split": args.split, "part": None if args.part is None else f"{args.part[0]}/{args.part[1]}"}
     methods = [m.strip() for m in args.methods.split(",") if m.strip()] if args.methods else None
-    try:
-        n = export_results(args.store, args.out, keys, methods, note)
-    except (StoreError, ResultsError) as exc:
-        raise usage_error(exc) from None
+    n = export_results(args.store, args.out, keys, methods, note)
     print(f"export: {n} episodes from {args.store} -> {args.out} ({args.out.stat().st_size / 1024:.1f} KiB)")
     return 0
 
@@ -293,14 +275,10 @@ def cmd_claims(args) -> int:
     import pandas as pd
 
     from hylear_sumo.reporting.claims import compare_crashes, paper_claims, render_findings
-    from hylear_sumo.reporting.table import TableError
 
     df = _episodes(args)
     per = not args.no_per_scenario
-    try:
-        findings = [paper_claims(df, per_scenario=per)]
-    except TableError as exc:
-        raise usage_error(exc) from None
+    findings = [paper_claims(df, per_scenario=per)]
     known = set(df["method_label"]) | set(df["method"])
     for pair in args.compare:
         a, sep, b = (t.strip() for t in pair.partition(","))
@@ -317,16 +295,12 @@ def cmd_claims(args) -> int:
 
 def cmd_replay(args) -> int:
     from hylear_sumo.cli.common import sumo_messages
-    from hylear_sumo.runner.store import StoreError
-    from hylear_sumo.viz.replay import ReplayError, replay_episode
+    from hylear_sumo.viz.replay import replay_episode
 
-    try:
-        with sumo_messages(args):
-            info = replay_episode(
-                args.store, args.episode, args.out, frames=args.frames, fps=args.fps, resimulate=args.resimulate
-            )
-    except (StoreError, ReplayError) as exc:
-        raise usage_error(exc) from None
+    with sumo_messages(args):
+        info = replay_episode(
+            args.store, args.episode, args.out, frames=args.frames, fps=args.fps, resimulate=args.resimulate
+        )
     print(f"replay: episode {args.episode} ({info['source']}) -> {args.out}")
     if info.get("mismatch"):
         print(

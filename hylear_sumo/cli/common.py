@@ -12,9 +12,10 @@ import contextlib
 from pathlib import Path
 
 from hylear_sumo.cli import args as types
+from hylear_sumo.errors import UserError
 
 
-class UsageError(Exception):
+class UsageError(UserError):
     """Bad input from the user: reported as one line, exit code 2."""
 
 

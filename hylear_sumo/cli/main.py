@@ -18,6 +18,7 @@ import sys
 from hylear_sumo import config
 from hylear_sumo.cli import args as args_types
 from hylear_sumo.cli.common import UsageError, add_log_options, log_file, sumo_messages
+from hylear_sumo.errors import UserError
 
 EXIT_USAGE = 2
 #: Exit codes of a run ended by a signal (128 + the signal's number, as a shell reports it).
@@ -242,37 +243,11 @@ def _one_line(exc: BaseException) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from hylear_sumo.agents import AgentError
-    from hylear_sumo.agents.options import OptionError
-    from hylear_sumo.checkpoint import CheckpointError
-    from hylear_sumo.planning.paths import PathSourceError
-    from hylear_sumo.reporting.table import TableError
-    from hylear_sumo.runner.executors import ExecutorError
-    from hylear_sumo.runner.methods import MethodError
-    from hylear_sumo.runner.store import StoreError
-    from hylear_sumo.scenarios.catalogue import ScenarioError
-    from hylear_sumo.sim.live_config import LiveError
-    from hylear_sumo.sim.network import NetworkError
-
-    bad_input = (
-        UsageError,
-        ScenarioError,
-        AgentError,
-        OptionError,
-        PathSourceError,
-        MethodError,
-        CheckpointError,
-        LiveError,
-        StoreError,
-        TableError,
-        ExecutorError,
-        NetworkError,
-    )
     try:
         with _sigterm_as_interrupt():
             args = build_parser().parse_args(argv)
             return args.func(args)
-    except bad_input as exc:
+    except UserError as exc:  # every layer's bad-input error (hylear_sumo.errors)
         print(f"hylear-sumo: error: {_one_line(exc)}", file=sys.stderr)
         return EXIT_USAGE
     except (FileNotFoundError, PermissionError, IsADirectoryError, NotADirectoryError) as exc:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+from hylear_sumo.errors import UserError
 from hylear_sumo.planning.plan import PathPlan, PathSource, must_hold
 from hylear_sumo.sim.context import EpisodeContext
 from hylear_sumo.sim.world import WorldState
@@ -16,7 +17,7 @@ from hylear_sumo.sim.world import WorldState
 __all__ = ["PATH_SOURCES", "LanePath", "PathPlan", "PathSource", "PathSourceError", "make_path_source", "must_hold"]
 
 
-class PathSourceError(ValueError):
+class PathSourceError(UserError, ValueError):
     """An unknown path source."""
 
 

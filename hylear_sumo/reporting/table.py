@@ -42,12 +42,13 @@ import numpy as np
 import pandas as pd
 
 from hylear_sumo import config
+from hylear_sumo.errors import UserError
 
 Z95 = 1.959963984540054  # two-sided 95 % normal quantile
 FORMATS = ("md", "csv", "latex", "json")
 
 
-class TableError(ValueError):
+class TableError(UserError, ValueError):
     """The store cannot give a fair table (mixed scene sets, nothing stored, unknown method)."""
 
 

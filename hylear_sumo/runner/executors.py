@@ -24,12 +24,13 @@ from dataclasses import dataclass
 from multiprocessing.connection import wait
 
 from hylear_sumo import config
+from hylear_sumo.errors import UserError
 
 #: How long a worker gets to exit after being told to stop, before it is killed.
 STOP_GRACE_S = 5.0
 
 
-class ExecutorError(RuntimeError):
+class ExecutorError(UserError, RuntimeError):
     """The executor cannot start: Ray missing, or its cluster unreachable (one line, before any run)."""
 
 

@@ -41,12 +41,13 @@ import json
 import os
 from dataclasses import dataclass, field
 
+from hylear_sumo.errors import UserError
 from hylear_sumo.runner.store import options_json
 
 PLUGINS_ENV = "HYLEAR_SUMO_PLUGINS"
 
 
-class MethodError(ValueError):
+class MethodError(UserError, ValueError):
     """A bad ``--methods`` text: unknown method, malformed or unknown option."""
 
 

@@ -19,6 +19,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from hylear_sumo.errors import UserError
 from hylear_sumo.runner.store import METRIC_COLUMNS, Store
 
 #: Version of the results-file layout (kept in the file's Parquet metadata under ``hylear_results``).
@@ -44,7 +45,7 @@ _TEXT = (
 )
 
 
-class ResultsError(ValueError):
+class ResultsError(UserError, ValueError):
     """A results file that cannot be read, or a set of them that contradict each other."""
 
 

@@ -39,6 +39,7 @@ from pathlib import Path, PurePosixPath
 import pandas as pd
 
 from hylear_sumo import config
+from hylear_sumo.errors import UserError
 
 SCHEMA_VERSION = 1
 BUSY_TIMEOUT_MS = round(config.STORE_BUSY_TIMEOUT_S * 1000)
@@ -125,7 +126,7 @@ CREATE INDEX IF NOT EXISTS episodes_scenario ON episodes (scenario);
 """
 
 
-class StoreError(RuntimeError):
+class StoreError(UserError, RuntimeError):
     """The store cannot be opened or is not a hylear-sumo results store."""
 
 
@@ -267,9 +268,9 @@ class Store:
         try:
             conn.execute("SELECT COUNT(*) FROM sqlite_master").fetchone()
             return conn
-        except sqlite3.OperationalError as exc:
+        except sqlite3.Error as exc:  # DatabaseError too: an SQLite header over something else
             conn.close()
-            if "unable to open" not in str(exc):
+            if not isinstance(exc, sqlite3.OperationalError) or "unable to open" not in str(exc):
                 raise StoreError(_sql_problem(self.path, exc)) from None
         wal = self.path.with_name(self.path.name + "-wal")
         if wal.exists() and wal.stat().st_size > 0:

@@ -11,9 +11,10 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 from hylear_sumo import config
+from hylear_sumo.errors import UserError
 
 
-class ScenarioError(ValueError):
+class ScenarioError(UserError, ValueError):
     """An unknown scenario or a parameter it does not take."""
 
 

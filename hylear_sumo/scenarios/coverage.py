@@ -13,12 +13,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from hylear_sumo.errors import UserError
+
 #: The largest n that :func:`coverage` tries when it looks for parts i/n.
 MAX_PARTS = 200
 _PART = re.compile(r"^\s*(\d+)\s*/\s*(\d+)\s*$")
 
 
-class PartError(ValueError):
+class PartError(UserError, ValueError):
     """A part that is not ``i/n`` with 0 <= i < n."""
 
 

@@ -15,11 +15,12 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from hylear_sumo import config
+from hylear_sumo.errors import UserError
 
 LIVE_PREFIX = "live:"
 
 
-class LiveError(ValueError):
+class LiveError(UserError, ValueError):
     """Bad live input: a configuration that is missing or does not parse, an ego that is not there."""
 
 

@@ -19,6 +19,7 @@ import numpy as np
 from matplotlib.path import Path as MplPath
 
 from hylear_sumo import config
+from hylear_sumo.errors import UserError
 from hylear_sumo.geometry import Polyline
 
 OFFROAD, ROAD, SIDEWALK = 0, 1, 2
@@ -26,7 +27,7 @@ OFFROAD, ROAD, SIDEWALK = 0, 1, 2
 NETCONVERT_OPTIONS = ("--no-turnarounds", "true", "--offset.disable-normalization", "true")
 
 
-class NetworkError(RuntimeError):
+class NetworkError(UserError, RuntimeError):
     """A network file is missing or cannot be built."""
 
 

@@ -24,6 +24,7 @@ from matplotlib.collections import PolyCollection  # noqa: E402
 from matplotlib.patches import Circle, Polygon  # noqa: E402
 
 from hylear_sumo import config  # noqa: E402
+from hylear_sumo.errors import UserError
 
 #: The view follows the ego: this many metres wide and high, centred this far ahead of it.
 VIEW_WIDTH = 64.0
@@ -44,7 +45,7 @@ COLOURS = {
 }
 
 
-class ReplayError(ValueError):
+class ReplayError(UserError, ValueError):
     """The episode cannot be drawn (unknown id, an error episode, a bad output name)."""
 
 
