@@ -13,12 +13,15 @@ from __future__ import annotations
 
 import glob
 import json
+import math
 import os
 from collections.abc import Iterable
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
+from hylear_sumo import config
 from hylear_sumo.errors import UserError
 from hylear_sumo.runner.store import METRIC_COLUMNS, Store
 
@@ -67,6 +70,160 @@ def typed_frame(df: pd.DataFrame) -> pd.DataFrame:
     return df
 
 
+#: Kinds of the layout's columns: text, boolean, whole number, number (every other column).
+_INT = ("seed",)
+_NUMBERS = tuple(c for c in RESULT_COLUMNS if c not in BOOL_COLUMNS and c not in _TEXT and c not in _INT)
+#: Columns that every episode row has a value in, and those every finished (``ok``) row has.
+NOT_NULL = ("method", "options", "method_label", "scenario", "scene_key", "status", "seed")
+OK_NOT_NULL = ("crash", "near_miss", "goal")
+#: Numbers that are never negative (all of them: times, speeds, distances, counts, rates, costs).
+NONNEGATIVE = _NUMBERS
+#: Numbers that are ratios in [0, 1].
+UNIT = ("jerk_norm",)
+#: Columns a store made before they were added lacks (the writer adds them; a reader takes them as NULL).
+LATER_STORE_COLUMNS = ("agent_risk",)
+_KIND_NAMES = {"text": "text", "bool": "a boolean", "int": "a whole number", "number": "a number"}
+
+
+def _kind(name: str) -> str:
+    if name in BOOL_COLUMNS:
+        return "bool"
+    if name in _TEXT:
+        return "text"
+    return "int" if name in _INT else "number"
+
+
+def _bad_value(value, kind: str) -> bool:
+    """Whether one non-null raw value is not of ``kind`` (booleans may come as 0/1, SQLite's INTEGER)."""
+    is_bool = isinstance(value, bool | np.bool_)
+    is_number = isinstance(value, int | float | np.integer | np.floating) and not is_bool
+    if kind == "text":
+        return not isinstance(value, str)
+    if kind == "bool":
+        return not (is_bool or (is_number and value in (0, 1)))
+    if kind == "int":
+        return not (is_number and math.isfinite(value) and float(value).is_integer())
+    return not is_number
+
+
+#: For each kind, what ``pandas.api.types.infer_dtype`` says of a column whose values are all of it.
+_FAST = {"text": ("string",), "bool": ("boolean",), "int": ("integer",), "number": ("integer", "floating")}
+
+
+def wrong_type(series: pd.Series, kind: str) -> pd.Series:
+    """Which values of a raw column (as pandas read it from Parquet or SQLite) are not of ``kind``."""
+    values = series.dropna()
+    if values.empty or pd.api.types.infer_dtype(values, skipna=True) in _FAST[kind]:
+        return pd.Series(False, index=series.index)
+    return series.notna() & series.map(lambda v: v is not None and _bad_value(v, kind))
+
+
+def _example(df: pd.DataFrame, bad: pd.Series, name: str) -> str:
+    row = df[bad].iloc[0]
+    value = row[name]
+    shown = repr(value.item() if isinstance(value, np.generic) else value)
+    if "scene_key" in df and "method_label" in df and isinstance(row["scene_key"], str):
+        return f"{shown} ({row['method_label']} on {row['scene_key']})"
+    return shown
+
+
+def check_columns(names: Iterable[str], source: str, optional: tuple[str, ...] = ()) -> None:
+    """``ResultsError`` naming ``source`` unless every column of the layout (but ``optional`` ones) is there."""
+    have = set(names)
+    missing = [c for c in RESULT_COLUMNS if c not in have and c not in optional]
+    if missing:
+        raise ResultsError(f"{source}: no column {', '.join(map(repr, missing))}: not the results layout")
+
+
+def _arrow_type_wrong(arrow_type, kind: str) -> bool:
+    import pyarrow as pa
+
+    if pa.types.is_null(arrow_type):  # a column with no value at all
+        return False
+    if pa.types.is_dictionary(arrow_type):
+        arrow_type = arrow_type.value_type
+    if kind == "text":
+        return not (pa.types.is_string(arrow_type) or pa.types.is_large_string(arrow_type))
+    if kind == "bool":
+        return not pa.types.is_boolean(arrow_type)
+    if kind == "int":
+        return not pa.types.is_integer(arrow_type)
+    return not (pa.types.is_integer(arrow_type) or pa.types.is_floating(arrow_type))
+
+
+def check_arrow_types(schema, source: str) -> None:
+    """``ResultsError`` naming ``source`` and the column unless each of a Parquet file's layout columns
+    has its kind's type (text, boolean, whole number, number)."""
+    for name in RESULT_COLUMNS:
+        index = schema.get_field_index(name)
+        if index >= 0 and _arrow_type_wrong(schema.field(index).type, _kind(name)):
+            kind = _KIND_NAMES[_kind(name)]
+            raise ResultsError(f"{source}: column {name!r} must hold {kind}, holds {schema.field(index).type}")
+
+
+def check_layout(raw: pd.DataFrame, source: str, optional: tuple[str, ...] = ()) -> pd.DataFrame:
+    """``raw`` episode rows as SQLite gives them (a store's, where any column may hold any type) checked
+    against the layout and typed (:func:`typed_frame`). ``ResultsError`` naming ``source`` and the column
+    for a column that is missing (but ``optional`` ones), a value of the wrong type or one out of range
+    (:func:`check_values`): a record of finished work that lacks what Table 1 reads must not give a table
+    that looks right."""
+    check_columns(raw.columns, source, optional)
+    for name in RESULT_COLUMNS:
+        if name in raw.columns:
+            bad = wrong_type(raw[name], _kind(name))
+            if bad.any():
+                shown = _example(raw, bad, name)
+                raise ResultsError(f"{source}: column {name!r} must hold {_KIND_NAMES[_kind(name)]}, holds {shown}")
+    df = typed_frame(raw)
+    check_values(df, source)
+    return df
+
+
+def check_values(df: pd.DataFrame, source: str | pd.Series) -> None:
+    """``ResultsError`` unless the typed rows ``df`` hold values the layout allows: the identity and the
+    outcome of a finished episode present, status ``ok`` or ``error``, a crashed episode neither at its
+    goal nor a near miss, numbers finite and not negative (``jerk_norm`` in [0, 1]), steps whole, the
+    seed in range, the scenario known, the options a JSON object. ``source`` names the rows' origin, one
+    text or one per row (a frame of several files)."""
+    from hylear_sumo.scenarios.catalogue import SCENARIOS
+    from hylear_sumo.sim.live_config import LIVE_PREFIX
+
+    def refuse(name: str, bad: pd.Series, what: str) -> None:
+        bad = bad.fillna(False).astype(bool)
+        if bad.any():
+            origin = source if isinstance(source, str) else source[bad].iloc[0]
+            raise ResultsError(f"{origin}: column {name!r} {what}, e.g. {_example(df, bad, name)}")
+
+    for name in NOT_NULL:
+        refuse(name, df[name].isna(), "has an empty value")
+    refuse("status", ~df["status"].isin(("ok", "error")), "must be 'ok' or 'error'")
+    ok = df["status"] == "ok"
+    for name in OK_NOT_NULL:
+        refuse(name, ok & df[name].isna(), "has no value in a finished (ok) episode")
+    refuse("goal", ok & df["crash"] & df["goal"], "is true in an episode that crashed")
+    refuse("near_miss", ok & df["crash"] & df["near_miss"], "is true in an episode that crashed (only without one)")
+    for name in _NUMBERS:
+        values = df[name]
+        refuse(name, values.notna() & ~np.isfinite(values.fillna(0.0)), "must be finite")
+        if name in NONNEGATIVE:
+            refuse(name, values < 0, "must not be negative")
+        if name in UNIT:
+            refuse(name, values > 1, "must be in [0, 1]")
+    steps = df["steps"]
+    refuse("steps", steps.notna() & (steps != np.round(steps.fillna(0.0))), "must be a whole number")
+    refuse("seed", (df["seed"] < 0) | (df["seed"] > config.SEED_MAX), f"must be in [0, {config.SEED_MAX}]")
+    scenario = df["scenario"].astype(str)
+    known = scenario.isin(list(SCENARIOS)) | scenario.str.startswith(LIVE_PREFIX)
+    refuse("scenario", ~known, f"names a scenario that is not one of {', '.join(SCENARIOS)} (or live:...)")
+    for text in df["options"].dropna().unique():
+        try:
+            ok_json = isinstance(json.loads(text), dict)
+        except ValueError:
+            ok_json = False
+        if not ok_json:
+            refuse("options", df["options"] == text, "must hold a JSON object")
+
+
 def export_results(
     store: str | os.PathLike,
     out: str | os.PathLike,
@@ -78,7 +235,7 @@ def export_results(
     ``out`` (temporary name, then renamed); returns the number of rows. ``note`` (JSON-ready) goes into
     the file's metadata beside the layout version, e.g. the split and part it holds."""
     with Store(store, readonly=True) as s:
-        df = s.episodes()
+        df = check_layout(s.episodes(typed=False), str(store), optional=LATER_STORE_COLUMNS)
     if scene_keys is not None:
         keys = set(scene_keys)
         df = df[df["scene_key"].isin(keys)]
@@ -97,6 +254,7 @@ def write_results(df: pd.DataFrame, out: str | os.PathLike, note: dict | None = 
     import pyarrow.parquet as pq
 
     df = typed_frame(df).sort_values(["method", "options", "scene_key", "seed"], kind="stable").reset_index(drop=True)
+    check_values(df, f"episodes for {out}")
     table = pa.Table.from_pandas(df, preserve_index=False)
     meta = {"version": RESULTS_VERSION, "episodes": len(df), "methods": sorted(set(df["method_label"])), **(note or {})}
     table = table.replace_schema_metadata({**(table.schema.metadata or {}), META_KEY: json.dumps(meta).encode()})
@@ -128,10 +286,12 @@ def results_files(paths: Iterable[str | os.PathLike]) -> list[Path]:
 
 
 def read_results(paths: Iterable[str | os.PathLike]) -> pd.DataFrame:
-    """The episodes of a set of results files, one frame; the same episode in two files must agree."""
+    """The episodes of a set of results files, one frame, each file checked against the layout
+    (:func:`check_layout`); the same episode in two files must agree."""
+    import pyarrow as pa
     import pyarrow.parquet as pq
 
-    frames = []
+    frames, sources = [], []
     for f in results_files(paths):
         try:
             meta = pq.read_schema(f).metadata or {}
@@ -139,8 +299,17 @@ def read_results(paths: Iterable[str | os.PathLike]) -> pd.DataFrame:
             raise ResultsError(f"{f} is not a readable Parquet file: {exc}") from None
         if META_KEY not in meta:
             raise ResultsError(f"{f} is not a hylear-sumo results file (no {META_KEY.decode()} metadata)")
-        frames.append(typed_frame(pq.read_table(f).to_pandas()))
-    df = pd.concat(frames, ignore_index=True)
+        try:
+            table = pq.read_table(f)
+        except (OSError, ValueError, pa.ArrowException) as exc:
+            first = (str(exc).strip().splitlines() or [type(exc).__name__])[0][:160]
+            raise ResultsError(f"{f} is not a readable Parquet file: {first}") from None
+        check_columns(table.column_names, str(f))
+        check_arrow_types(table.schema, str(f))
+        frames.append(table.to_pandas(ignore_metadata=True))  # typed below by the layout, not by pandas' metadata
+        sources += [str(f)] * table.num_rows
+    df = typed_frame(pd.concat(frames, ignore_index=True))
+    check_values(df, pd.Series(sources, index=df.index))
     identity = ["method", "options", "scene_key", "seed"]
     dup = df.duplicated(identity, keep=False)
     if dup.any():
@@ -156,4 +325,4 @@ def read_results(paths: Iterable[str | os.PathLike]) -> pd.DataFrame:
 def store_frame(store: str | os.PathLike) -> pd.DataFrame:
     """A store's episodes in the layout of a results file (what :func:`read_results` gives)."""
     with Store(store, readonly=True) as s:
-        return typed_frame(s.episodes())
+        return check_layout(s.episodes(typed=False), str(store), optional=LATER_STORE_COLUMNS)

@@ -419,11 +419,14 @@ class Store:
                 c.execute("UPDATE episodes SET trace_file = ? WHERE id = ?", (rel, episode_id))
             return episode_id
 
-    def episodes(self, where: str = "", params: tuple = ()) -> pd.DataFrame:
-        """All episode rows (optionally filtered by an SQL ``where`` clause) as a DataFrame."""
+    def episodes(self, where: str = "", params: tuple = (), typed: bool = True) -> pd.DataFrame:
+        """All episode rows (optionally filtered by an SQL ``where`` clause) as a DataFrame; with ``typed``
+        the booleans as booleans, else as SQLite holds them (``runner.results.check_layout`` checks those)."""
         sql = "SELECT * FROM episodes" + (f" WHERE {where}" if where else "") + " ORDER BY id"
         with _errors(self.path):
             df = pd.read_sql_query(sql, self.conn, params=params)
+        if not typed:
+            return df
         for name in ("crash", "near_miss", "goal", "sumo_collision"):
             df[name] = df[name].astype("boolean")
         return df
