@@ -57,7 +57,7 @@ def _hyleap_identity(
 ) -> dict:
     from hylear_sumo.agents.learned import learned_identity
 
-    return learned_identity("hyleap", path, checkpoint=checkpoint, weights=weights)
+    return learned_identity("hyleap", path, checkpoint=checkpoint, weights=weights, **options)
 
 
 _hyleap.identity_options = _hyleap_identity

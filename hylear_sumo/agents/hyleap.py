@@ -29,6 +29,16 @@ from hylear_sumo.sim.world import WorldState
 VERSION = "2"
 
 
+def check_period(cfg, period) -> None:
+    """``AgentError`` unless the decision ``period`` divides the network's context period (the agent feeds
+    the network at context steps, which must be decision steps). Checked where the method's identity is
+    taken (``learned_identity``), so ``bench`` refuses it up front as ``run`` does."""
+    if cfg.context_period % int(period):
+        raise AgentError(
+            f"hyleap: option period: must divide the network's context period ({cfg.context_period}), got {period}"
+        )
+
+
 class HyLEAPAgent(DespotAgent):
     """See the module docstring. ``cfg``: a HyLEAPConfig; ``net``: a HyLEAPNet in eval mode, or None
     for the default bounds; ``options``: IS-DESPOT's (``discount`` defaults to the config's γ, the
@@ -38,8 +48,7 @@ class HyLEAPAgent(DespotAgent):
         self, cfg, net, path: str = "astar", options: dict | None = None, *, record: bool = False, loaded=None
     ) -> None:
         super().__init__("hyleap", path, {"discount": cfg.gamma, **(options or {})})
-        if cfg.context_period % self.options["period"]:
-            raise AgentError(f"hyleap: option period must divide the network's context period ({cfg.context_period})")
+        check_period(cfg, self.options["period"])
         torch.set_num_threads(1)  # one worker per core in a batch
         self.cfg, self.net, self.loaded, self.record = cfg, net, loaded, record
         self.encoder = ObservationEncoder(ObservationSpec(image=cfg.image))

@@ -162,7 +162,14 @@ def check_weights(policy: LoadedPolicy, weights: str | None) -> None:
 def learned_identity(
     method: str, path: str | None = None, checkpoint: str | None = None, weights: str | None = None, **options
 ) -> dict:
-    """The options that identify the method in the store: the given ones plus the weights' hash."""
+    """The options that identify the method in the store: the given ones plus the weights' hash. What
+    only the weights can tell (HyLEAP's ``period`` against the network's context period) is checked here,
+    so that every command refuses it before any episode runs."""
     policy = load_policy(resolve_checkpoint(method, checkpoint), ALGORITHMS[method])
     check_weights(policy, weights)
+    if method == "hyleap" and "period" in options:
+        from hylear_sumo.agents.hyleap import check_period
+        from hylear_sumo.agents.options import hyleap_schema
+
+        check_period(policy.config, hyleap_schema().check(method, {"period": options["period"]})["period"])
     return {"weights": policy.checkpoint_hash}

@@ -109,19 +109,12 @@ def _check_live_args(args) -> None:
 
 
 def cmd_run_live(args) -> int:
-    from hylear_sumo.agents import make_agent
     from hylear_sumo.runner.live import run_live_episode
-    from hylear_sumo.runner.methods import parse_methods
+    from hylear_sumo.runner.methods import parse_agent
     from hylear_sumo.sim.live import LiveScene, LiveSession
 
     _check_live_args(args)
-    spec = parse_methods(args.agent)
-    if len(spec) != 1:
-        raise UsageError(f"--agent takes one method, got {len(spec)}")
-    options = spec[0].options
-    if args.path is not None and "path" in options:
-        raise UsageError("give the path source once: --path or the agent's path= option")
-    agent = make_agent(spec[0].name, path=args.path, **options)
+    agent = parse_agent(args.agent, path=args.path).make()  # checked as bench checks a method
     scene = LiveScene(str(args.sumocfg), args.ego, args.ego_type, args.seed)
     with sumo_messages(args):
         with LiveSession(fcd_file=args.fcd, gui=args.gui) as session:

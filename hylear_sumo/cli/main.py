@@ -141,10 +141,9 @@ def _jsonable(value):
 
 
 def cmd_run(args) -> int:
-    from hylear_sumo.agents import make_agent
     from hylear_sumo.cli.live import cmd_run_live, cts_gui
     from hylear_sumo.runner.episode import run_episode
-    from hylear_sumo.runner.methods import parse_methods
+    from hylear_sumo.runner.methods import parse_agent
     from hylear_sumo.sim.session import Session
 
     if getattr(args, "sumocfg", None) is not None:
@@ -152,13 +151,7 @@ def cmd_run(args) -> int:
     if args.scenario is None:
         raise UsageError("run needs --scenario (a CTS scenario) or --sumocfg (a live SUMO scenario)")
     scene = _scene_from_args(args)
-    spec = parse_methods(args.agent)  # name[:key=value;...] as for bench, checked here
-    if len(spec) != 1:
-        raise UsageError(f"--agent takes one method, got {len(spec)}")
-    options = spec[0].options
-    if args.path is not None and "path" in options:
-        raise UsageError("give the path source once: --path or the agent's path= option")
-    agent = make_agent(spec[0].name, path=args.path, **options)
+    agent = parse_agent(args.agent, path=args.path).make()  # name[:key=value;...] checked as bench checks it
     gui = cts_gui(getattr(args, "gui", False))  # --gui: sumo-gui through TraCI (docs/live.md)
     with sumo_messages(args), gui, Session(fcd_file=args.fcd, seed=args.seed) as session:
         result = run_episode(scene, agent, session, seed=args.seed)

@@ -115,12 +115,32 @@ def parse_method(text: str) -> MethodSpec:
 def parse_methods(text: str) -> list[MethodSpec]:
     """Parse and check a ``--methods`` text: names known, options accepted by the agent's declared schema
     (or, for a plugin without one, its factory's signature), each method once."""
-    from hylear_sumo.agents import AGENTS
-
-    load_plugins()
     specs = [parse_method(part) for part in text.split(",") if part.strip()]
     if not specs:
         raise MethodError("no methods given")
+    return check_methods(specs)
+
+
+def parse_agent(text: str, path: str | None = None) -> MethodSpec:
+    """One method as ``run --agent`` takes it (a method as for ``--methods``), with ``path`` (``--path``)
+    added to its options, checked by :func:`check_methods` exactly as each of ``bench``'s methods."""
+    parts = [part for part in text.split(",") if part.strip()]
+    if len(parts) != 1:
+        raise MethodError(f"--agent takes one method, got {len(parts)}")
+    spec = parse_method(parts[0])
+    if path is not None:
+        if "path" in spec.options:
+            raise MethodError("give the path source once: --path or the agent's path= option")
+        spec = MethodSpec(spec.name, {**spec.options, "path": path})
+    return check_methods([spec])[0]
+
+
+def check_methods(specs: list[MethodSpec]) -> list[MethodSpec]:
+    """``specs`` checked (names known, options accepted, each method once) and given their identity
+    options (a learned method's weights hash): the one check of a method for every command."""
+    from hylear_sumo.agents import AGENTS
+
+    load_plugins()
     for spec in specs:
         if spec.name not in AGENTS:
             raise MethodError(f"unknown method {spec.name!r}: choose one of {', '.join(AGENTS)}")
@@ -163,6 +183,7 @@ def _with_identity(spec: MethodSpec, agents: dict) -> MethodSpec:
     identity = getattr(agents[spec.name][0], "identity_options", None)
     if identity is None:
         return spec
+    from hylear_sumo.agents import AgentError
     from hylear_sumo.checkpoint import CheckpointError
 
     try:
@@ -171,6 +192,8 @@ def _with_identity(spec: MethodSpec, agents: dict) -> MethodSpec:
         raise MethodError(f"method {spec.name!r} does not take options {sorted(spec.options)}: {exc}") from None
     except CheckpointError as exc:
         raise MethodError(f"method {spec.name!r}: {exc}") from None
+    except AgentError as exc:
+        raise MethodError(f"method {exc}") from None
     return MethodSpec(spec.name, {**spec.options, **extra})
 
 
