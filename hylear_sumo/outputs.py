@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import contextlib
 import os
-import stat
 import tempfile
 from collections.abc import Iterator
 from pathlib import Path
@@ -27,6 +26,20 @@ def is_devnull(path: Path) -> bool:
     return os.path.abspath(path) == os.devnull
 
 
+def special_problem(path: Path) -> str | None:
+    """Why ``path`` is no file to write (a device, pipe or socket; a kernel interface), or None."""
+    try:
+        resolved = path.resolve()
+    except (OSError, RuntimeError):  # a symlink loop
+        return "is a symlink loop"
+    for root in VIRTUAL_ROOTS:
+        if resolved == root or root in resolved.parents:
+            return f"is under {root}, a kernel interface, not a place for files"
+    if path.exists() and not path.is_file() and not path.is_dir():
+        return "is not a regular file (a device, pipe or socket)"
+    return None
+
+
 def output_problem(path: Path) -> str | None:
     """Why ``path`` cannot be written as a file, or None. Probes the folder by creating (and removing) a
     temporary file, since permission bits alone say nothing when running as root."""
@@ -34,17 +47,10 @@ def output_problem(path: Path) -> str | None:
         return None
     if path.is_dir():
         return "is a folder"
-    resolved = path.resolve()
-    for root in VIRTUAL_ROOTS:
-        if resolved == root or root in resolved.parents:
-            return f"is under {root}, a kernel interface, not a place for files"
-    if path.exists() or path.is_symlink():
-        try:
-            mode = path.stat().st_mode
-        except OSError as exc:
-            return f"cannot be read ({exc.strerror or exc})"
-        if not stat.S_ISREG(mode):
-            return "is not a regular file (a device, pipe or socket)"
+    special = special_problem(path)
+    if special:
+        return special
+    if path.exists():
         if not os.access(path, os.W_OK):
             return "is not writable"
     parent = path.parent if str(path.parent) else Path(".")
@@ -79,9 +85,11 @@ def atomic_output(path: str | os.PathLike) -> Iterator[Path]:
         yield path
         return
     check_output(path)
-    fd, tmp_name = tempfile.mkstemp(
-        prefix=f".{path.name}.", suffix=".tmp", dir=path.parent if str(path.parent) else "."
-    )
+    folder = path.parent if str(path.parent) else Path(".")
+    try:  # the suffix kept: writers that choose the format by the name (a .gif) still see it
+        fd, tmp_name = tempfile.mkstemp(prefix=f".{path.stem}.", suffix=f".tmp{path.suffix}", dir=folder)
+    except OSError as exc:
+        raise OutputError(f"{path}: cannot be written ({exc.strerror or exc}); nothing written") from None
     os.close(fd)
     tmp = Path(tmp_name)
     try:

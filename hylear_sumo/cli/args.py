@@ -8,8 +8,11 @@ An argparse ``type=`` that raises ``argparse.ArgumentTypeError`` becomes one lin
 * a seed is a whole number in [0, ``config.SEED_MAX``]: SUMO's ``--seed`` is a signed 32-bit integer
   and the seeds also seed numpy generators, which take no negative seed;
 * an id in the results store fits SQLite's 64-bit integer;
-* an output file names no folder, sits in a folder that exists and can be written, and can itself be
-  written where it exists; an input file exists, is a file and can be read.
+* an output file names no folder, no device, pipe or socket (``/dev/null`` excepted) and nothing under
+  ``/proc`` or ``/sys``, sits in a folder that exists and takes a new file (tried, not read from the
+  permission bits, which say nothing to root), and can itself be written where it exists
+  (:mod:`hylear_sumo.outputs`, which also writes such files whole or not at all); an input file exists,
+  is a regular file and can be read.
 """
 
 from __future__ import annotations
@@ -100,6 +103,9 @@ def creatable_file(text: str) -> Path:
     path = Path(text).expanduser()
     if path.is_dir():
         raise argparse.ArgumentTypeError(f"{path}: is a folder")
+    special = outputs.special_problem(path)
+    if special:
+        raise argparse.ArgumentTypeError(f"{path}: {special}")
     if path.exists():
         if not os.access(path, os.W_OK):
             raise argparse.ArgumentTypeError(f"{path}: is not writable")
@@ -121,6 +127,8 @@ def input_file(text: str) -> Path:
         raise argparse.ArgumentTypeError(f"{path}: no such file")
     if path.is_dir():
         raise argparse.ArgumentTypeError(f"{path}: is a folder, not a file")
+    if not path.is_file():  # a pipe would block the read forever, a device never end
+        raise argparse.ArgumentTypeError(f"{path}: is not a regular file (a device, pipe or socket)")
     if not os.access(path, os.R_OK):
         raise argparse.ArgumentTypeError(f"{path}: is not readable")
     return path

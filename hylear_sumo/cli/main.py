@@ -19,6 +19,7 @@ from hylear_sumo import config
 from hylear_sumo.cli import args as args_types
 from hylear_sumo.cli.common import UsageError, add_log_options, log_file, sumo_messages
 from hylear_sumo.errors import UserError
+from hylear_sumo.outputs import atomic_output
 
 EXIT_USAGE = 2
 #: Exit codes of a run ended by a signal (128 + the signal's number, as a shell reports it).
@@ -157,7 +158,8 @@ def cmd_run(args) -> int:
         result = run_episode(scene, agent, session, seed=args.seed)
     m = result.metrics
     if args.trace:
-        result.trace.to_frame().to_csv(args.trace, index=False)
+        with atomic_output(args.trace) as tmp:  # whole or not at all
+            result.trace.to_frame().to_csv(tmp, index=False)
     if args.json:
         out = {"scene": scene.to_dict(), "agent": agent.name, "seed": args.seed}
         out.update({k: _jsonable(v) for k, v in m.to_dict().items()})

@@ -22,7 +22,8 @@ import numpy as np
 import pandas as pd
 
 from hylear_sumo import config
-from hylear_sumo.errors import UserError
+from hylear_sumo.errors import OutputError, UserError
+from hylear_sumo.outputs import atomic_output
 from hylear_sumo.runner.store import METRIC_COLUMNS, Store
 
 #: Version of the results-file layout (kept in the file's Parquet metadata under ``hylear_results``).
@@ -259,10 +260,12 @@ def write_results(df: pd.DataFrame, out: str | os.PathLike, note: dict | None = 
     meta = {"version": RESULTS_VERSION, "episodes": len(df), "methods": sorted(set(df["method_label"])), **(note or {})}
     table = table.replace_schema_metadata({**(table.schema.metadata or {}), META_KEY: json.dumps(meta).encode()})
     out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(out.name + ".tmp")
-    pq.write_table(table, tmp, compression="zstd", compression_level=9)
-    os.replace(tmp, out)
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputError(f"{out}: cannot create its folder ({exc.strerror or exc})") from None
+    with atomic_output(out) as tmp:  # whole or not at all
+        pq.write_table(table, tmp, compression="zstd", compression_level=9)
     return len(df)
 
 

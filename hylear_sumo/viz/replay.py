@@ -25,6 +25,7 @@ from matplotlib.patches import Circle, Polygon  # noqa: E402
 
 from hylear_sumo import config  # noqa: E402
 from hylear_sumo.errors import UserError
+from hylear_sumo.outputs import atomic_output
 
 #: The view follows the ego: this many metres wide and high, centred this far ahead of it.
 VIEW_WIDTH = 64.0
@@ -280,8 +281,11 @@ def replay_episode(
         for i in picks:
             panel.axvline(trace["time"].iloc[int(i)], color="grey", lw=0.8, ls=":")
         fig.suptitle(_title(row, info), fontsize=9)
-        fig.savefig(out, dpi=110, bbox_inches="tight")
-        plt.close(fig)
+        try:
+            with atomic_output(out) as tmp:  # whole or not at all (a full device: one line, no partial file)
+                fig.savefig(tmp, dpi=110, bbox_inches="tight", format="png")
+        finally:
+            plt.close(fig)
     elif out.suffix.lower() == ".gif":
         from matplotlib.animation import FuncAnimation, PillowWriter
 
@@ -301,8 +305,11 @@ def replay_episode(
             cursor.set_xdata([t, t])
             return ()
 
-        FuncAnimation(fig, frame, frames=len(picks), blit=False).save(out, writer=PillowWriter(fps=fps), dpi=80)
-        plt.close(fig)
+        try:
+            with atomic_output(out) as tmp:
+                FuncAnimation(fig, frame, frames=len(picks), blit=False).save(tmp, writer=PillowWriter(fps=fps), dpi=80)
+        finally:
+            plt.close(fig)
     else:
         raise ReplayError(f"output must end in .gif or .png, got {out}")
     info["frames"] = len(picks)  # drawn
