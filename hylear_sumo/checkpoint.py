@@ -101,6 +101,9 @@ def read_meta(path: str | Path, algorithm: str | None = None) -> dict:
     if not path.exists():
         raise CheckpointError(f"{path}: no such checkpoint")
     meta_path = side_file(path)
+    for part in (path, meta_path):  # a pipe would block the read for ever, a device never end
+        if part.exists() and not part.is_file():
+            raise CheckpointError(f"{part}: not a regular file (a device, pipe or socket), not a checkpoint")
     try:
         meta = json.loads(meta_path.read_text())
     except FileNotFoundError:

@@ -93,7 +93,31 @@ def files(tmp_path_factory, session) -> dict[str, Path]:
     (root / "predictor").mkdir()
     (root / "predictor" / "w.ckpt").write_bytes(b"\x80\x02garbage")  # the .ckpt a --out w.pt would resume
     (root / "a-file").write_text("x")
-    return {"root": root, "good": good, "foreign": foreign, "text": text, "truncated": truncated}
+    header = root / "header.sqlite"  # SQLite's magic, then no database
+    header.write_bytes(b"SQLite format 3\x00" + bytes(range(256)) * 16)
+    fifo = root / "fifo"
+    os.mkfifo(fifo)
+    _results_files(root)
+    return {
+        "root": root,
+        "good": good,
+        "foreign": foreign,
+        "text": text,
+        "truncated": truncated,
+        "header": header,
+        "fifo": fifo,
+    }
+
+
+def _results_files(root: Path) -> None:
+    """Beside the stores: a results file (from a committed one) without its crash column, a Parquet file
+    that is not a results file, and a text file named .parquet."""
+    import pyarrow.parquet as pq
+
+    committed = pq.read_table(TESTS.parent / "results" / "test" / "part-00-of-25" / "constant.parquet")
+    pq.write_table(committed.drop(["crash"]), root / "nocrash.parquet")
+    pq.write_table(committed.replace_schema_metadata({}), root / "plain.parquet")
+    (root / "text.parquet").write_text("not parquet\n")
 
 
 def _snapshot(files: dict[str, Path]) -> dict:
@@ -107,6 +131,7 @@ def _snapshot(files: dict[str, Path]) -> dict:
         str(p.relative_to(files["root"])) for p in files["root"].rglob("*") if not p.name.endswith(("-wal", "-shm"))
     )
     out["text"] = files["text"].read_bytes()
+    out["header"] = files["header"].read_bytes()
     return out
 
 
@@ -247,6 +272,83 @@ CASES = [
     ("replay --store FOREIGN --episode 1 --out DIR/r.png", "not a hylear-sumo results store"),
     ("replay --store GOOD --episode 2 --out DIR/r.png", "not a readable Parquet trace"),
     ("replay --store GOOD --episode 3 --out DIR/r.png", "outside the store's folder"),
+    # issue 22: stores on every read path, results files against their layout, methods checked as bench
+    # checks them, outputs that are no file, logs that cannot be written
+    ("table --store HEADER", "not an SQLite database"),
+    ("claims --store HEADER", "not an SQLite database"),
+    ("replay --store HEADER --episode 1 --out DIR/r.png", "not an SQLite database"),
+    ("export --store HEADER --out DIR/x.parquet", "not an SQLite database"),
+    ("bench --methods ttc --store HEADER", "not an SQLite database"),
+    ("table --store FIFO", "not a regular file"),
+    ("replay --store FIFO --episode 1 --out DIR/r.png", "not a regular file"),
+    ("export --store FIFO --out DIR/x.parquet", "not a regular file"),
+    ("bench --methods ttc --store FIFO", "not a regular file"),
+    ("bench --methods ttc --store /dev/full", "not a regular file"),
+    ("bench --methods ttc --store /proc/hylear.sqlite", "under /proc"),
+    ("table --results NOCRASH", "nocrash.parquet: no column 'crash'"),
+    ("claims --results NOCRASH", "nocrash.parquet: no column 'crash'"),
+    ("table --results PLAINPARQ", "not a hylear-sumo results file"),
+    ("table --results TEXTPARQ", "not a readable Parquet file"),
+    ("table --results DIR/none.parquet", "no results file at"),
+    ("table --results NODIR", "no results file at"),
+    ("table --results FIFO", "no results files in"),
+    ("table --store GOOD --results NOCRASH", "give --store or --results, not both"),
+    ("claims --results NOCRASH --store GOOD", "give --store or --results, not both"),
+    ("claims --store GOOD --compare constant", "--compare takes A,B"),
+    ("claims --store GOOD --compare constant,nobody", "no episodes of nobody"),
+    ("claims --store GOOD --methods nobody", "no episodes of method(s) nobody"),
+    ("claims --store GOOD --format latex", "--format"),
+    ("table --store GOOD --format xml", "--format"),
+    ("table --store GOOD --split nope", "--split"),
+    ("export --store GOOD --out DIR/x.csv", "must end in .parquet"),
+    ("export --store GOOD --out DIR/x.parquet --part 0/2", "--part needs --split"),
+    ("export --store GOOD --out DIR/x.parquet --split test --part 2/2", "--part"),
+    ("export --store GOOD --out DIR/x.parquet --methods nobody", "nothing to export"),
+    ("export --store GOOD --out /dev/full", "not a regular file"),
+    ("export --store GOOD --out FIFO", "not a regular file"),
+    ("export --store GOOD --out /proc/x.parquet", "under /proc"),
+    ("export --store DIR/missing.sqlite --out DIR/x.parquet", "no such file"),
+    ("run --scenario 01 --ped-speed 1 --trigger 10 --trace /dev/full", "--trace"),
+    ("run --scenario 01 --ped-speed 1 --trigger 10 --trace FIFO", "not a regular file"),
+    ("run --scenario 01 --ped-speed 1 --trigger 10 --trace /proc/version", "under /proc"),
+    ("run --scenario 01 --ped-speed 1 --trigger 10 --fcd /sys/fcd.xml", "under /sys"),
+    ("run --scenario 01 --ped-speed 1 --trigger 10 --log /dev/full", "--log"),
+    ("replay --store GOOD --episode 1 --out /proc/r.png", "under /proc"),
+    ("replay --store GOOD --episode 1 --out /dev/full", "not a regular file"),
+    ("bench --methods ttc --store GOOD --log /dev/full", "--log: /dev/full: is not a regular file"),
+    ("bench --methods ttc --store GOOD --log /proc/version", "--log: /proc/version: is under /proc"),
+    ("bench --methods ttc --store GOOD --log FIFO", "is not a regular file"),
+    ("bench --methods ttc --store GOOD --log DIR", "is a folder"),
+    ("bench --methods ttc --store GOOD --log FILE/sumo.log", "--log"),
+    ("demo --log /dev/full", "--log"),
+    ("perf env --log /proc/version", "--log"),
+    ("run --scenario 01 --ped-speed 1 --trigger 10 --agent ttc:path=hybrid --path lane", "give the path source once"),
+    ("run --scenario 01 --ped-speed 1 --trigger 10 --agent hyleap:period=3", "context period (5), got 3"),
+    ("run --scenario 01 --ped-speed 1 --trigger 10 --agent hyleap:period=0", "option period"),
+    ("run --scenario 01 --ped-speed 1 --trigger 10 --agent ttc:horizon", "write key=value"),
+    ("run --scenario 01 --ped-speed 1 --trigger 10 --agent nobody", "unknown method 'nobody'"),
+    ("run --scenario 01 --ped-speed 1 --trigger 10 --agent navsac-p:weights=0123", "not the 0123 asked for"),
+    ("bench --methods hyleap:period=3 --store GOOD", "context period (5), got 3"),
+    ("bench --methods navsac-p:weights=0123 --store GOOD", "not the 0123 asked for"),
+    ("bench --methods ttc:path=hybrid;path=lane --store GOOD", "given twice"),
+    ("bench --methods ttc:horizon --store GOOD", "write key=value"),
+    ("bench --methods , --store GOOD", "no methods given"),
+    ("bench --methods :x=1 --store GOOD", "empty method name"),
+    ("bench --methods ttc --split test --part 3/2 --store GOOD", "--part"),
+    ("bench --methods ttc --split test --part x --store GOOD", "--part"),
+    ("bench --methods ttc --store GOOD --executor dask", "--executor"),
+    ("demo --methods hyleap:period=3", "context period (5), got 3"),
+    ("perf decision --methods hyleap:period=3", "context period (5), got 3"),
+    ("run --scenario 99 --ped-speed 1 --trigger 10", "unknown scenario '99'"),
+    ("run --scenario 11 --ped-speed 1 --trigger 10", "takes --car-speed"),
+    ("run --scenario 01 --car-speed 10", "takes --ped-speed and --trigger"),
+    ("run --scenario 01 --ped-speed 1", "needs --ped-speed and --trigger"),
+    ("run --scenario 11", "needs --car-speed"),
+    ("run --ped-speed 1 --trigger 10", "run needs --scenario"),
+    ("run --scenario 01 --ped-speed 1 --trigger -1", "--trigger"),
+    ("run --scenario 11 --car-speed 500", "car speed"),
+    ("scenarios --all", "unrecognized arguments"),
+    ("networks", "required"),
     # the rest
     ("networks frobnicate", "invalid choice"),
     ("nonsense", "invalid choice"),
@@ -265,6 +367,11 @@ def _argv(line: str, files: dict[str, Path]) -> list[str]:
         "FILE": root / "a-file",
         "NODIR": root / "no-such-dir",
         "PACKAGED": m2p3.DEFAULT_WEIGHTS,
+        "HEADER": files["header"],
+        "FIFO": files["fifo"],
+        "NOCRASH": root / "nocrash.parquet",
+        "PLAINPARQ": root / "plain.parquet",
+        "TEXTPARQ": root / "text.parquet",
     }
     out = []
     for word in line.split():

@@ -455,6 +455,7 @@ class Store:
             pq.write_table(table, tmp, compression="zstd")
             os.replace(tmp, final)
         except OSError as exc:
+            tmp.unlink(missing_ok=True)  # no partial file left (a full device)
             raise StoreError(f"{final}: cannot write the trace ({exc.strerror or exc})") from None
         return str(final.relative_to(self.path.parent))
 
@@ -472,15 +473,16 @@ class Store:
         if not parts:
             return None
         final = self.traces_dir / f"run-{run_id:04d}.parquet"
+        tmp = final.with_suffix(".parquet.tmp")
         try:
             tables = [pq.read_table(p) for p in parts]
             if final.is_file():  # an earlier compaction of the same run (a rerun appended parts)
                 tables.insert(0, pq.read_table(final))
             merged = pa.concat_tables(tables, promote_options="permissive")
-            tmp = final.with_suffix(".parquet.tmp")
             pq.write_table(merged, tmp, compression="zstd", row_group_size=64 * 1024)
             os.replace(tmp, final)
         except (pa.ArrowException, OSError) as exc:  # the parts stay, each readable where it is whole
+            tmp.unlink(missing_ok=True)
             first = (str(exc).strip().splitlines() or [type(exc).__name__])[0][:160]
             raise StoreError(f"{folder}: cannot merge the traces of run {run_id} ({first})") from None
         rel = str(final.relative_to(self.path.parent))
