@@ -642,3 +642,201 @@ def test_a_vector_env_whose_worker_died_says_so_in_one_line():
         t0 = time.monotonic()
         envs.close()  # neither raises nor hangs on the dead worker's pipe
         assert time.monotonic() - t0 < 10
+
+
+# --- issue 22: one base class; one check of a method; writes that fail after the work -----------------------
+def test_every_user_facing_error_is_a_user_error_and_keeps_its_old_base():
+    from hylear_sumo.agents import AgentError
+    from hylear_sumo.agents.options import OptionError
+    from hylear_sumo.checkpoint import CheckpointError
+    from hylear_sumo.cli.common import UsageError
+    from hylear_sumo.errors import OutputError, UserError
+    from hylear_sumo.planning.paths import PathSourceError
+    from hylear_sumo.reporting.table import TableError
+    from hylear_sumo.runner.executors import ExecutorError
+    from hylear_sumo.runner.methods import MethodError
+    from hylear_sumo.runner.results import ResultsError
+    from hylear_sumo.scenarios.catalogue import ScenarioError
+    from hylear_sumo.scenarios.coverage import PartError
+    from hylear_sumo.sim.live_config import LiveError
+    from hylear_sumo.sim.network import NetworkError
+    from hylear_sumo.viz.replay import ReplayError
+
+    bases = {
+        AgentError: ValueError,
+        OptionError: ValueError,
+        CheckpointError: ValueError,
+        UsageError: Exception,
+        PathSourceError: ValueError,
+        TableError: ValueError,
+        ExecutorError: RuntimeError,
+        MethodError: ValueError,
+        ResultsError: ValueError,
+        StoreError: RuntimeError,
+        ScenarioError: ValueError,
+        PartError: ValueError,
+        LiveError: ValueError,
+        NetworkError: RuntimeError,
+        ReplayError: ValueError,
+        OutputError: OSError,
+    }
+    for cls, base in bases.items():
+        assert issubclass(cls, UserError) and issubclass(cls, base), cls
+
+
+def test_the_command_line_catches_any_user_error_in_one_place(monkeypatch, capsys):
+    from hylear_sumo.cli import main as cli_main
+    from hylear_sumo.errors import UserError
+
+    class SomeNewError(UserError):
+        pass
+
+    def boom(args):
+        raise SomeNewError("a new layer's bad input\nin two lines")
+
+    monkeypatch.setattr(cli_main, "cmd_scenarios", boom)
+    assert main(["scenarios"]) == 2
+    assert capsys.readouterr().err == "hylear-sumo: error: a new layer's bad input in two lines\n"
+
+
+#: Methods as ``run --agent`` and ``bench --methods`` take them: each must be refused (with the same line)
+#: or accepted (as the same method) by both.
+METHOD_TEXTS = [
+    "ttc",
+    "ttc:path=hybrid",
+    "ttc:horizon=2;path=astar",
+    "ttc:horizon=-1",
+    "ttc:horizn=1",
+    "ttc:path=nowhere",
+    "constant:path=lane",
+    "is-despot:is=maybe",
+    "is-despot-p:K=0",
+    "is-despot-p:period=500",
+    "hyleap:period=3",
+    "hyleap:period=5",
+    "navsac-p",
+    "navsac-p:weights=0123",
+    "a2c-cadrl-p:path=lane",
+    "nobody",
+    "ttc:horizon",
+    ":x=1",
+]
+
+
+@pytest.mark.parametrize("text", METHOD_TEXTS)
+def test_run_and_bench_check_a_method_alike(text):
+    from hylear_sumo.runner.methods import MethodError, parse_agent, parse_methods
+
+    def outcome(parse):
+        try:
+            return parse()
+        except MethodError as exc:
+            return f"refused: {exc}"
+
+    as_bench, as_run = outcome(lambda: parse_methods(text)), outcome(lambda: parse_agent(text))
+    assert as_run == (as_bench if isinstance(as_bench, str) else as_bench[0])
+    if not isinstance(as_run, str) and "path" not in as_run.options:  # --path is the path= option
+        with_path = outcome(lambda: parse_agent(text, path="lane"))
+        sep = ";" if ":" in text else ":"
+        assert with_path == outcome(lambda: parse_methods(f"{text}{sep}path=lane"))[0]
+
+
+def test_run_takes_a_method_written_as_for_bench(tmp_path):
+    env = {**os.environ, "XDG_STATE_HOME": str(tmp_path / "state")}
+    argv = ["run", "--scenario", "11", "--car-speed", "15", "--agent", "ttc:path=hybrid", "--json"]
+    out = subprocess.run([*CLI, *argv], capture_output=True, text=True, timeout=180, env=env)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert '"agent": "ttc"' in out.stdout
+
+
+def test_an_output_write_that_fails_leaves_nothing(tmp_path):
+    """The temporary file of an atomic write is removed when the write fails; an old file stays whole."""
+    import errno
+
+    from hylear_sumo.errors import OutputError
+    from hylear_sumo.outputs import atomic_output
+
+    target = tmp_path / "out.csv"
+    target.write_text("the old file\n")
+    with pytest.raises(OutputError, match=r"out.csv: cannot be written \(No space left on device\)"):
+        with atomic_output(target) as tmp:
+            tmp.write_text("half a fi")
+            raise OSError(errno.ENOSPC, "No space left on device")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out.csv"]
+    assert target.read_text() == "the old file\n"
+    with atomic_output(target) as tmp:
+        tmp.write_text("the new file\n")
+    assert target.read_text() == "the new file\n" and sorted(p.name for p in tmp_path.iterdir()) == ["out.csv"]
+    assert oct(target.stat().st_mode & 0o777) == oct(0o666 & ~_umask())
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+@pytest.mark.parametrize("command", ["export", "replay"])
+def test_a_full_device_after_the_work_is_one_line_and_no_file(command, files, monkeypatch, capsys, tmp_path):
+    """The device fills up while the output is written (after the work): one line, exit 2, nothing left."""
+    import errno
+
+    import matplotlib.figure
+    import pyarrow.parquet as pq
+
+    def full(_self_or_table, where, *args, **kwargs):
+        Path(where).write_bytes(b"PAR1 half")
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(pq, "write_table", full)
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", full)
+    monkeypatch.setenv("XDG_STATE_HOME", str(tmp_path / "state"))
+    out = tmp_path / "out" / ("x.parquet" if command == "export" else "r.png")
+    out.parent.mkdir()
+    argv = {
+        "export": ["export", "--store", str(files["good"]), "--out", str(out)],
+        "replay": ["replay", "--store", str(files["good"]), "--episode", "1", "--out", str(out)],
+    }[command]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [f"hylear-sumo: error: {out}: cannot be written (No space left on device); nothing written"]
+    assert list(out.parent.iterdir()) == []
+
+
+def _can_mount_tmpfs(tmp_path: Path) -> bool:
+    if not shutil.which("unshare"):
+        return False
+    probe = subprocess.run(
+        ["unshare", "-rm", "sh", "-c", f"mount -t tmpfs -o size=16k tmpfs {tmp_path}"], capture_output=True, timeout=30
+    )
+    return probe.returncode == 0
+
+
+def test_outputs_on_a_really_full_device(files, tmp_path):
+    """A 16 KiB tmpfs, filled: the checks up front pass (a new file can be made), the writes after the work
+    fail; each command says so in one line, exits 2 and leaves only what was there."""
+    device = tmp_path / "device"
+    device.mkdir()
+    if not _can_mount_tmpfs(device):
+        pytest.skip("cannot mount a tmpfs here (no unshare or no user namespaces)")
+    cli = " ".join(CLI)
+    log = tmp_path / "sumo.log"
+    commands = {
+        "export": f"export --store {files['good']} --out {device}/x.parquet",
+        "replay": f"replay --store {files['good']} --episode 1 --out {device}/r.png --log {log}",
+        "run": f"run --scenario 11 --car-speed 15 --trace {device}/t.csv --log {log}",
+    }
+    script = [f"mount -t tmpfs -o size=16k tmpfs {device}", f"head -c 1000000 /dev/zero > {device}/filler 2>/dev/null"]
+    for name, line in commands.items():
+        script.append(f"{cli} {line} > {tmp_path}/{name}.out 2> {tmp_path}/{name}.err; echo $? > {tmp_path}/{name}.rc")
+        script.append(f"ls -A {device} > {tmp_path}/{name}.ls")
+    env = {**os.environ, "XDG_STATE_HOME": str(tmp_path / "state")}
+    done = subprocess.run(
+        ["unshare", "-rm", "sh", "-c", "; ".join(script)], capture_output=True, text=True, timeout=300, env=env
+    )
+    assert done.returncode == 0, done.stderr[-2000:]
+    for name in commands:
+        err = (tmp_path / f"{name}.err").read_text().strip().splitlines()
+        assert (tmp_path / f"{name}.rc").read_text().strip() == "2", (name, err)
+        assert len(err) == 1 and "cannot be written (" in err[0] and "No space left on device" in err[0], (name, err)
+        assert (tmp_path / f"{name}.ls").read_text().split() == ["filler"], name
