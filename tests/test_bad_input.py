@@ -812,6 +812,7 @@ def _can_mount_tmpfs(tmp_path: Path) -> bool:
     return probe.returncode == 0
 
 
+@pytest.mark.slow
 def test_outputs_on_a_really_full_device(files, tmp_path):
     """A 16 KiB tmpfs, filled: the checks up front pass (a new file can be made), the writes after the work
     fail; each command says so in one line, exits 2 and leaves only what was there."""
