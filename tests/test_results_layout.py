@@ -68,6 +68,7 @@ MUTATIONS = [
     ("steps fractional", lambda t: _first_row(t, "steps", 2.5), "'steps' must be a whole number"),
     ("options not JSON", lambda t: _first_row(t, "options", "path=lane"), "'options' must hold a JSON object"),
     ("method empty", lambda t: _first_row(t, "method", None), "'method' has an empty value"),
+    ("seed empty", lambda t: _first_row(t, "seed", None), "'seed' has an empty value"),
 ]
 
 

@@ -116,6 +116,11 @@ def wrong_type(series: pd.Series, kind: str) -> pd.Series:
     values = series.dropna()
     if values.empty or pd.api.types.infer_dtype(values, skipna=True) in _FAST[kind]:
         return pd.Series(False, index=series.index)
+    if pd.api.types.is_numeric_dtype(series.dtype) and not pd.api.types.is_bool_dtype(series.dtype):
+        if kind == "bool":  # SQLite's INTEGER 0/1
+            return series.notna() & ~series.isin((0, 1))
+        if kind == "int":
+            return series.notna() & (series != np.round(series))
     return series.notna() & series.map(lambda v: v is not None and _bad_value(v, kind))
 
 
@@ -175,9 +180,31 @@ def check_layout(raw: pd.DataFrame, source: str, optional: tuple[str, ...] = ())
             if bad.any():
                 shown = _example(raw, bad, name)
                 raise ResultsError(f"{source}: column {name!r} must hold {_KIND_NAMES[_kind(name)]}, holds {shown}")
+    check_present(raw, source)
     df = typed_frame(raw)
     check_values(df, source)
     return df
+
+
+def _refuser(df: pd.DataFrame, source: str | pd.Series):
+    """``refuse(name, bad, what)``: ``ResultsError`` naming the source of the first ``bad`` row of ``df``."""
+
+    def refuse(name: str, bad: pd.Series, what: str) -> None:
+        bad = bad.fillna(False).astype(bool)
+        if bad.any():
+            origin = source if isinstance(source, str) else source[bad].iloc[0]
+            raise ResultsError(f"{origin}: column {name!r} {what}, e.g. {_example(df, bad, name)}")
+
+    return refuse
+
+
+def check_present(df: pd.DataFrame, source: str | pd.Series) -> None:
+    """``ResultsError`` unless every row has its identity (:data:`NOT_NULL`); on raw rows too, before
+    :func:`typed_frame` (which cannot make a whole-number seed of nothing)."""
+    refuse = _refuser(df, source)
+    for name in NOT_NULL:
+        if name in df:
+            refuse(name, df[name].isna(), "has an empty value")
 
 
 def check_values(df: pd.DataFrame, source: str | pd.Series) -> None:
@@ -189,14 +216,8 @@ def check_values(df: pd.DataFrame, source: str | pd.Series) -> None:
     from hylear_sumo.scenarios.catalogue import SCENARIOS
     from hylear_sumo.sim.live_config import LIVE_PREFIX
 
-    def refuse(name: str, bad: pd.Series, what: str) -> None:
-        bad = bad.fillna(False).astype(bool)
-        if bad.any():
-            origin = source if isinstance(source, str) else source[bad].iloc[0]
-            raise ResultsError(f"{origin}: column {name!r} {what}, e.g. {_example(df, bad, name)}")
-
-    for name in NOT_NULL:
-        refuse(name, df[name].isna(), "has an empty value")
+    refuse = _refuser(df, source)
+    check_present(df, source)
     refuse("status", ~df["status"].isin(("ok", "error")), "must be 'ok' or 'error'")
     ok = df["status"] == "ok"
     for name in OK_NOT_NULL:
@@ -275,7 +296,7 @@ def results_files(paths: Iterable[str | os.PathLike]) -> list[Path]:
     for raw in paths:
         p = Path(raw)
         if p.is_dir():
-            found += sorted(q for q in p.rglob("*.parquet") if ".traces" not in q.parent.name)
+            found += sorted(q for q in p.rglob("*.parquet") if ".traces" not in q.parent.name and q.is_file())
         elif p.is_file():
             found.append(p)
         else:
@@ -311,8 +332,11 @@ def read_results(paths: Iterable[str | os.PathLike]) -> pd.DataFrame:
         check_arrow_types(table.schema, str(f))
         frames.append(table.to_pandas(ignore_metadata=True))  # typed below by the layout, not by pandas' metadata
         sources += [str(f)] * table.num_rows
-    df = typed_frame(pd.concat(frames, ignore_index=True))
-    check_values(df, pd.Series(sources, index=df.index))
+    raw = pd.concat(frames, ignore_index=True)
+    origins = pd.Series(sources, index=raw.index)
+    check_present(raw, origins)
+    df = typed_frame(raw)
+    check_values(df, origins)
     identity = ["method", "options", "scene_key", "seed"]
     dup = df.duplicated(identity, keep=False)
     if dup.any():
