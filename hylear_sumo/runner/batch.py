@@ -16,7 +16,7 @@ from pathlib import Path
 
 from hylear_sumo.runner.executors import LocalExecutor, RayExecutor, WorkerInit
 from hylear_sumo.runner.methods import MethodSpec, plugin_modules
-from hylear_sumo.runner.store import METRIC_COLUMNS, EpisodeKey, Store, StoreError
+from hylear_sumo.runner.store import METRIC_COLUMNS, EpisodeKey, Store, StoreError, with_booleans
 from hylear_sumo.scenarios.scenes import Scene
 
 #: Without a terminal, a progress line at most this often (s).
@@ -239,8 +239,12 @@ def _finish(store: Store, run_id: int, traces: bool, completed: bool) -> None:
 
 def batch_frame(store_path: Path, methods: list[MethodSpec], scenes: list[Scene], seed: int):
     """The stored rows of exactly this batch's episodes (for its end-of-run summary)."""
+    from hylear_sumo.runner.results import LATER_STORE_COLUMNS, check_layout
+
     with Store(store_path, readonly=True) as store:
-        df = store.episodes("seed = ?", (seed,))
+        df = store.episodes("seed = ?", (seed,), typed=False)
+    check_layout(df, str(store_path), LATER_STORE_COLUMNS)  # as every read of a store is (runner.results)
+    df = with_booleans(df)
     keys = {(m.name, m.options_json) for m in methods}
     scene_keys = {s.key for s in scenes}
     triples = zip(df["method"], df["options"], df["scene_key"], strict=True)

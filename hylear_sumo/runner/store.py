@@ -421,15 +421,12 @@ class Store:
 
     def episodes(self, where: str = "", params: tuple = (), typed: bool = True) -> pd.DataFrame:
         """All episode rows (optionally filtered by an SQL ``where`` clause) as a DataFrame; with ``typed``
-        the booleans as booleans, else as SQLite holds them (``runner.results.check_layout`` checks those)."""
+        the booleans as booleans (:func:`with_booleans`), else as SQLite holds them (what
+        ``runner.results.check_layout`` checks)."""
         sql = "SELECT * FROM episodes" + (f" WHERE {where}" if where else "") + " ORDER BY id"
         with _errors(self.path):
             df = pd.read_sql_query(sql, self.conn, params=params)
-        if not typed:
-            return df
-        for name in ("crash", "near_miss", "goal", "sumo_collision"):
-            df[name] = df[name].astype("boolean")
-        return df
+        return with_booleans(df) if typed else df
 
     def episode(self, episode_id: int) -> dict:
         if not 0 <= int(episode_id) <= 2**63 - 1:  # SQLite's INTEGER
@@ -531,6 +528,13 @@ class Store:
     def runs(self) -> pd.DataFrame:
         with _errors(self.path):
             return pd.read_sql_query("SELECT * FROM runs ORDER BY id", self.conn)
+
+
+def with_booleans(df: pd.DataFrame) -> pd.DataFrame:
+    """Episode rows as SQLite gives them with the boolean columns (0/1 there) as booleans."""
+    for name in ("crash", "near_miss", "goal", "sumo_collision"):
+        df[name] = df[name].astype("boolean")
+    return df
 
 
 def options_json(options: dict) -> str:
