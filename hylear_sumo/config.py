@@ -88,6 +88,8 @@ GOAL_TOLERANCE = 3.0  # m
 #: The largest seed anywhere (the command line, the env, the store): SUMO's ``--seed`` is a signed 32-bit
 #: integer, and seeds also seed numpy generators, which take none below 0.
 SEED_MAX = 2**31 - 1
+#: The scene splits (spec section 4): train, validation, test, and the quick split of the benchmark runs.
+SPLITS = ("train", "validation", "test", "quick")
 
 # --- the results store and the executors (docs/results-store.md, docs/cluster.md) ------------------------
 #: How long a writer of the results store waits for another writer's lock before it gives up (s).
@@ -95,6 +97,9 @@ STORE_BUSY_TIMEOUT_S = 60.0
 #: How long ``bench --executor ray --address X`` tries to reach the cluster before it gives up (s):
 #: a TCP connection to the address first, then Ray's own start-up, each within this time.
 RAY_CONNECT_TIMEOUT_S = 10.0
+#: A batch episode's default wall-clock limit (``bench --timeout``): its worker is killed and replaced
+#: after this long and the episode stored as an error (s; 0 on the command line = none).
+EPISODE_TIMEOUT_S = 600.0
 
 # --- safety and metrics (spec section 6) ----------------------------------------------------------------
 NEAR_MISS_FRONT = 1.5  # m the footprint grows to the front
@@ -107,9 +112,28 @@ SWEEP_RESOLUTION = 0.02
 RISK_ACCEPTABLE = 0.1
 SI_CRASH_LIMIT = 5.0  # % per scenario
 SI_NEAR_MISS_LIMIT = 10.0  # %
+#: The SI's interval (``reporting.table.si_bootstrap``, docs/results-store.md): resamples of each scenario's
+#: scenes (with replacement, within the scenario), the generator's seed (with the row's label: the same rows
+#: give the same interval whatever else is in the table) and the interval's level (percentiles).
+SI_BOOTSTRAP_RESAMPLES = 4000
+SI_BOOTSTRAP_SEED = 20231
+SI_BOOTSTRAP_LEVEL = 0.95
+#: Crash heat maps (``reporting.figures``, docs/results.md "The notebook"): scenes aimed at per cell (the
+#: cells follow the scene grid's values, so that every cell holds the same share of it), the bounds on the
+#: bins per axis, at most this many cells with crashes/scenes written in every cell (beyond it only the cells
+#: with crashes), and the car-speed bins of 11 and 12 (km/h).
+HEATMAP_SCENES_PER_CELL = 6
+HEATMAP_MIN_BINS = 3
+HEATMAP_MAX_BINS = 16
+HEATMAP_ANNOTATE_CELLS = 60
+HEATMAP_CAR_SPEED_BIN = 2.0
 
 # --- reference agents -------------------------------------------------------------------------------------
 TTC_HORIZON = 3.0  # s, the ttc agent brakes for a predicted meeting within this time
+#: The test-time safety shield of the learned methods (``hylear:shield=ttc``, beyond the paper): it brakes
+#: in place of the policy's accelerate or maintain when a visible road user's constant-velocity path meets
+#: the ego's within this time (s), as the ttc agent would; off by default.
+SHIELD_TTC_HORIZON = 3.0
 #: Extra metres an agent keeps before a blocked plan's hold point when it decides to brake for it.
 HOLD_MARGIN = 0.2
 #: Discs that cover a car's footprint in time-to-collision checks (count along its length).

@@ -26,8 +26,8 @@ MAX_TIMEOUT_S = 7 * 24 * 3600.0
 
 
 def register(sub, perf_sub, parser_class) -> None:
-    from hylear_sumo.runner.batch import DEFAULT_TIMEOUT_S
-    from hylear_sumo.scenarios.scenes import SPLITS
+    # the parser is built for every command, so it imports nothing heavy (tests/test_cli_imports.py)
+    DEFAULT_TIMEOUT_S, SPLITS = config.EPISODE_TIMEOUT_S, config.SPLITS
 
     b = sub.add_parser("bench", help="run methods over a split in parallel into the results store")
     b.add_argument(
@@ -70,6 +70,17 @@ def register(sub, perf_sub, parser_class) -> None:
     _add_source(t)
     t.add_argument("--format", default="md", choices=("md", "csv", "latex", "json"))
     t.add_argument("--per-scenario", action="store_true", help="one row per method and scenario")
+    t.add_argument(
+        "--common",
+        action="store_true",
+        help="rows that ran on different scenes: only the scenes every row ran (said in the first line; "
+        "without it such a table is refused)",
+    )
+    t.add_argument(
+        "--by-training-range",
+        action="store_true",
+        help="crash, near-miss and goal of each row inside and outside the learners' training ranges",
+    )
     t.set_defaults(func=cmd_table)
 
     e = sub.add_parser("export", help="write a store's episodes to a compact results file (Parquet) to commit")
@@ -240,16 +251,28 @@ def cmd_bench(args) -> int:
 
 
 def cmd_table(args) -> int:
-    from hylear_sumo.reporting.table import render
+    """Table 1; its scope (and, with --common, what was kept) is the first line: of the output in md
+    (and as a LaTeX comment in latex), of stderr in csv and json, whose output stays data."""
+    from hylear_sumo.reporting.table import common_note, common_scenes, render
     from hylear_sumo.scenarios.coverage import coverage
 
     df = _episodes(args)
-    text = render(df, args.format, per_scenario_table=args.per_scenario)
-    scope = coverage(df["scene_key"], args.split) if args.split != "live" else None
-    if scope is not None and args.format == "md":
-        print(f"Scenes: {scope.text()}\n")
-    elif scope is not None:
-        print(f"table: {scope.text()}", file=sys.stderr)
+    head = []
+    if args.common:
+        df, left_out = common_scenes(df)
+        if df.empty:
+            raise UsageError("--common: no scene was run by every row")
+        head.append(common_note(df, left_out))
+    text = render(df, args.format, per_scenario_table=args.per_scenario, training_range_table=args.by_training_range)
+    if args.split != "live":
+        head.insert(0, f"Scenes: {coverage(df['scene_key'], args.split).text()}")
+    line = "; ".join(head)
+    if line and args.format == "md":
+        print(f"{line}\n")
+    elif line and args.format == "latex":
+        print(f"% {line}")
+    elif line:
+        print(f"table: {line}", file=sys.stderr)
     print(text)
     return 0
 
