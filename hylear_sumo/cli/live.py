@@ -16,6 +16,7 @@ from pathlib import Path
 from hylear_sumo import config
 from hylear_sumo.cli import args as types
 from hylear_sumo.cli.common import UsageError, add_log_options, log_file, same_scene_sets, sumo_messages, usage_error
+from hylear_sumo.outputs import atomic_output
 
 #: perf live: at most this many actors in one measurement (the town's demand is generated for them).
 MAX_PERF_ACTORS = 100_000
@@ -124,7 +125,8 @@ def cmd_run_live(args) -> int:
             lost = session.ego_lost
     m = result.metrics
     if args.trace:
-        result.trace.to_frame().to_csv(args.trace, index=False)
+        with atomic_output(args.trace) as tmp:  # whole or not at all, as run's CTS trace
+            result.trace.to_frame().to_csv(tmp, index=False)
     radius = {
         "ego_id": took_over,
         "depart_time": depart,
