@@ -168,17 +168,12 @@ def _add_source(p) -> None:
 
 def _episodes(args):
     """The episodes that ``table`` and ``claims`` read: from ``--results`` or ``--store``."""
-    from hylear_sumo.reporting.table import TableError, load_episodes
-    from hylear_sumo.runner.results import ResultsError
-    from hylear_sumo.runner.store import StoreError
+    from hylear_sumo.reporting.table import load_episodes
 
     if args.results and args.store:
         raise UsageError("give --store or --results, not both")
     methods = [m.strip() for m in args.methods.split(",") if m.strip()] if args.methods else None
-    try:
-        return load_episodes(args.store or DEFAULT_STORE, args.split, methods, results=args.results)
-    except (TableError, StoreError, ResultsError) as exc:
-        raise usage_error(exc) from None
+    return load_episodes(args.store or DEFAULT_STORE, args.split, methods, results=args.results)
 
 
 def select_scenes(
@@ -211,13 +206,9 @@ def select_scenes(
 def cmd_bench(args) -> int:
     from hylear_sumo.reporting.table import per_scenario, render
     from hylear_sumo.runner.batch import BatchConfig, batch_frame, run_batch
-    from hylear_sumo.runner.methods import MethodError, parse_methods
-    from hylear_sumo.runner.store import StoreError
+    from hylear_sumo.runner.methods import parse_methods
 
-    try:
-        methods = parse_methods(args.methods)
-    except MethodError as exc:
-        raise usage_error(exc) from None
+    methods = parse_methods(args.methods)
     if args.address is not None and args.executor != "ray":
         raise UsageError("--address names a Ray cluster: it goes with --executor ray")
     scenes = select_scenes(args.split, args.scenarios, args.max_scenes, args.part)
@@ -241,8 +232,6 @@ def cmd_bench(args) -> int:
     )
     try:
         summary = run_batch(cfg, progress=not args.no_progress)
-    except StoreError as exc:
-        raise usage_error(exc) from None
     except RuntimeError as exc:
         if "needs Ray" in str(exc):
             raise usage_error(exc) from None
@@ -264,7 +253,7 @@ def cmd_bench(args) -> int:
 def cmd_table(args) -> int:
     """Table 1; its scope (and, with --common, what was kept) is the first line: of the output in md
     (and as a LaTeX comment in latex), of stderr in csv and json, whose output stays data."""
-    from hylear_sumo.reporting.table import TableError, common_note, common_scenes, render
+    from hylear_sumo.reporting.table import common_note, common_scenes, render
     from hylear_sumo.scenarios.coverage import coverage
     from hylear_sumo.sim.live_config import live_scope
 
@@ -275,12 +264,7 @@ def cmd_table(args) -> int:
         if df.empty:
             raise UsageError("--common: no scene was run by every row")
         head.append(common_note(df, left_out))
-    try:
-        text = render(
-            df, args.format, per_scenario_table=args.per_scenario, training_range_table=args.by_training_range
-        )
-    except TableError as exc:
-        raise usage_error(exc) from None
+    text = render(df, args.format, per_scenario_table=args.per_scenario, training_range_table=args.by_training_range)
     scope = live_scope(df["scene_key"]) if args.split in (None, "live") else None
     if scope is None and args.split != "live":
         scope = coverage(df["scene_key"], args.split).text()
@@ -298,8 +282,7 @@ def cmd_table(args) -> int:
 
 
 def cmd_export(args) -> int:
-    from hylear_sumo.runner.results import ResultsError, export_results
-    from hylear_sumo.runner.store import StoreError
+    from hylear_sumo.runner.results import export_results
 
     if args.part is not None and args.split is None:
         raise UsageError("--part needs --split")
@@ -310,10 +293,7 @@ def cmd_export(args) -> int:
         keys = [scene.key for scene in select_scenes(args.split, part=args.part)]
         note = {"split": args.split, "part": None if args.part is None else f"{args.part[0]}/{args.part[1]}"}
     methods = [m.strip() for m in args.methods.split(",") if m.strip()] if args.methods else None
-    try:
-        n = export_results(args.store, args.out, keys, methods, note)
-    except (StoreError, ResultsError) as exc:
-        raise usage_error(exc) from None
+    n = export_results(args.store, args.out, keys, methods, note)
     print(f"export: {n} episodes from {args.store} -> {args.out} ({args.out.stat().st_size / 1024:.1f} KiB)")
     return 0
 
@@ -322,14 +302,10 @@ def cmd_claims(args) -> int:
     import pandas as pd
 
     from hylear_sumo.reporting.claims import compare_crashes, paper_claims, render_findings
-    from hylear_sumo.reporting.table import TableError
 
     df = _episodes(args)
     per = not args.no_per_scenario
-    try:
-        findings = [paper_claims(df, per_scenario=per)]
-    except TableError as exc:
-        raise usage_error(exc) from None
+    findings = [paper_claims(df, per_scenario=per)]
     known = set(df["method_label"]) | set(df["method"])
     for pair in args.compare:
         a, sep, b = (t.strip() for t in pair.partition(","))
@@ -346,16 +322,12 @@ def cmd_claims(args) -> int:
 
 def cmd_replay(args) -> int:
     from hylear_sumo.cli.common import sumo_messages
-    from hylear_sumo.runner.store import StoreError
-    from hylear_sumo.viz.replay import ReplayError, replay_episode
+    from hylear_sumo.viz.replay import replay_episode
 
-    try:
-        with sumo_messages(args):
-            info = replay_episode(
-                args.store, args.episode, args.out, frames=args.frames, fps=args.fps, resimulate=args.resimulate
-            )
-    except (StoreError, ReplayError) as exc:
-        raise usage_error(exc) from None
+    with sumo_messages(args):
+        info = replay_episode(
+            args.store, args.episode, args.out, frames=args.frames, fps=args.fps, resimulate=args.resimulate
+        )
     print(f"replay: episode {args.episode} ({info['source']}) -> {args.out}")
     if info.get("mismatch"):
         print(

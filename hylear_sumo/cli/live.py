@@ -16,6 +16,7 @@ from pathlib import Path
 from hylear_sumo import config
 from hylear_sumo.cli import args as types
 from hylear_sumo.cli.common import UsageError, add_log_options, log_file, same_scene_sets, sumo_messages, usage_error
+from hylear_sumo.outputs import atomic_output
 
 #: perf live: at most this many actors in one measurement (the town's demand is generated for them).
 MAX_PERF_ACTORS = 100_000
@@ -112,19 +113,12 @@ def _check_live_args(args) -> None:
 
 
 def cmd_run_live(args) -> int:
-    from hylear_sumo.agents import make_agent
     from hylear_sumo.runner.live import run_live_episode
-    from hylear_sumo.runner.methods import parse_methods
+    from hylear_sumo.runner.methods import parse_agent
     from hylear_sumo.sim.live import LiveScene, LiveSession
 
     _check_live_args(args)
-    spec = parse_methods(args.agent)
-    if len(spec) != 1:
-        raise UsageError(f"--agent takes one method, got {len(spec)}")
-    options = spec[0].options
-    if args.path is not None and "path" in options:
-        raise UsageError("give the path source once: --path or the agent's path= option")
-    agent = make_agent(spec[0].name, path=args.path, **options)
+    agent = parse_agent(args.agent, path=args.path).make()  # checked as bench checks a method
     scene = LiveScene(str(args.sumocfg), args.ego, args.ego_type, args.seed)
     with sumo_messages(args):
         with LiveSession(fcd_file=args.fcd, gui=args.gui) as session:
@@ -134,7 +128,8 @@ def cmd_run_live(args) -> int:
             lost = session.ego_lost
     m = result.metrics
     if args.trace:
-        result.trace.to_frame().to_csv(args.trace, index=False)
+        with atomic_output(args.trace) as tmp:  # whole or not at all, as run's CTS trace
+            result.trace.to_frame().to_csv(tmp, index=False)
     radius = {
         "ego_id": took_over,
         "depart_time": depart,

@@ -18,6 +18,8 @@ import sys
 from hylear_sumo import config
 from hylear_sumo.cli import args as args_types
 from hylear_sumo.cli.common import UsageError, add_log_options, log_file, sumo_messages
+from hylear_sumo.errors import UserError
+from hylear_sumo.outputs import atomic_output
 
 EXIT_USAGE = 2
 #: Exit codes of a run ended by a signal (128 + the signal's number, as a shell reports it).
@@ -140,10 +142,9 @@ def _jsonable(value):
 
 
 def cmd_run(args) -> int:
-    from hylear_sumo.agents import make_agent
     from hylear_sumo.cli.live import cmd_run_live, cts_gui
     from hylear_sumo.runner.episode import run_episode
-    from hylear_sumo.runner.methods import parse_methods
+    from hylear_sumo.runner.methods import parse_agent
     from hylear_sumo.sim.session import Session
 
     if getattr(args, "sumocfg", None) is not None:
@@ -151,19 +152,14 @@ def cmd_run(args) -> int:
     if args.scenario is None:
         raise UsageError("run needs --scenario (a CTS scenario) or --sumocfg (a live SUMO scenario)")
     scene = _scene_from_args(args)
-    spec = parse_methods(args.agent)  # name[:key=value;...] as for bench, checked here
-    if len(spec) != 1:
-        raise UsageError(f"--agent takes one method, got {len(spec)}")
-    options = spec[0].options
-    if args.path is not None and "path" in options:
-        raise UsageError("give the path source once: --path or the agent's path= option")
-    agent = make_agent(spec[0].name, path=args.path, **options)
+    agent = parse_agent(args.agent, path=args.path).make()  # name[:key=value;...] checked as bench checks it
     gui = cts_gui(getattr(args, "gui", False))  # --gui: sumo-gui through TraCI (docs/live.md)
     with sumo_messages(args), gui, Session(fcd_file=args.fcd, seed=args.seed) as session:
         result = run_episode(scene, agent, session, seed=args.seed)
     m = result.metrics
     if args.trace:
-        result.trace.to_frame().to_csv(args.trace, index=False)
+        with atomic_output(args.trace) as tmp:  # whole or not at all
+            result.trace.to_frame().to_csv(tmp, index=False)
     if args.json:
         out = {"scene": scene.to_dict(), "agent": agent.name, "seed": args.seed}
         out.update({k: _jsonable(v) for k, v in m.to_dict().items()})
@@ -242,37 +238,11 @@ def _one_line(exc: BaseException) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from hylear_sumo.agents import AgentError
-    from hylear_sumo.agents.options import OptionError
-    from hylear_sumo.checkpoint import CheckpointError
-    from hylear_sumo.planning.paths import PathSourceError
-    from hylear_sumo.reporting.table import TableError
-    from hylear_sumo.runner.executors import ExecutorError
-    from hylear_sumo.runner.methods import MethodError
-    from hylear_sumo.runner.store import StoreError
-    from hylear_sumo.scenarios.catalogue import ScenarioError
-    from hylear_sumo.sim.live_config import LiveError
-    from hylear_sumo.sim.network import NetworkError
-
-    bad_input = (
-        UsageError,
-        ScenarioError,
-        AgentError,
-        OptionError,
-        PathSourceError,
-        MethodError,
-        CheckpointError,
-        LiveError,
-        StoreError,
-        TableError,
-        ExecutorError,
-        NetworkError,
-    )
     try:
         with _sigterm_as_interrupt():
             args = build_parser().parse_args(argv)
             return args.func(args)
-    except bad_input as exc:
+    except UserError as exc:  # every layer's bad-input error (hylear_sumo.errors)
         print(f"hylear-sumo: error: {_one_line(exc)}", file=sys.stderr)
         return EXIT_USAGE
     except (FileNotFoundError, PermissionError, IsADirectoryError, NotADirectoryError) as exc:

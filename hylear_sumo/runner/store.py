@@ -39,6 +39,7 @@ from pathlib import Path, PurePosixPath
 import pandas as pd
 
 from hylear_sumo import config
+from hylear_sumo.errors import UserError
 
 SCHEMA_VERSION = 1
 BUSY_TIMEOUT_MS = round(config.STORE_BUSY_TIMEOUT_S * 1000)
@@ -125,7 +126,7 @@ CREATE INDEX IF NOT EXISTS episodes_scenario ON episodes (scenario);
 """
 
 
-class StoreError(RuntimeError):
+class StoreError(UserError, RuntimeError):
     """The store cannot be opened or is not a hylear-sumo results store."""
 
 
@@ -267,9 +268,9 @@ class Store:
         try:
             conn.execute("SELECT COUNT(*) FROM sqlite_master").fetchone()
             return conn
-        except sqlite3.OperationalError as exc:
+        except sqlite3.Error as exc:  # DatabaseError too: an SQLite header over something else
             conn.close()
-            if "unable to open" not in str(exc):
+            if not isinstance(exc, sqlite3.OperationalError) or "unable to open" not in str(exc):
                 raise StoreError(_sql_problem(self.path, exc)) from None
         wal = self.path.with_name(self.path.name + "-wal")
         if wal.exists() and wal.stat().st_size > 0:
@@ -418,14 +419,14 @@ class Store:
                 c.execute("UPDATE episodes SET trace_file = ? WHERE id = ?", (rel, episode_id))
             return episode_id
 
-    def episodes(self, where: str = "", params: tuple = ()) -> pd.DataFrame:
-        """All episode rows (optionally filtered by an SQL ``where`` clause) as a DataFrame."""
+    def episodes(self, where: str = "", params: tuple = (), typed: bool = True) -> pd.DataFrame:
+        """All episode rows (optionally filtered by an SQL ``where`` clause) as a DataFrame; with ``typed``
+        the booleans as booleans (:func:`with_booleans`), else as SQLite holds them (what
+        ``runner.results.check_layout`` checks)."""
         sql = "SELECT * FROM episodes" + (f" WHERE {where}" if where else "") + " ORDER BY id"
         with _errors(self.path):
             df = pd.read_sql_query(sql, self.conn, params=params)
-        for name in ("crash", "near_miss", "goal", "sumo_collision"):
-            df[name] = df[name].astype("boolean")
-        return df
+        return with_booleans(df) if typed else df
 
     def episode(self, episode_id: int) -> dict:
         if not 0 <= int(episode_id) <= 2**63 - 1:  # SQLite's INTEGER
@@ -451,6 +452,7 @@ class Store:
             pq.write_table(table, tmp, compression="zstd")
             os.replace(tmp, final)
         except OSError as exc:
+            tmp.unlink(missing_ok=True)  # no partial file left (a full device)
             raise StoreError(f"{final}: cannot write the trace ({exc.strerror or exc})") from None
         return str(final.relative_to(self.path.parent))
 
@@ -468,15 +470,16 @@ class Store:
         if not parts:
             return None
         final = self.traces_dir / f"run-{run_id:04d}.parquet"
+        tmp = final.with_suffix(".parquet.tmp")
         try:
             tables = [pq.read_table(p) for p in parts]
             if final.is_file():  # an earlier compaction of the same run (a rerun appended parts)
                 tables.insert(0, pq.read_table(final))
             merged = pa.concat_tables(tables, promote_options="permissive")
-            tmp = final.with_suffix(".parquet.tmp")
             pq.write_table(merged, tmp, compression="zstd", row_group_size=64 * 1024)
             os.replace(tmp, final)
         except (pa.ArrowException, OSError) as exc:  # the parts stay, each readable where it is whole
+            tmp.unlink(missing_ok=True)
             first = (str(exc).strip().splitlines() or [type(exc).__name__])[0][:160]
             raise StoreError(f"{folder}: cannot merge the traces of run {run_id} ({first})") from None
         rel = str(final.relative_to(self.path.parent))
@@ -525,6 +528,13 @@ class Store:
     def runs(self) -> pd.DataFrame:
         with _errors(self.path):
             return pd.read_sql_query("SELECT * FROM runs ORDER BY id", self.conn)
+
+
+def with_booleans(df: pd.DataFrame) -> pd.DataFrame:
+    """Episode rows as SQLite gives them with the boolean columns (0/1 there) as booleans."""
+    for name in ("crash", "near_miss", "goal", "sumo_collision"):
+        df[name] = df[name].astype("boolean")
+    return df
 
 
 def options_json(options: dict) -> str:
