@@ -143,16 +143,19 @@ def _jsonable(value):
 
 def cmd_run(args) -> int:
     from hylear_sumo.cli.live import cmd_run_live, cts_gui
-    from hylear_sumo.runner.episode import run_episode
     from hylear_sumo.runner.methods import parse_agent
-    from hylear_sumo.sim.session import Session
 
     if getattr(args, "sumocfg", None) is not None:
         return cmd_run_live(args)
     if args.scenario is None:
         raise UsageError("run needs --scenario (a CTS scenario) or --sumocfg (a live SUMO scenario)")
     scene = _scene_from_args(args)
-    agent = parse_agent(args.agent, path=args.path).make()  # name[:key=value;...] checked as bench checks it
+    spec = parse_agent(args.agent, path=args.path)  # name[:key=value;...] checked as bench checks it
+    # SUMO (and the agent's own libraries) only once the input is known good: a refusal answers at once
+    from hylear_sumo.runner.episode import run_episode
+    from hylear_sumo.sim.session import Session
+
+    agent = spec.make()
     gui = cts_gui(getattr(args, "gui", False))  # --gui: sumo-gui through TraCI (docs/live.md)
     with sumo_messages(args), gui, Session(fcd_file=args.fcd, seed=args.seed) as session:
         result = run_episode(scene, agent, session, seed=args.seed)

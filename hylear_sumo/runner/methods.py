@@ -42,7 +42,12 @@ import os
 from dataclasses import dataclass, field
 
 from hylear_sumo.errors import UserError
-from hylear_sumo.runner.store import options_json
+
+
+def options_json(options: dict) -> str:
+    """The canonical text of a method's options (its identity in the store): sorted keys, no spaces."""
+    return json.dumps(options, sort_keys=True, separators=(",", ":"))
+
 
 PLUGINS_ENV = "HYLEAR_SUMO_PLUGINS"
 

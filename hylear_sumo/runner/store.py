@@ -22,7 +22,6 @@ Safety rules, in one place:
 
 from __future__ import annotations
 
-import json
 import math
 import os
 import re
@@ -535,8 +534,3 @@ def with_booleans(df: pd.DataFrame) -> pd.DataFrame:
     for name in ("crash", "near_miss", "goal", "sumo_collision"):
         df[name] = df[name].astype("boolean")
     return df
-
-
-def options_json(options: dict) -> str:
-    """The canonical text of a method's options: sorted keys, no spaces."""
-    return json.dumps(options, sort_keys=True, separators=(",", ":"))
