@@ -168,10 +168,14 @@ def _add_source(p) -> None:
 
 def _episodes(args):
     """The episodes that ``table`` and ``claims`` read: from ``--results`` or ``--store``."""
-    from hylear_sumo.reporting.table import load_episodes
+    from hylear_sumo.runner.result_files import results_files
 
     if args.results and args.store:
         raise UsageError("give --store or --results, not both")
+    if args.results:
+        results_files(args.results)  # a missing file is named before pandas is imported
+    from hylear_sumo.reporting.table import load_episodes
+
     methods = [m.strip() for m in args.methods.split(",") if m.strip()] if args.methods else None
     return load_episodes(args.store or DEFAULT_STORE, args.split, methods, results=args.results)
 
@@ -204,8 +208,6 @@ def select_scenes(
 
 
 def cmd_bench(args) -> int:
-    from hylear_sumo.reporting.table import per_scenario, render
-    from hylear_sumo.runner.batch import BatchConfig, batch_frame, run_batch
     from hylear_sumo.runner.methods import parse_methods
 
     methods = parse_methods(args.methods)
@@ -214,6 +216,9 @@ def cmd_bench(args) -> int:
     scenes = select_scenes(args.split, args.scenarios, args.max_scenes, args.part)
     if not scenes:
         raise UsageError(f"no scenes in split {args.split} for scenarios {args.scenarios}")
+    from hylear_sumo.reporting.table import per_scenario, render  # the batch's libraries once the input is good
+    from hylear_sumo.runner.batch import BatchConfig, batch_frame, run_batch
+
     workers = args.workers or (None if args.executor == "ray" else (os.cpu_count() or 1))
     cfg = BatchConfig(
         methods=methods,
@@ -253,11 +258,11 @@ def cmd_bench(args) -> int:
 def cmd_table(args) -> int:
     """Table 1; its scope (and, with --common, what was kept) is the first line: of the output in md
     (and as a LaTeX comment in latex), of stderr in csv and json, whose output stays data."""
+    df = _episodes(args)  # first: a missing input is named before the table's libraries load
     from hylear_sumo.reporting.table import common_note, common_scenes, render
     from hylear_sumo.scenarios.coverage import coverage
     from hylear_sumo.sim.live_config import live_scope
 
-    df = _episodes(args)
     head = []
     if args.common:
         df, left_out = common_scenes(df)
@@ -299,11 +304,11 @@ def cmd_export(args) -> int:
 
 
 def cmd_claims(args) -> int:
+    df = _episodes(args)  # first: a missing input is named before the claims' libraries load
     import pandas as pd
 
     from hylear_sumo.reporting.claims import compare_crashes, paper_claims, render_findings
 
-    df = _episodes(args)
     per = not args.no_per_scenario
     findings = [paper_claims(df, per_scenario=per)]
     known = set(df["method_label"]) | set(df["method"])

@@ -11,7 +11,6 @@ the same file. ``read_results`` reads a set of them back as the frame ``Store.ep
 
 from __future__ import annotations
 
-import glob
 import json
 import math
 import os
@@ -22,8 +21,9 @@ import numpy as np
 import pandas as pd
 
 from hylear_sumo import config
-from hylear_sumo.errors import OutputError, UserError
+from hylear_sumo.errors import OutputError
 from hylear_sumo.outputs import atomic_output
+from hylear_sumo.runner.result_files import ResultsError, results_files
 from hylear_sumo.runner.store import METRIC_COLUMNS, Store
 
 #: Version of the results-file layout (kept in the file's Parquet metadata under ``hylear_results``).
@@ -47,10 +47,6 @@ _TEXT = (
     "error",
     "crash_with",
 )
-
-
-class ResultsError(UserError, ValueError):
-    """A results file that cannot be read, or a set of them that contradict each other."""
 
 
 def typed_frame(df: pd.DataFrame) -> pd.DataFrame:
@@ -298,25 +294,6 @@ def write_results(df: pd.DataFrame, out: str | os.PathLike, note: dict | None = 
     with atomic_output(out) as tmp:  # whole or not at all
         pq.write_table(table, tmp, compression="zstd", compression_level=9)
     return len(df)
-
-
-def results_files(paths: Iterable[str | os.PathLike]) -> list[Path]:
-    """The Parquet files named by ``paths``: files, folders (every ``*.parquet`` below) or glob patterns."""
-    found: list[Path] = []
-    for raw in paths:
-        p = Path(raw)
-        if p.is_dir():
-            found += sorted(q for q in p.rglob("*.parquet") if ".traces" not in q.parent.name and q.is_file())
-        elif p.is_file():
-            found.append(p)
-        else:
-            hits = sorted(Path(h) for h in glob.glob(str(raw), recursive=True))
-            if not hits:
-                raise ResultsError(f"no results file at {raw}")
-            found += [h for h in hits if h.is_file()]
-    if not found:
-        raise ResultsError("no results files in " + ", ".join(map(str, paths)))
-    return list(dict.fromkeys(found))
 
 
 def read_results(paths: Iterable[str | os.PathLike]) -> pd.DataFrame:
