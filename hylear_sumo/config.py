@@ -199,3 +199,18 @@ LIVE_PERF_PERSON_SHARE = 0.6
 #: ``--imitation`` says otherwise: the annealed mix with this term won the measured comparison of the
 #: three mixes (docs/learning.md, "Which mix").
 HYLEAR_IMITATION_WEIGHT = 0.2
+#: The upper ends of the hyperparameters that size memory or processes (every trainer's ranges,
+#: hylear_sumo/learning/hyperparameters.py): no value a run can ask for allocates without limit.
+#: Replay or training-data capacity in decisions: 10x NavSAC's default, about 14 GB of 48 x 48 images.
+MAX_REPLAY_DECISIONS = 1_000_000
+#: Units of one layer (trunk, heads, LSTM): 16x the widest default.
+MAX_LAYER_WIDTH = 4096
+#: Transitions (or whole episodes) in one update batch.
+MAX_BATCH = 4096
+#: Observation image side in pixels (the learners use 48; 256 x 256 x 3 bytes is 192 kB a frame).
+MAX_IMAGE_PX = 256
+#: Collector processes of a trainer, and torch threads of a learner.
+MAX_COLLECTORS = 64
+MAX_TORCH_THREADS = 64
+#: Counts that size no memory (steps, updates, episodes, a schedule's length): about a decade of training.
+MAX_TRAINING_COUNT = 10**12

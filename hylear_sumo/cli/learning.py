@@ -4,9 +4,9 @@ learner | hyleap | decision``."""
 from __future__ import annotations
 
 import json
-import math
 import os
 import signal
+import sys
 from pathlib import Path
 
 from hylear_sumo import config
@@ -79,8 +79,7 @@ def register_train(tr_sub, parser_class) -> None:
             t.add_argument(
                 "--imitation",
                 type=unit_number,
-                default=config.HYLEAR_IMITATION_WEIGHT,
-                help="imitation loss weight toward IS-DESPOT's action (%(default)s)",
+                help=f"imitation loss weight toward IS-DESPOT's action ({config.HYLEAR_IMITATION_WEIGHT})",
             )
             t.add_argument("--brake-fraction", type=unit_number, help="least share of brake labels per batch")
             t.add_argument("--collectors", type=integer(1, MAX_COLLECTORS), default=1, help="collector processes")
@@ -103,6 +102,36 @@ def hylear_settings(args):
     if args.brake_fraction is not None:
         h = replace(h, brake_fraction=min(args.brake_fraction, 0.95))
     return h
+
+
+def _options_as_pairs(args) -> list[str]:
+    """The options of ``train`` that are hyperparameters (``--imitation`` of hylear, ``--collectors`` of
+    a2c-cadrl-p and hyleap) as ``--set`` pairs; one given both ways is refused, not overridden."""
+    from hylear_sumo.cli.common import UsageError
+
+    given = {pair.partition("=")[0].strip() for pair in args.set}
+    options = {"imitation_weight": ("--imitation", getattr(args, "imitation", None))}
+    if args.method != "hylear":  # hylear's --collectors is its own setting, not NavSAC's
+        options["collectors"] = ("--collectors", getattr(args, "collectors", None))
+    pairs = []
+    for key, (flag, value) in options.items():
+        if value is None:
+            continue
+        if key in given:
+            raise UsageError(f"{flag} and --set {key}=... say the same thing: give one of them")
+        pairs.append(f"{key}={value}")
+    if args.method == "hylear" and "imitation_weight" not in given and args.imitation is None:
+        pairs.append(f"imitation_weight={config.HYLEAR_IMITATION_WEIGHT}")
+    return pairs
+
+
+def _hylear_settings(args):
+    from hylear_sumo.cli.common import UsageError
+
+    try:
+        return hylear_settings(args)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
 
 
 def register(sub, perf_sub, parser_class) -> None:
@@ -144,63 +173,38 @@ def config_class(method: str):
 
 
 def hyperparameters(pairs: list[str], cls=None):
-    """A config of ``cls`` (default NavSACConfig) from ``KEY=VALUE`` texts (values as JSON where they parse)."""
-    from dataclasses import fields
-
+    """A config of ``cls`` (default NavSACConfig) from ``KEY=VALUE`` texts, checked as the config checks
+    every value (type and range, :mod:`hylear_sumo.learning.hyperparameters`); ``UsageError`` otherwise."""
     from hylear_sumo.cli.common import UsageError
 
     if cls is None:
         from hylear_sumo.learning.navsac import NavSACConfig as cls
-    known = {f.name: f for f in fields(cls)}
-    values = {}
-    for pair in pairs:
-        key, eq, text = pair.partition("=")
-        key = key.strip()
-        if not eq or key not in known:
-            raise UsageError(f"--set {pair!r}: write KEY=VALUE with KEY one of {', '.join(known)}")
-        try:
-            value = json.loads(text)
-        except ValueError:
-            raise UsageError(f"--set {pair!r}: {text!r} is not a number, list or true/false") from None
-        values[key] = _typed(pair, value, known[key].default)
     try:
-        return cls(**values)
-    except (TypeError, ValueError) as exc:
+        return cls.parse_pairs(pairs)
+    except ValueError as exc:
         raise UsageError(str(exc)) from None
 
 
-def _typed(pair: str, value, default):
-    """``value`` of ``--set`` as the type of the hyperparameter's default: a whole number for an int, a
-    finite number for a float, a list of finite numbers for a tuple (``UsageError`` otherwise)."""
-    from hylear_sumo.cli.common import UsageError
+class _Stop:
+    """SIGTERM and SIGINT end a run as Ctrl-C does (a last checkpoint, then the exit code of the signal:
+    143 or 130); even where the shell started the run in the background, which ignores SIGINT."""
 
-    def finite(v) -> bool:
-        return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+    def __init__(self) -> None:
+        self.signum: int | None = None
+        self.previous = {s: signal.signal(s, self._raise) for s in (signal.SIGTERM, signal.SIGINT)}
 
-    if isinstance(default, bool):
-        ok = isinstance(value, bool)
-    elif isinstance(default, int):
-        ok = isinstance(value, int) and not isinstance(value, bool)
-    elif isinstance(default, float):
-        ok = finite(value)
-    elif isinstance(default, tuple):
-        ok = isinstance(value, list) and all(finite(v) for v in value)
-        value = tuple(value) if ok else value
-    else:
-        ok = True
-    if not ok:
-        kind = {
-            bool: "true or false",
-            int: "a whole number",
-            float: "a finite number",
-            tuple: "a list of finite numbers",
-        }.get(type(default), type(default).__name__)
-        raise UsageError(f"--set {pair!r}: must be {kind}")
-    return float(value) if isinstance(default, float) else value
+    def _raise(self, signum, frame) -> None:
+        if self.signum is None:
+            self.signum = signum
+        raise KeyboardInterrupt
 
+    def restore(self) -> None:
+        for s, handler in self.previous.items():
+            signal.signal(s, handler)
 
-def _interrupt(signum, frame) -> None:
-    raise KeyboardInterrupt
+    @property
+    def exit_code(self) -> int:
+        return 0 if self.signum is None else 128 + self.signum
 
 
 def cmd_train_learner(args) -> int:
@@ -217,12 +221,17 @@ def cmd_train_learner(args) -> int:
     if out.is_dir() and not os.access(out, os.W_OK | os.X_OK):
         raise UsageError(f"--out {out}: the folder is not writable")
     if args.resume:
+        if not (out / "last.pt").exists() and (out / "best.pt").exists():
+            raise CheckpointError(
+                f"{out}: nothing to resume: it holds best.pt (a policy to act with) but no last.pt (a run's state)"
+            )
         meta = read_meta(out / "last.pt", ALGORITHM[args.method])  # CheckpointError: one line
+        if "behaviour_rng" not in meta:  # every resumable checkpoint has it; best.pt has the policy only
+            raise CheckpointError(f"{out / 'last.pt'}: holds a policy to act with (a best.pt), not a run to resume")
         try:
             cfg = cls.from_dict(meta["config"])
             int(meta["seed"])
-            if args.method == "hylear":
-                HyLEARConfig.from_dict(meta["extra_config"]["hylear"])
+            h = HyLEARConfig.from_dict(meta["extra_config"]["hylear"]) if args.method == "hylear" else None
         except (KeyError, TypeError, ValueError) as exc:
             raise CheckpointError(
                 f"{out / 'last.pt'}: its metadata does not describe a {args.method} run ({exc})"
@@ -236,10 +245,8 @@ def cmd_train_learner(args) -> int:
         if seed != args.seed and args.seed != 0:
             raise UsageError(f"--seed {args.seed}: the run in {out} was started with seed {seed}")
     else:
-        extra = [f"imitation_weight={args.imitation}"] if args.method == "hylear" else []
-        if getattr(args, "collectors", None) is not None and args.method != "hylear":
-            extra.append(f"collectors={args.collectors}")
-        cfg = hyperparameters(args.set + extra, cls)
+        cfg = hyperparameters(args.set + _options_as_pairs(args), cls)
+        h = _hylear_settings(args) if args.method == "hylear" else None
         seed = args.seed
         if (out / "last.pt").exists():
             raise UsageError(f"{out} already holds a run: pass --resume, or choose another --out")
@@ -257,26 +264,27 @@ def cmd_train_learner(args) -> int:
         eval_per_scenario=args.eval_per_scenario,
         checkpoint_every_s=args.checkpoint_every * 60.0,
     )
-    # SIGTERM, and SIGINT even where the shell started the run in the background (which ignores SIGINT),
-    # end the run as Ctrl-C does: a last checkpoint, then exit
-    signal.signal(signal.SIGTERM, _interrupt)
-    signal.signal(signal.SIGINT, _interrupt)
-    with sumo_messages(args):
-        if args.method == "hylear":
-            from hylear_sumo.training.train_hylear import train_hylear
+    best = out / "best.pt"
+    best_before = best.stat().st_mtime_ns if best.exists() else None
+    stop = _Stop()
+    try:
+        with sumo_messages(args):
+            if args.method == "hylear":
+                from hylear_sumo.training.train_hylear import train_hylear
 
-            h = HyLEARConfig.from_dict(meta["extra_config"]["hylear"]) if args.resume else hylear_settings(args)
-            result = train_hylear(out, run, cfg, h, resume=args.resume, progress=not args.no_progress)
-        elif args.method == "a2c-cadrl-p":
-            from hylear_sumo.training.train_a2c import train_a2c
+                result = train_hylear(out, run, cfg, h, resume=args.resume, progress=not args.no_progress)
+            elif args.method == "a2c-cadrl-p":
+                from hylear_sumo.training.train_a2c import train_a2c
 
-            result = train_a2c(out, run, cfg, resume=args.resume, progress=not args.no_progress)
-        elif args.method == "hyleap":
-            from hylear_sumo.training.train_hyleap import train_hyleap
+                result = train_a2c(out, run, cfg, resume=args.resume, progress=not args.no_progress)
+            elif args.method == "hyleap":
+                from hylear_sumo.training.train_hyleap import train_hyleap
 
-            result = train_hyleap(out, run, cfg, resume=args.resume, progress=not args.no_progress)
-        else:
-            result = train_navsac(out, run, cfg, resume=args.resume, progress=not args.no_progress)
+                result = train_hyleap(out, run, cfg, resume=args.resume, progress=not args.no_progress)
+            else:
+                result = train_navsac(out, run, cfg, resume=args.resume, progress=not args.no_progress)
+    finally:
+        stop.restore()
     v = result["validation"] or {}
     r = result
     print(
@@ -286,8 +294,18 @@ def cmd_train_learner(args) -> int:
     if v:
         rates = f"goal {v['goal_pct']:.1f} %  crash {v['crash_pct']:.1f} %  near-miss {v['near_miss_pct']:.1f} %"
         print(f"  last validation ({v['episodes']} episodes): {rates}  SI {v['si']}/{v['scenarios']}")
-    print(f"  best policy: {out / 'best.pt'}  (bench --methods {args.method}:checkpoint={out / 'best.pt'})")
-    return 0
+    print(f"  checkpoint to resume from: {out / 'last.pt'}")
+    if best.exists():
+        new = best_before is None or best.stat().st_mtime_ns != best_before
+        print(
+            f"  best policy{'' if new else ' (of an earlier session, not improved on)'}: {best}  "
+            f"(bench --methods {args.method}:checkpoint={best})"
+        )
+    else:
+        print("  no best policy yet: no validation ran (the next one writes best.pt)")
+    if stop.signum is not None:
+        print(f"hylear-sumo: {'terminated' if stop.signum == signal.SIGTERM else 'interrupted'}", file=sys.stderr)
+    return stop.exit_code
 
 
 def cmd_perf_decision(args) -> int:

@@ -39,7 +39,9 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from hylear_sumo.learning.networks import ImageConfig, ImageVectorTrunk
+from hylear_sumo import config
+from hylear_sumo.learning.hyperparameters import Range
+from hylear_sumo.learning.networks import IMAGE_RANGES, ImageConfig, ImageVectorTrunk
 from hylear_sumo.observation.encoder import CADRL_PEDESTRIANS, N_ACTIONS, PEDESTRIAN_FEATURES, VECTOR_SIZE
 
 OBSERVATION = ("image", "vector", "pedestrians")
@@ -89,29 +91,29 @@ class A2CConfig(ImageConfig):
     threads: int = 1
     """torch threads of the learner."""
 
-    def __post_init__(self) -> None:
-        checks = {
-            "decision_period": self.decision_period >= 1,
-            "gamma": 0.0 <= self.gamma < 1.0,
-            "n_steps": self.n_steps >= 1,
-            "entropy_coef": self.entropy_coef >= 0,
-            "value_coef": self.value_coef > 0,
-            "learning_rate": self.learning_rate > 0,
-            "grad_clip": self.grad_clip > 0,
-            "features": self.features >= 1,
-            "pedestrian_hidden": self.pedestrian_hidden >= 1,
-            "lstm_hidden": self.lstm_hidden >= 1,
-            "rollout_decisions": self.rollout_decisions >= 0,
-            "episodes_per_update": self.episodes_per_update >= 1,
-            "collectors": self.collectors >= 1,
-            "threads": self.threads >= 1,
-            "image_height": self.image_height >= 36,
-            "image_width": self.image_width >= 36,
-        }
-        self.check_ranges(checks)
-        p = self.initial_probabilities
-        if len(p) != N_ACTIONS or min(p) <= 0 or not math.isclose(sum(p), 1.0, abs_tol=1e-6):
-            raise ValueError(f"A2CConfig: initial_probabilities must be {N_ACTIONS} positive probabilities, got {p}")
+    RANGES = {
+        **IMAGE_RANGES,
+        "decision_period": Range(1, config.MAX_STEPS),
+        "gamma": Range(0.0, 1.0, hi_open=True),
+        "n_steps": Range(1, config.MAX_STEPS),
+        "entropy_coef": Range(0.0, 10.0),
+        "value_coef": Range(0.0, 100.0, lo_open=True),
+        "learning_rate": Range(0.0, 1.0, lo_open=True),
+        "grad_clip": Range(0.0, 1e6, lo_open=True),
+        "features": Range(1, config.MAX_LAYER_WIDTH),
+        "pedestrian_hidden": Range(1, config.MAX_LAYER_WIDTH),
+        "lstm_hidden": Range(1, config.MAX_LAYER_WIDTH),
+        "initial_probabilities": Range(0.0, 1.0, lo_open=True),
+        "rollout_decisions": Range(0, config.MAX_STEPS),
+        "episodes_per_update": Range(1, config.MAX_BATCH),
+        "collectors": Range(1, config.MAX_COLLECTORS),
+        "threads": Range(1, config.MAX_TORCH_THREADS),
+    }
+
+    def check_more(self) -> None:
+        super().check_more()
+        if not math.isclose(sum(self.initial_probabilities), 1.0, abs_tol=1e-6):
+            self.refuse("initial_probabilities", f"must be {N_ACTIONS} positive probabilities that sum to 1")
 
 
 class A2CNet(nn.Module):

@@ -47,7 +47,9 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from hylear_sumo.learning.networks import ImageConfig, ImageVectorTrunk
+from hylear_sumo import config
+from hylear_sumo.learning.hyperparameters import Range
+from hylear_sumo.learning.networks import IMAGE_RANGES, ImageConfig, ImageVectorTrunk
 from hylear_sumo.observation.encoder import N_ACTIONS, VECTOR_SIZE
 from hylear_sumo.pomdp.learned import N_FEATURES
 
@@ -116,33 +118,31 @@ class HyLEAPConfig(ImageConfig):
     threads: int = 1
     """torch threads of the learner."""
 
-    def __post_init__(self) -> None:
-        checks = {
-            "context_period": self.context_period >= 1,
-            "gamma": 0.0 < self.gamma < 1.0,
-            "features": self.features >= 1,
-            "context_size": self.context_size >= 1,
-            "head_hidden": self.head_hidden >= 1,
-            "rollout_steps": self.rollout_steps >= 0,
-            "rollout_leaf": self.rollout_leaf in ("profiles", "value"),
-            "policy_temperature": self.policy_temperature > 0,
-            "learning_rate": self.learning_rate > 0,
-            "value_coef": self.value_coef >= 0,
-            "policy_coef": self.policy_coef >= 0,
-            "batch_episodes": self.batch_episodes >= 1,
-            "grad_clip": self.grad_clip > 0,
-            "rounds": self.rounds >= 1,
-            "collect_fraction": 0.0 < self.collect_fraction < 1.0,
-            "episodes_per_round": self.episodes_per_round >= 0,
-            "updates_per_round": self.updates_per_round >= 0,
-            "holdout_every": self.holdout_every >= 2,
-            "max_decisions": self.max_decisions >= 1,
-            "collectors": self.collectors >= 1,
-            "threads": self.threads >= 1,
-            "image_height": self.image_height >= 36,
-            "image_width": self.image_width >= 36,
-        }
-        self.check_ranges(checks)
+    RANGES = {
+        **IMAGE_RANGES,
+        "context_period": Range(1, config.MAX_STEPS),
+        "gamma": Range(0.0, 1.0, lo_open=True, hi_open=True),
+        "features": Range(1, config.MAX_LAYER_WIDTH),
+        "context_size": Range(1, config.MAX_LAYER_WIDTH),
+        "head_hidden": Range(1, config.MAX_LAYER_WIDTH),
+        "rollout_steps": Range(0, config.MAX_STEPS),
+        "value_margin": Range(-10.0, 10.0),
+        "policy_temperature": Range(0.0, 10.0, lo_open=True),
+        "learning_rate": Range(0.0, 1.0, lo_open=True),
+        "value_coef": Range(0.0, 100.0),
+        "policy_coef": Range(0.0, 100.0),
+        "batch_episodes": Range(1, config.MAX_BATCH),
+        "grad_clip": Range(0.0, 1e6, lo_open=True),
+        "rounds": Range(1, config.MAX_TRAINING_COUNT),
+        "collect_fraction": Range(0.0, 1.0, lo_open=True, hi_open=True),
+        "episodes_per_round": Range(0, config.MAX_TRAINING_COUNT),
+        "updates_per_round": Range(0, config.MAX_TRAINING_COUNT),
+        "holdout_every": Range(2, config.MAX_TRAINING_COUNT),
+        "max_decisions": Range(1, config.MAX_REPLAY_DECISIONS),
+        "collectors": Range(1, config.MAX_COLLECTORS),
+        "threads": Range(1, config.MAX_TORCH_THREADS),
+    }
+    CHOICES = {"rollout_leaf": ("profiles", "value")}
 
     @property
     def decision_period(self) -> int:

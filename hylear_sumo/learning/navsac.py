@@ -28,7 +28,9 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from hylear_sumo.learning.networks import Head, ImageConfig, ImageVectorTrunk
+from hylear_sumo import config
+from hylear_sumo.learning.hyperparameters import Range
+from hylear_sumo.learning.networks import IMAGE_RANGES, Head, ImageConfig, ImageVectorTrunk
 from hylear_sumo.observation.encoder import N_ACTIONS, VECTOR_SIZE
 
 
@@ -76,34 +78,33 @@ class NavSACConfig(ImageConfig):
     threads: int = 1
     """torch threads: 1 leaves the other core to the environment and planner."""
 
-    def __post_init__(self) -> None:
-        checks = {
-            "decision_period": self.decision_period >= 1,
-            "gamma": 0.0 <= self.gamma < 1.0,
-            "batch_size": self.batch_size >= 1,
-            "learning_rate": self.learning_rate > 0,
-            "alpha_learning_rate": self.alpha_learning_rate >= 0,
-            "alpha_init": self.alpha_init > 0,
-            "target_entropy_fraction": 0.0 <= self.target_entropy_fraction <= 1.0,
-            "tau": 0.0 < self.tau <= 1.0,
-            "buffer_size": self.buffer_size >= self.batch_size,
-            "warmup_decisions": self.warmup_decisions >= 0,
-            "updates_per_decision": self.updates_per_decision > 0,
-            "image_height": self.image_height >= 36,
-            "image_width": self.image_width >= 36,
-            "image_resolution": self.image_resolution > 0,
-            "image_ego_row": 0 <= self.image_ego_row < self.image_height,
-            "image_ped_radius": self.image_ped_radius >= 0,
-            "features": self.features >= 1,
-            "head_hidden": self.head_hidden >= 1,
-            "grad_clip": self.grad_clip > 0,
-            "imitation_weight": self.imitation_weight >= 0,
-            "threads": self.threads >= 1,
-        }
-        self.check_ranges(checks)
-        p = self.warmup_probabilities
-        if len(p) != N_ACTIONS or min(p) < 0 or not math.isclose(sum(p), 1.0, abs_tol=1e-6):
-            raise ValueError(f"NavSACConfig: warmup_probabilities must be {N_ACTIONS} probabilities, got {p}")
+    RANGES = {
+        **IMAGE_RANGES,
+        "decision_period": Range(1, config.MAX_STEPS),
+        "gamma": Range(0.0, 1.0, hi_open=True),
+        "batch_size": Range(1, config.MAX_BATCH),
+        "learning_rate": Range(0.0, 1.0, lo_open=True),
+        "alpha_learning_rate": Range(0.0, 1.0),
+        "alpha_init": Range(0.0, 100.0, lo_open=True),
+        "target_entropy_fraction": Range(0.0, 1.0),
+        "tau": Range(0.0, 1.0, lo_open=True),
+        "buffer_size": Range(1, config.MAX_REPLAY_DECISIONS),
+        "warmup_decisions": Range(0, config.MAX_TRAINING_COUNT),
+        "warmup_probabilities": Range(0.0, 1.0),
+        "updates_per_decision": Range(0.0, 64.0, lo_open=True),
+        "features": Range(1, config.MAX_LAYER_WIDTH),
+        "head_hidden": Range(1, config.MAX_LAYER_WIDTH),
+        "grad_clip": Range(0.0, 1e6, lo_open=True),
+        "imitation_weight": Range(0.0, 100.0),
+        "threads": Range(1, config.MAX_TORCH_THREADS),
+    }
+
+    def check_more(self) -> None:
+        super().check_more()
+        if self.buffer_size < self.batch_size:
+            self.refuse("buffer_size", f"must hold a batch (batch_size={self.batch_size})")
+        if not math.isclose(sum(self.warmup_probabilities), 1.0, abs_tol=1e-6):
+            self.refuse("warmup_probabilities", f"must be {N_ACTIONS} probabilities that sum to 1")
 
 
 class NavSACPolicy(nn.Module):

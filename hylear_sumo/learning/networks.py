@@ -6,23 +6,29 @@ update on a CPU for no measured gain). Images arrive as uint8 (N, H, W, 3) and a
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, fields
-from typing import ClassVar
+from dataclasses import dataclass
 
 import torch
 from torch import nn
 
+from hylear_sumo import config
+from hylear_sumo.learning.hyperparameters import Hyperparameters, Range
 from hylear_sumo.observation.image import LEARNER_IMAGE, ImageSpec
+
+#: The observation image's fields and their ranges, the first of every learner's config.
+IMAGE_RANGES = {
+    "image_height": Range(36, config.MAX_IMAGE_PX),  # 36: the least the CNN's three convolutions take
+    "image_width": Range(36, config.MAX_IMAGE_PX),
+    "image_resolution": Range(0.0, 10.0, lo_open=True),
+    "image_ego_row": Range(0, config.MAX_IMAGE_PX - 1),
+    "image_ped_radius": Range(0.0, 10.0),
+}
 
 
 @dataclass(frozen=True)
-class ImageConfig:
-    """The observation image, the first fields of every learner's config, and what every such config
-    does alike: the image as an :class:`ImageSpec`, its range check and a JSON round trip (tuples as
-    lists) that refuses unknown keys."""
-
-    #: what the config's fields are called in the error for an unknown key
-    KIND: ClassVar[str] = "hyperparameters"
+class ImageConfig(Hyperparameters):
+    """The observation image, the first fields of every learner's config, as an :class:`ImageSpec`;
+    its ranges (:data:`IMAGE_RANGES`) hold for every learner alike."""
 
     image_height: int = LEARNER_IMAGE.height
     """Observation image height, px (the learners' 48 x 48 crop at 0.8 m/px)."""
@@ -35,6 +41,10 @@ class ImageConfig:
     image_ped_radius: float = LEARNER_IMAGE.ped_draw_radius
     """Smallest radius a pedestrian is drawn with, m."""
 
+    def check_more(self) -> None:
+        if self.image_ego_row >= self.image_height:
+            self.refuse("image_ego_row", f"must be below image_height={self.image_height}")
+
     @property
     def image(self) -> ImageSpec:
         return ImageSpec(
@@ -44,24 +54,6 @@ class ImageConfig:
             ego_row=self.image_ego_row,
             ped_draw_radius=self.image_ped_radius,
         )
-
-    def check_ranges(self, checks: dict[str, bool]) -> None:
-        """``ValueError`` naming every field whose check is false."""
-        bad = [k for k, ok in checks.items() if not ok]
-        if bad:
-            values = ", ".join(f"{k}={getattr(self, k)!r}" for k in bad)
-            raise ValueError(f"{type(self).__name__}: out of range: {values}")
-
-    def to_dict(self) -> dict:
-        return {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(self).items()}
-
-    @classmethod
-    def from_dict(cls, data: dict):
-        known = {f.name: f for f in fields(cls)}
-        unknown = sorted(set(data) - set(known))
-        if unknown:
-            raise ValueError(f"unknown {cls.KIND}: {', '.join(unknown)}")
-        return cls(**{k: tuple(v) if isinstance(known[k].default, tuple) else v for k, v in data.items()})
 
 
 class ImageVectorTrunk(nn.Module):

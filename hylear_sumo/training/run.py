@@ -247,9 +247,18 @@ class TrainingRun:
         if not self.last.exists():
             raise CheckpointError(f"{self.last}: nothing to resume (no checkpoint in {self.out})")
         meta = read_meta(self.last, self.algorithm)
-        if type(self.cfg).from_dict(meta["config"]) != self.cfg or meta.get("extra_config", {}) != self.extra_config:
+        if "behaviour_rng" not in meta:  # written by every checkpoint(); best.pt holds the policy only
+            raise CheckpointError(f"{self.last}: holds a policy to act with (a best.pt), not a run to resume")
+        try:
+            same = type(self.cfg).from_dict(meta["config"]) == self.cfg
+        except (KeyError, TypeError, ValueError) as exc:
+            raise CheckpointError(f"{self.last}: its hyperparameters cannot be read ({exc})") from None
+        if not same or meta.get("extra_config", {}) != self.extra_config:
             raise CheckpointError(f"{self.last}: made with other hyperparameters than this run's")
-        self.algo.load_state_dict(load_state(self.last))
+        try:
+            self.algo.load_state_dict(load_state(self.last))
+        except (KeyError, RuntimeError, TypeError) as exc:
+            raise CheckpointError(f"{self.last}: its state does not fit this learner ({type(exc).__name__})") from None
         for k in self.counters:
             self.counters[k] = meta.get(k, self.counters[k])
         self.validation = meta.get("validation")

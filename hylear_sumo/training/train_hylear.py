@@ -28,7 +28,7 @@ from __future__ import annotations
 import os
 import queue
 import time
-from dataclasses import asdict, dataclass, field, fields
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -36,6 +36,7 @@ import torch
 
 from hylear_sumo import config
 from hylear_sumo.actions import BRAKE
+from hylear_sumo.learning.hyperparameters import HyperparameterError, Hyperparameters, Range
 from hylear_sumo.learning.navsac import NavSACConfig, NavSACPolicy
 from hylear_sumo.observation.encoder import N_ACTIONS, ObservationEncoder, ObservationFeed, ObservationSpec
 from hylear_sumo.training.run import RunConfig, make_cts_env, validation_scenes
@@ -43,8 +44,16 @@ from hylear_sumo.training.train_navsac import DEFAULT_NAVSAC, navsac_run
 
 
 @dataclass(frozen=True)
-class MixSchedule:
+class MixSchedule(Hyperparameters):
     """Who drives during training: the planner's share β of the executed action's distribution."""
+
+    KIND = "HyLEAR mix settings"
+    RANGES = {
+        "start": Range(0.0, 1.0),
+        "floor": Range(0.0, 1.0),
+        "anneal_steps": Range(1, config.MAX_TRAINING_COUNT),
+        "planner_confidence": Range(1.0 / N_ACTIONS, 1.0),
+    }
 
     start: float = 1.0
     """β at the first step (1: the planner's policy alone)."""
@@ -55,15 +64,6 @@ class MixSchedule:
     beside the learner on 2 cores; the value of the measured comparison in docs/learning.md)."""
     planner_confidence: float = 0.8
     """The planner's policy: this much on its action a_p, the rest shared by the other two."""
-
-    def __post_init__(self) -> None:
-        if not (
-            0.0 <= self.floor <= 1.0
-            and 0.0 <= self.start <= 1.0
-            and self.anneal_steps >= 1
-            and 1.0 / N_ACTIONS <= self.planner_confidence <= 1.0
-        ):
-            raise ValueError(f"MixSchedule out of range: {self}")
 
     def beta(self, env_steps: int) -> float:
         f = min(max(env_steps / self.anneal_steps, 0.0), 1.0)
@@ -90,8 +90,16 @@ def choose_action(mix: MixSchedule, a_p: int, pi: np.ndarray, env_steps: int, rn
 
 
 @dataclass(frozen=True)
-class HyLEARConfig:
+class HyLEARConfig(Hyperparameters):
     """HyLEAR's own settings (NavSAC's are in :class:`NavSACConfig`, its imitation weight included)."""
+
+    KIND = "HyLEAR settings"
+    RANGES = {
+        "brake_fraction": Range(0.0, 1.0, hi_open=True),
+        "collectors": Range(1, config.MAX_COLLECTORS),
+        "sync_every_updates": Range(1, config.MAX_TRAINING_COUNT),
+        "max_update_backlog": Range(1, config.MAX_TRAINING_COUNT),
+    }
 
     mix: MixSchedule = MixSchedule()
     """The planner's share of the executed action over training."""
@@ -107,27 +115,23 @@ class HyLEARConfig:
     despot_options: dict = field(default_factory=dict)
     """Options of the IS-DESPOT teacher (as for ``is-despot:...``); its decision period is NavSAC's."""
 
-    def __post_init__(self) -> None:
-        if (
-            not 0.0 <= self.brake_fraction < 1.0
-            or self.collectors < 1
-            or self.sync_every_updates < 1
-            or self.max_update_backlog < 1
-        ):
-            raise ValueError(f"HyLEARConfig out of range: {self}")
+    def check_more(self) -> None:
+        if not isinstance(self.mix, MixSchedule):
+            raise HyperparameterError(f"HyLEARConfig: mix must be a MixSchedule, got {self.mix!r}")
+        if not isinstance(self.despot_options, dict):
+            raise HyperparameterError(f"HyLEARConfig: despot_options must be a mapping, got {self.despot_options!r}")
+        from hylear_sumo.agents.options import OptionError, despot_schema
 
-    def to_dict(self) -> dict:
-        return asdict(self)
+        try:  # the teacher's options as is-despot takes them; its period is NavSAC's
+            despot_schema("lane").check("HyLEAR's IS-DESPOT teacher", self.despot_options)
+        except OptionError as exc:
+            raise HyperparameterError(str(exc)) from None
 
     @classmethod
     def from_dict(cls, data: dict) -> HyLEARConfig:
-        known = {f.name for f in fields(cls)}
-        if set(data) - known:
-            raise ValueError(f"unknown HyLEAR settings: {', '.join(sorted(set(data) - known))}")
-        d = dict(data)
-        if "mix" in d:
-            d["mix"] = MixSchedule(**d["mix"])
-        return cls(**d)
+        if isinstance(data, dict) and isinstance(data.get("mix"), dict):
+            data = {**data, "mix": MixSchedule.from_dict(data["mix"])}
+        return super().from_dict(data)
 
 
 DEFAULT_HYLEAR = HyLEARConfig()
