@@ -22,11 +22,14 @@ PACKAGE = Path(__file__).resolve().parents[1] / "hylear_sumo"
 #: the observation's (``observation.reward``), so the POMDP lies above the observation. The learned models
 #: (``learning``), which the agents load, lie below the agents; the training loops (``training``), which
 #: drive the envs, the planners and the runner's episodes, above the runner; Table 1, the claims, the
-#: paper's table and the figures (``reporting``) read the runner's store.
+#: paper's table and the figures (``reporting``) read the runner's store. The worker processes
+#: (``parallel``: the one pool of the batch runner and of every trainer's collectors) send SUMO's
+#: messages to its log, so they lie right above the simulation, below everything that gives them work.
 LAYERS: tuple[tuple[str, str], ...] = (
     ("ground floor", ""),
     ("scenarios", "scenarios"),
     ("simulation", "sim"),
+    ("worker processes", "parallel"),
     ("planning", "planning"),
     ("measures", "metrics"),
     ("observation", "observation"),

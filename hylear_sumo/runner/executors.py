@@ -13,7 +13,6 @@ becomes an ``error`` result, and a fresh worker takes its place; the batch goes 
 from __future__ import annotations
 
 import contextlib
-import multiprocessing as mp
 import os
 import signal
 import socket
@@ -21,12 +20,8 @@ import time
 from collections import deque
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
-from multiprocessing.connection import wait
 
 from hylear_sumo import config
-
-#: How long a worker gets to exit after being told to stop, before it is killed.
-STOP_GRACE_S = 5.0
 
 
 class ExecutorError(RuntimeError):
@@ -55,71 +50,10 @@ def _failure(task: dict, message: str, started: float) -> dict:
     }
 
 
-def _death_text(exitcode: int | None) -> str:
-    if exitcode is not None and exitcode < 0:
-        try:
-            name = signal.Signals(-exitcode).name
-        except ValueError:
-            name = f"signal {-exitcode}"
-        return f"WorkerDied: the worker process was killed by {name} during the episode"
-    return f"WorkerDied: the worker process exited with code {exitcode} during the episode"
-
-
 # --- local processes ---------------------------------------------------------------------------------
-def _worker_main(conn, init: WorkerInit) -> None:  # pragma: no cover - runs in the child
-    from hylear_sumo.runner.worker import execute, init_worker
-
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the driver's to handle
-    init_worker(init.log_file, init.verbose, list(init.plugins))
-    while True:
-        try:
-            task = conn.recv()
-        except (EOFError, OSError):  # the driver is gone
-            return
-        if task is None:
-            return
-        try:
-            conn.send(("started", None))  # the episode's clock starts now, not at the worker's start-up
-            result = execute(task)
-            conn.send(("result", result))
-        except (BrokenPipeError, OSError):
-            return
-
-
-class _Slot:
-    def __init__(self, ctx, init: WorkerInit) -> None:
-        self.conn, child = ctx.Pipe(duplex=True)
-        self.proc = ctx.Process(target=_worker_main, args=(child, init), daemon=True)
-        self.proc.start()
-        child.close()
-        self.task: dict | None = None
-        self.started = 0.0
-
-    def give(self, task: dict) -> None:
-        self.task = task
-        self.started = time.monotonic()
-        self.conn.send(task)
-
-    def kill(self) -> None:
-        if self.proc.is_alive():
-            self.proc.kill()
-        self.proc.join(STOP_GRACE_S)
-        self.conn.close()
-
-    def stop(self) -> None:
-        try:
-            self.conn.send(None)
-        except (BrokenPipeError, OSError):
-            pass
-        self.proc.join(STOP_GRACE_S)
-        if self.proc.is_alive():
-            self.proc.kill()
-            self.proc.join(STOP_GRACE_S)
-        self.conn.close()
-
-
 class LocalExecutor:
-    """Worker processes on this machine (``spawn``: no SUMO state is inherited)."""
+    """Worker processes on this machine: a :class:`~hylear_sumo.parallel.ProcessPool` (``spawn``: no SUMO
+    state is inherited; a worker dies with the driver)."""
 
     name = "local"
 
@@ -127,7 +61,6 @@ class LocalExecutor:
         self.workers = max(1, workers)
         self.init = init
         self.timeout_s = timeout_s or None
-        self.ctx = mp.get_context("spawn")
         self.replaced = 0
 
     def start(self) -> None:
@@ -137,70 +70,46 @@ class LocalExecutor:
         """Nothing to leave: ``run`` stops its workers when it ends."""
 
     def run(self, tasks: Iterable[dict]) -> Iterator[tuple[dict, dict]]:
-        pending = deque(tasks)
-        slots = [_Slot(self.ctx, self.init) for _ in range(min(self.workers, len(pending)))]
-        try:
-            for slot in slots:
-                slot.give(pending.popleft())
-            while any(s.task is not None for s in slots):
-                busy = [s for s in slots if s.task is not None]
-                timeout = None
-                if self.timeout_s:
-                    now = time.monotonic()
-                    timeout = max(0.0, min(s.started + self.timeout_s - now for s in busy))
-                wait([s.conn for s in busy] + [s.proc.sentinel for s in busy], timeout)
-                for i, slot in enumerate(slots):
-                    if slot.task is None:
-                        continue
-                    task, result = slot.task, None
-                    while result is None and slot.conn.poll():
-                        try:
-                            kind, payload = slot.conn.recv()
-                        except (EOFError, OSError):
-                            break
-                        if kind == "started":
-                            slot.started = time.monotonic()
-                        else:
-                            result = payload
-                    if result is None and not slot.proc.is_alive():
-                        slot.proc.join()
-                        result = _failure(task, _death_text(slot.proc.exitcode), slot.started)
-                        slot = slots[i] = self._replace(slot)
-                    elif result is None and self.timeout_s and time.monotonic() - slot.started > self.timeout_s:
-                        result = _failure(
-                            task, f"Timeout: no result after {self.timeout_s:g} s; worker killed", slot.started
-                        )
-                        slot = slots[i] = self._replace(slot)
-                    if result is None:
-                        continue
-                    slot.task = None
-                    if pending:
-                        slot.give(pending.popleft())
-                    yield task, result
-        finally:
-            for slot in slots:
-                if slot.task is None:
-                    slot.stop()
-                else:
-                    slot.kill()
+        from hylear_sumo.parallel import ProcessPool, WorkerSettings
+        from hylear_sumo.runner.worker import EpisodeWorker, run_task
 
-    def _replace(self, slot: _Slot) -> _Slot:
-        slot.kill()
-        self.replaced += 1
-        return _Slot(self.ctx, self.init)
+        tasks = list(tasks)
+        if not tasks:
+            return
+        settings = WorkerSettings(log_file=None if self.init.verbose else self.init.log_file)
+        pool = ProcessPool(
+            min(self.workers, len(tasks)),
+            EpisodeWorker,
+            (tuple(self.init.plugins),),
+            settings=settings,
+            timeout_s=self.timeout_s,
+            name="hylear-sumo-worker",
+            job_name="episode",
+        )
+        try:
+            jobs = [pool.submit(run_task, task) for task in tasks]
+            for job in pool.as_completed(jobs):
+                self.replaced = pool.replaced
+                if job.failure is None:
+                    yield job.payload, job.answer
+                else:
+                    yield job.payload, _failure(job.payload, job.failure, job.started)
+        finally:
+            pool.close()
+            self.replaced = pool.replaced
 
 
 # --- Ray ---------------------------------------------------------------------------------------------
 class _EpisodeActor:  # pragma: no cover - runs inside Ray workers
     def __init__(self, init: WorkerInit) -> None:
-        from hylear_sumo.runner.worker import init_worker
+        from hylear_sumo.parallel.pool import redirect_stderr
+        from hylear_sumo.runner.worker import EpisodeWorker
 
-        init_worker(init.log_file, init.verbose, list(init.plugins))
+        redirect_stderr(None if init.verbose else init.log_file)
+        self.worker = EpisodeWorker(init.plugins)
 
     def execute(self, task: dict) -> dict:
-        from hylear_sumo.runner.worker import execute
-
-        return execute(task)
+        return self.worker.execute(task)
 
     def node(self) -> str:
         return socket.gethostname()

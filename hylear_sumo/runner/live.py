@@ -25,27 +25,19 @@ def run_live_episode(scene: LiveScene, agent: Agent, session: SimSession, seed: 
     return run_episode(scene, agent, session, scene.seed if seed is None else seed)
 
 
-_live_session: dict = {"session": None}
+def live_session(session: LiveSession | None) -> LiveSession:
+    """``session`` if it can run the next live episode, else a new one (a worker keeps it between episodes)."""
+    return session if session is not None and session._started else LiveSession()
 
 
-def execute_live(task: dict, agent, out: dict) -> None:
-    """The live part of a worker's :func:`~hylear_sumo.runner.worker.execute`: fills ``out``."""
+def execute_live(task: dict, agent, out: dict, session: LiveSession) -> None:
+    """The live part of :meth:`~hylear_sumo.runner.worker.EpisodeWorker.execute`: fills ``out``."""
     scene = LiveScene(**{k: v for k, v in task["scene"].items() if k != "scenario"})
-    session = _live_session["session"]
-    if session is None or not session._started:
-        session = _live_session["session"] = LiveSession()
     result = run_live_episode(scene, agent, session)
     out["metrics"] = result.metrics.to_dict()
     out["in_radius_max"] = max(session.in_radius, default=0)
     if task.get("traces"):
         out["trace"] = result.trace.to_frame()
-
-
-def drop_live_session() -> None:
-    session = _live_session["session"]
-    _live_session["session"] = None
-    if session is not None:
-        session.close()
 
 
 def live_scenes(sumocfg: str, ego: str | None, ego_type: str | None, episodes: int, seed: int = 0) -> list[LiveScene]:
