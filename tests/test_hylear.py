@@ -10,7 +10,7 @@ import time
 
 import numpy as np
 import pytest
-from training_helpers import small_training_args, wait_for_checkpoint_with_updates
+from training_helpers import children, group_gone, small_training_args, wait_for_checkpoint_with_updates
 
 from hylear_sumo.checkpoint import read_meta
 from hylear_sumo.learning.navsac import NavSACConfig
@@ -98,7 +98,7 @@ def test_collector_and_learner_move_transitions_and_weights_survive_a_kill_and_s
     proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, start_new_session=True)
     try:
         wait_for_checkpoint_with_updates(out, 180)
-        pids = [int(p.read_text()) for p in out.glob("collector-*.pid")]
+        pids = children(proc.pid)
         assert pids, "no collector process"
     finally:
         os.kill(proc.pid, signal.SIGKILL)  # the learner only: its collectors must notice and exit
@@ -109,14 +109,19 @@ def test_collector_and_learner_move_transitions_and_weights_survive_a_kill_and_s
     assert not any(_alive(p) for p in pids), "a collector outlived its killed learner"
     before = read_meta(out / "last.pt", "navsac")
     assert before["env_steps"] > 0 and before["decisions"] > 0 and before["weights_version"] >= 1
-    res = subprocess.run(
-        args + ["--resume", "--max-steps", str(before["env_steps"] + 400)], capture_output=True, text=True, timeout=400
+    resumed = subprocess.Popen(
+        args + ["--resume", "--max-steps", str(before["env_steps"] + 400)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
     )
-    assert res.returncode == 0, res.stderr[-2000:]
+    _, stderr = resumed.communicate(timeout=400)
+    assert resumed.returncode == 0, stderr[-2000:]
+    assert group_gone(resumed.pid), "a collector did not stop with its learner's run"
     after = read_meta(out / "last.pt", "navsac")
     assert after["env_steps"] > before["env_steps"] and after["updates"] > before["updates"]
     assert after["weights_version"] >= 2  # weights went out to the collectors again after the resume
     assert after["method"] == "hylear" and after["extra_config"]["hylear"]["mix"]["anneal_steps"] == 2000
-    assert not list(out.glob("collector-*.pid")), "a collector did not stop cleanly"
     rows = (out / "train.csv").read_text().splitlines()
     assert "beta" in rows[0] and "brake_label_pct" in rows[0]

@@ -350,6 +350,6 @@ def test_sigterm_ends_a_training_with_a_checkpoint(tmp_path):
     wait_for_checkpoint_with_updates(out, 120)
     proc.send_signal(signal.SIGTERM)
     stdout, stderr = proc.communicate(timeout=60)
-    assert proc.returncode == 0, stderr[-2000:]
+    assert proc.returncode == 143, stderr[-2000:]  # 128 + SIGTERM, after the checkpoint
     assert "interrupted" in stdout and "Traceback" not in stderr
     assert read_meta(out / "last.pt", "navsac")["env_steps"] > 0

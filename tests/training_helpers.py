@@ -85,3 +85,33 @@ def bench_rows(methods: str, store, scenarios: str = "01,04", *extra: str) -> li
     assert out.returncode == 0, out.stderr[-2000:]
     with sqlite3.connect(store) as db:
         return db.execute("SELECT method, options, method_version, status, training_time_s FROM episodes").fetchall()
+
+
+def children(pid: int) -> list[int]:
+    """The processes whose parent is ``pid`` (from /proc)."""
+    from pathlib import Path
+
+    out = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[1]) == pid:
+            out.append(int(stat.parent.name))
+    return out
+
+
+def group_gone(pgid: int, timeout_s: float = 20.0) -> bool:
+    """Whether every process of group ``pgid`` has ended within ``timeout_s`` (a worker left behind has not)."""
+    import os
+    import time
+
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        try:
+            os.killpg(pgid, 0)
+        except ProcessLookupError:
+            return True
+        time.sleep(0.2)
+    return False

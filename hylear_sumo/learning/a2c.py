@@ -19,7 +19,7 @@ The losses, over the valid steps of a batch of whole episodes (means over steps)
 * entropy bonus  ``−entropy_coef · H(π(· | h_t))``.
 
 Rollouts (synchronous A2C, Mnih et al. 2016): each of ``collectors`` processes
-(:mod:`~hylear_sumo.training.workers`) drives its own episode and hands over the next
+(:class:`~hylear_sumo.parallel.ProcessPool`) drives its own episode and hands over the next
 ``rollout_decisions`` decisions of it (fewer where the episode ends) with the weights being updated;
 one update per round, over every collector's segment; the episodes go on across updates, the LSTM
 from the state it had at the segment's start (zero at an episode's start), a segment's last

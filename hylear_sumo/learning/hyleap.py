@@ -35,7 +35,7 @@ batch of whole episodes:
   is optimal) the target is the taken action.
 
 Episodes are collected, and validation episodes driven, in ``collectors`` worker processes
-(:mod:`~hylear_sumo.training.workers`); the learner trains in this process.
+(:class:`~hylear_sumo.parallel.ProcessPool`); the learner trains in this process.
 """
 
 from __future__ import annotations

@@ -30,12 +30,10 @@ def worker_setup(cfg_dict: dict, path: str) -> dict:
     return {"cfg": cfg, "env": env, "net": A2CNet(cfg).eval(), "version": None, "episode": None}
 
 
-def _load_weights(worker: dict, job: dict) -> None:
-    from hylear_sumo.training.workers import from_numpy
-
-    if job["version"] != worker["version"]:
-        worker["net"].load_state_dict(from_numpy(job["weights"]))
-        worker["version"] = job["version"]
+def load_weights(worker: dict, weights) -> None:
+    """The pool's weights (:class:`~hylear_sumo.parallel.Weights`) into the worker's network."""
+    worker["net"].load_state_dict(weights.state_dict())
+    worker["version"] = weights.version
 
 
 def _drive(env, net, obs: dict, state, gen: torch.Generator | None, decisions: int | None = None) -> dict:
@@ -70,12 +68,12 @@ def _drive(env, net, obs: dict, state, gen: torch.Generator | None, decisions: i
 
 
 def worker_segment(worker: dict, job: dict) -> dict:
-    """The next ``job["decisions"]`` decisions (sampled actions) of the worker's episode, fewer where it
+    """The next ``job["decisions"]`` decisions (sampled actions, with the weights the pool published last)
+    of the worker's episode, fewer where it
     ends; with ``job["new"]`` a new episode of ``job["scene"]`` first, its LSTM state zero. Returns the
     arrays of :func:`pad_episodes` with the LSTM state at the segment's start (``h0``, ``c0``), and the
     episode's metrics and return where it ended."""
     t0 = time.monotonic()
-    _load_weights(worker, job)
     env, net = worker["env"], worker["net"]
     if job["new"]:
         obs, _ = env.reset(seed=int(job["seed"]), options={"scene": job["scene"]})
@@ -117,11 +115,10 @@ def worker_segment(worker: dict, job: dict) -> dict:
 
 
 def worker_episode(worker: dict, job: dict) -> dict:
-    """One whole episode of ``job["scene"]`` with the job's weights: sampled actions (greedy ones with
+    """One whole episode of ``job["scene"]`` with the published weights: sampled actions (greedy ones with
     ``job["greedy"]``), the LSTM state zero at the start. Returns the arrays of :func:`pad_episodes`,
     the metrics and the time spent."""
     t0 = time.monotonic()
-    _load_weights(worker, job)
     worker["episode"] = None  # the reset below ends any training episode in progress
     env, net = worker["env"], worker["net"]
     gen = torch.Generator().manual_seed(int(job["seed"]))
@@ -147,9 +144,10 @@ def train_a2c(
 ) -> dict:
     """Train (or resume) A2C-CADRL-p in folder ``out``; returns the final counters and validation."""
     cfg = cfg if cfg is not None else A2CConfig()
+    from hylear_sumo.parallel import ProcessPool, Weights, WorkerSettings
     from hylear_sumo.scenarios.scenes import split_scenes
+    from hylear_sumo.sim.logs import default_log_file
     from hylear_sumo.training.run import TrainingRun, summarise, validation_scenes
-    from hylear_sumo.training.workers import EpisodePool, to_numpy
 
     algo = A2C(cfg, seed=run.seed)
     tr = TrainingRun(
@@ -167,28 +165,34 @@ def train_a2c(
     scenes = split_scenes(run.split)
     if eval_scenes is None:
         eval_scenes = validation_scenes(run.eval_per_scenario)
-    # one pool per collector: a segment must go to the worker whose episode it continues
-    pools = [EpisodePool(1, worker_setup, (cfg.to_dict(), run.path)) for _ in range(cfg.collectors)]
+    settings = WorkerSettings(log_file=str(default_log_file()), torch_threads=1)
+    pool = ProcessPool(
+        cfg.collectors,
+        worker_setup,
+        (cfg.to_dict(), run.path),
+        settings=settings,
+        load_weights=load_weights,
+        name="a2c-collector",
+    )
 
-    def weights() -> dict:
-        return to_numpy(algo.policy_state_dict()["net"])
+    def publish() -> None:
+        """The weights being updated, to every collector before its next job (once per update)."""
+        if pool.weights is None or pool.weights.version != algo.updates:
+            pool.publish(Weights.of(algo.updates, algo.policy_state_dict()["net"]))
 
     def on_all(fn, jobs: list[dict]) -> list:
-        """``jobs`` spread over the collectors in turn; the answers in the jobs' order."""
-        futures = [pools[i % len(pools)].submit(fn, job) for i, job in enumerate(jobs)]
-        return [f.result() for f in futures]
+        """``jobs`` spread over the collectors in turn (a segment goes to the worker whose episode it
+        continues); the answers in the jobs' order."""
+        publish()
+        handles = [pool.submit(fn, job, worker=i % cfg.collectors) for i, job in enumerate(jobs)]
+        return [h.result() for h in handles]
 
     live = [False] * cfg.collectors  # does collector w have an episode in progress?
 
     def validate() -> None:
         t0 = time.monotonic()
-        w = weights()
         results = on_all(
-            worker_episode,
-            [
-                {"scene": s, "seed": 10**9 + i, "greedy": True, "weights": w, "version": algo.updates}
-                for i, s in enumerate(eval_scenes)
-            ],
+            worker_episode, [{"scene": s, "seed": 10**9 + i, "greedy": True} for i, s in enumerate(eval_scenes)]
         )
         live[:] = [False] * cfg.collectors
         tr.record_validation(summarise([(r["scenario"], r["metrics"]) for r in results]), time.monotonic() - t0)
@@ -198,10 +202,9 @@ def train_a2c(
 
     def segment_round() -> list[dict]:
         """One segment of every collector's episode (a new episode where the last one ended)."""
-        w = weights()
         jobs = []
         for i in range(cfg.collectors):
-            job = {"decisions": cfg.rollout_decisions, "weights": w, "version": algo.updates, "new": not live[i]}
+            job = {"decisions": cfg.rollout_decisions, "new": not live[i]}
             if not live[i]:
                 job.update(scene=draw(), seed=run.seed * 1_000_003 + c["updates"] * cfg.collectors + i)
             jobs.append(job)
@@ -214,15 +217,8 @@ def train_a2c(
 
     def episode_round() -> list[dict]:
         """``episodes_per_update`` whole episodes (the first design)."""
-        w = weights()
         first, n = run.seed * 1_000_003 + c["episodes"], cfg.episodes_per_update
-        episodes = on_all(
-            worker_episode,
-            [
-                {"scene": draw(), "seed": first + i, "greedy": False, "weights": w, "version": algo.updates}
-                for i in range(n)
-            ],
-        )
+        episodes = on_all(worker_episode, [{"scene": draw(), "seed": first + i, "greedy": False} for i in range(n)])
         for e in episodes:
             tr.episode_ended(e["return"], e["metrics"]["crash"], e["metrics"]["goal"])
         return episodes
@@ -249,6 +245,5 @@ def train_a2c(
     try:
         result = tr.finish(validate)
     finally:
-        for pool in pools:
-            pool.close()
+        pool.close()
     return result

@@ -3,7 +3,6 @@ of collect -> train (the network, its losses and the targets are in :mod:`hylear
 
 from __future__ import annotations
 
-import concurrent.futures as cf
 import time
 from pathlib import Path
 
@@ -88,7 +87,20 @@ def pad(episodes: list[dict]) -> dict:
 def worker_setup(cfg_dict: dict, path: str) -> dict:
     from hylear_sumo.sim.session import Session
 
-    return {"cfg": HyLEAPConfig.from_dict(cfg_dict), "path": path, "session": Session(), "agents": {}}
+    return {"cfg": HyLEAPConfig.from_dict(cfg_dict), "path": path, "session": Session(), "agent": None}
+
+
+def load_weights(worker: dict, weights) -> None:
+    """The planner the worker drives with from now on: HyLEAP with the published network, or with
+    IS-DESPOT's default bounds where the weights hold none (:class:`~hylear_sumo.parallel.Weights`)."""
+    from hylear_sumo.agents.hyleap import HyLEAPAgent
+
+    net = None
+    if weights.arrays is not None:
+        net = HyLEAPNet(worker["cfg"])
+        net.load_state_dict(weights.state_dict())
+        net.eval()
+    worker["agent"] = HyLEAPAgent(worker["cfg"], net, worker["path"], {})
 
 
 class _LastState:
@@ -134,22 +146,12 @@ def play_episode(agent, session, scene, seed: int = 0):
 
 
 def worker_episode(worker: dict, job: dict) -> dict:
-    """One episode of HyLEAP on ``job["scene"]`` with the job's weights (None: the default bounds);
-    returns the episode's metrics and, when ``job["record"]``, its training samples."""
-    from hylear_sumo.agents.hyleap import HyLEAPAgent
-    from hylear_sumo.training.workers import from_numpy
-
+    """One episode of HyLEAP on ``job["scene"]`` with the published weights; returns the episode's
+    metrics and, when ``job["record"]``, its training samples."""
     t0 = time.monotonic()
-    cfg, version = worker["cfg"], job["version"]
-    agent = worker["agents"].get(version)
+    agent = worker["agent"]
     if agent is None:
-        net = None
-        if job["weights"] is not None:
-            net = HyLEAPNet(cfg)
-            net.load_state_dict(from_numpy(job["weights"]))
-            net.eval()
-        agent = HyLEAPAgent(cfg, net, worker["path"], {})
-        worker["agents"] = {version: agent}  # only the newest
+        raise RuntimeError("worker_episode: no weights published to this worker")
     agent.record = bool(job["record"])
     scene = job["scene"]
     _, metrics, final = play_episode(agent, worker["session"], scene, job["seed"])
@@ -180,9 +182,10 @@ def train_hyleap(
 ) -> dict:
     """Train (or resume) HyLEAP in folder ``out`` in rounds of collect -> train; see the module docstring."""
     cfg = cfg if cfg is not None else HyLEAPConfig()
+    from hylear_sumo.parallel import ProcessPool, Weights, WorkerSettings
     from hylear_sumo.scenarios.scenes import split_scenes
+    from hylear_sumo.sim.logs import default_log_file
     from hylear_sumo.training.run import TrainingRun, summarise, validation_scenes
-    from hylear_sumo.training.workers import EpisodePool, to_numpy
 
     algo = HyLEAP(cfg, seed=run.seed)
     tr = TrainingRun(
@@ -220,21 +223,27 @@ def train_hyleap(
     if eval_scenes is None:
         eval_scenes = validation_scenes(run.eval_per_scenario)
     round_s = tr.budget_s / cfg.rounds
-    pool = EpisodePool(cfg.collectors, worker_setup, (cfg.to_dict(), run.path))
-    weights = {"version": None, "state": None}
+    settings = WorkerSettings(log_file=str(default_log_file()), torch_threads=1)
+    pool = ProcessPool(
+        cfg.collectors,
+        worker_setup,
+        (cfg.to_dict(), run.path),
+        settings=settings,
+        load_weights=load_weights,
+        name="hyleap-collector",
+    )
 
-    def planner_weights(network: bool) -> tuple:
-        """The weights the planner drives with: the default bounds, or the latest network."""
-        if not network or algo.updates == 0:
-            return "default", None
-        if weights["version"] != algo.updates:
-            weights["version"], weights["state"] = algo.updates, to_numpy(algo.policy_state_dict()["net"])
-        return f"u{algo.updates}", weights["state"]
+    def publish(network: bool) -> None:
+        """The planner the next jobs drive with: the default bounds, or the latest network."""
+        version = f"u{algo.updates}" if network and algo.updates > 0 else "default"
+        if pool.weights is None or pool.weights.version != version:
+            state = None if version == "default" else algo.policy_state_dict()["net"]
+            pool.publish(Weights.of(version, state))
 
     def job(scene, seed: int, record: bool) -> dict:
         """Collection (``record``) plans with the network from round 1 on; validation always does."""
-        version, state = planner_weights(network=not record or c["rounds_done"] > 0)
-        return {"scene": scene, "seed": seed, "record": record, "version": version, "weights": state}
+        publish(network=not record or c["rounds_done"] > 0)
+        return {"scene": scene, "seed": seed, "record": record}
 
     def take(result: dict) -> None:
         c["env_steps"] += result["env_steps"]
@@ -253,7 +262,7 @@ def train_hyleap(
         results = pool.map(worker_episode, [job(s, 0, False) for s in eval_scenes])
         tr.record_validation(summarise([(r["scenario"], r["metrics"]) for r in results]), time.monotonic() - t0)
 
-    in_flight: list[cf.Future] = []
+    in_flight: list = []
     extra: dict = {}
     try:
         while not tr.done() and c["round"] < cfg.rounds:
@@ -275,8 +284,7 @@ def train_hyleap(
                     scene = scenes[int(tr.rng.integers(len(scenes)))]
                     seed = run.seed * 1_000_003 + c["round_episodes"] + len(in_flight) + 7919 * r
                     in_flight.append(pool.submit(worker_episode, job(scene, seed, True)))
-                done, _ = cf.wait(in_flight, timeout=1.0, return_when=cf.FIRST_COMPLETED)
-                for f in done:
+                for f in pool.wait(in_flight, timeout=1.0):
                     in_flight.remove(f)
                     take(f.result())
                 c["time_env_s"] += time.monotonic() - t0

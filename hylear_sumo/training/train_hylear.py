@@ -17,16 +17,15 @@ holds at least ``brake_fraction`` of transitions labelled brake when the buffer 
 sampling; the rest uniform).
 
 Collector and learner apart: IS-DESPOT labelling costs far more than an update, so episodes are
-collected in ``collectors`` processes (``spawn``; each runs its own libsumo) and sent whole to the
-learner process, which trains, validates, checkpoints, and sends its policy weights back every
-``sync_every_updates`` updates. A collector exits when the learner tells it to or when the learner's
-process is gone (a kill -9 of the learner leaves no collector behind).
+collected in ``collectors`` worker processes (:class:`~hylear_sumo.parallel.ProcessPool`; each runs its
+own libsumo, one episode a job, the next asked for as soon as the learner takes one) and sent whole to
+the learner process, which trains, validates, checkpoints, and publishes its policy weights every
+``sync_every_updates`` updates (a collector takes the newest before its next episode). A collector
+dies with the learner (a kill -9 of the learner leaves no collector behind).
 """
 
 from __future__ import annotations
 
-import os
-import queue
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -110,7 +109,7 @@ class HyLEARConfig(Hyperparameters):
     sync_every_updates: int = 250
     """Learner updates between two weight syncs to the collectors."""
     max_update_backlog: int = 400
-    """Owed updates above which the learner takes no new episodes (the collectors wait on the queue),
+    """Owed updates above which the learner takes no new episodes (the collectors wait for it to),
     so that the ratio of updates to decisions holds when the learner is the slower side."""
     despot_options: dict = field(default_factory=dict)
     """Options of the IS-DESPOT teacher (as for ``is-despot:...``); its decision period is NavSAC's."""
@@ -206,8 +205,8 @@ class InterposedCollector:
         vector = torch.from_numpy(obs["vector"])[None]
         return torch.softmax(self.net.logits(image, vector), dim=1)[0].numpy().astype(float)
 
-    def episode(self, scene, env_steps_so_far: int, abort=None) -> Episode:
-        """One training episode; ``abort()`` is asked every step and ends the process's work if true."""
+    def episode(self, scene, env_steps_so_far: int) -> Episode:
+        """One training episode (``env_steps_so_far``: the simulation steps that set β at its start)."""
         from hylear_sumo.sim.context import EpisodeContext
 
         t_start = time.monotonic()
@@ -220,8 +219,6 @@ class InterposedCollector:
         obs_seen, actions, labels, rewards = [], [], [], []
         planner_s, step, reward_sum, action, plan = 0.0, 0, 0.0, 0, None
         while True:
-            if abort is not None and abort():
-                raise CollectorAborted
             ob = state.observed()
             if session.done:  # the final state, shown with the last plan (as the env does)
                 self.feed.see(ob, plan.path)
@@ -272,73 +269,32 @@ class InterposedCollector:
         )
 
 
-class CollectorAborted(Exception):
-    """The learner is gone or asked to stop in the middle of an episode."""
+class CollectorWorker:
+    """A collector process's state (a pool worker's): its collector, the split's scenes, the RNG that
+    draws them, and the simulation steps it counts toward β (the learner's count at the last weights,
+    plus its own episodes since)."""
+
+    def __init__(self, seed: int, split: str, cfg_dict: dict, hcfg_dict: dict) -> None:
+        from hylear_sumo.scenarios.scenes import split_scenes
+
+        cfg, hcfg = NavSACConfig.from_dict(cfg_dict), HyLEARConfig.from_dict(hcfg_dict)
+        self.collector = InterposedCollector(cfg, hcfg, seed=seed)
+        self.scenes = split_scenes(split)
+        self.rng = np.random.default_rng(seed)
+        self.env_steps = 0
 
 
-def _die_with_parent() -> None:
-    """Linux: SIGTERM this process when its parent dies, even mid-step (prctl PR_SET_PDEATHSIG)."""
-    import ctypes
-    import signal
-    import sys
-
-    if not sys.platform.startswith("linux"):
-        return
-    try:
-        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGTERM), 0, 0, 0)
-    except (OSError, AttributeError):
-        pass
+def collector_weights(worker: CollectorWorker, weights) -> None:
+    """The learner's policy weights, and its simulation steps when it sent them."""
+    worker.collector.load_weights(weights.state_dict(), weights.version)
+    worker.env_steps = int(weights.extra["env_steps"])
 
 
-def _collector_main(
-    worker: int, seed: int, split: str, cfg_dict: dict, hcfg_dict: dict, weights_q, out_q, stop, pid_file: str
-) -> None:
-    """A collector process: episodes until told to stop or the learner is gone."""
-    import multiprocessing as mp
-    import signal
-
-    from hylear_sumo.scenarios.scenes import split_scenes
-    from hylear_sumo.sim.logs import default_log_file, native_stderr_to
-
-    torch.set_num_threads(1)
-    Path(pid_file).write_text(str(os.getpid()))
-    parent = mp.parent_process()
-
-    def _terminated(signum, frame):
-        raise KeyboardInterrupt
-
-    signal.signal(signal.SIGTERM, _terminated)
-    _die_with_parent()
-
-    def gone() -> bool:
-        return stop.is_set() or (parent is not None and not parent.is_alive())
-
-    try:
-        with native_stderr_to(default_log_file()):
-            cfg, hcfg = NavSACConfig.from_dict(cfg_dict), HyLEARConfig.from_dict(hcfg_dict)
-            collector = InterposedCollector(cfg, hcfg, seed=seed)
-            scenes = split_scenes(split)
-            rng = np.random.default_rng(seed)
-            env_steps = 0
-            while not gone():
-                try:
-                    while True:  # the newest weights win
-                        state, version, env_steps = weights_q.get_nowait()
-                        collector.load_weights(state, version)
-                except queue.Empty:
-                    pass
-                ep = collector.episode(scenes[int(rng.integers(len(scenes)))], env_steps, abort=gone)
-                env_steps += ep.env_steps
-                while not gone():
-                    try:
-                        out_q.put((worker, ep), timeout=1.0)
-                        break
-                    except queue.Full:
-                        continue
-    except (KeyboardInterrupt, CollectorAborted):
-        pass
-    finally:
-        Path(pid_file).unlink(missing_ok=True)
+def collect_episode(worker: CollectorWorker, job) -> Episode:
+    """A pool job: the collector's next training episode, on a scene its RNG draws."""
+    ep = worker.collector.episode(worker.scenes[int(worker.rng.integers(len(worker.scenes)))], worker.env_steps)
+    worker.env_steps += ep.env_steps
+    return ep
 
 
 def _add_episode(buffer, ep: Episode) -> None:
@@ -376,44 +332,24 @@ def train_hylear(
     eval_scenes=None,
 ) -> dict:
     """Train (or resume) HyLEAR in folder ``out``: collectors in their own processes, the learner here."""
-    import multiprocessing as mp
+    from hylear_sumo.parallel import ProcessPool, Weights, WorkerFailed, WorkerSettings
+    from hylear_sumo.sim.logs import default_log_file
 
     tr = navsac_run(out, run, cfg, resume=resume, progress=progress, extra_config={"hylear": hcfg.to_dict()})
     c, algo, buffer = tr.counters, tr.algo, tr.buffer
-    ctx = mp.get_context("spawn")
-    out_q = ctx.Queue(maxsize=8)
-    stop = ctx.Event()
-    weights_qs, procs = [], []
-    for w in range(hcfg.collectors):
-        wq = ctx.Queue(maxsize=4)
-        p = ctx.Process(
-            target=_collector_main,
-            daemon=True,
-            name=f"hylear-collector-{w}",
-            args=(
-                w,
-                run.seed * 1000 + w + 17 * c["episodes"],
-                run.split,
-                cfg.to_dict(),
-                hcfg.to_dict(),
-                wq,
-                out_q,
-                stop,
-                str(tr.out / f"collector-{w}.pid"),
-            ),
-        )
-        p.start()
-        weights_qs.append(wq)
-        procs.append(p)
+    first_seed = run.seed * 1000 + 17 * c["episodes"]
+    pool = ProcessPool(
+        hcfg.collectors,
+        CollectorWorker,
+        lambda w: (first_seed + w, run.split, cfg.to_dict(), hcfg.to_dict()),
+        settings=WorkerSettings(log_file=str(default_log_file()), torch_threads=1),
+        load_weights=collector_weights,
+        name="hylear-collector",
+    )
 
     def sync() -> None:
         c["weights_version"] += 1
-        state = {k: {n: t.clone() for n, t in v.items()} for k, v in algo.policy_state_dict().items()}
-        for wq in weights_qs:
-            try:
-                wq.put_nowait((state, c["weights_version"], c["env_steps"]))
-            except queue.Full:
-                pass
+        pool.publish(Weights.of(c["weights_version"], algo.policy_state_dict(), env_steps=c["env_steps"]))
 
     env = None
 
@@ -426,18 +362,21 @@ def train_hylear(
     if eval_scenes is None:
         eval_scenes = validation_scenes(run.eval_per_scenario)
     sync()
+    collecting = [pool.submit(collect_episode, None, worker=w) for w in range(hcfg.collectors)]
     update_debt, since_sync, labels_seen, brakes_seen = 0.0, 0, 0, 0
     collector_steps, collector_wall, collector_planner = 0, 0.0, 0.0
     try:
         while not tr.done():
-            if not any(p.is_alive() for p in procs):
-                raise RuntimeError("every HyLEAR collector process has died (see the SUMO log)")
             ep = None
             if update_debt < hcfg.max_update_backlog:
-                try:
-                    _, ep = out_q.get(timeout=0.05 if update_debt >= 1.0 else 1.0)
-                except queue.Empty:
-                    pass
+                done = pool.wait(collecting, timeout=0.05 if update_debt >= 1.0 else 1.0)
+                if done:
+                    job = done[0]
+                    try:
+                        ep = job.result()
+                    except WorkerFailed as exc:
+                        raise RuntimeError(f"a HyLEAR collector failed: {exc} (see the SUMO log)") from None
+                    collecting[collecting.index(job)] = pool.submit(collect_episode, None, worker=job.worker)
             if ep is not None:
                 _add_episode(buffer, ep)
                 c["env_steps"] += ep.env_steps
@@ -469,11 +408,7 @@ def train_hylear(
     except KeyboardInterrupt:
         tr.stop_reason = "interrupted"
     finally:
-        stop.set()
-        for p in procs:
-            p.join(timeout=30)
-            if p.is_alive():
-                p.terminate()
+        pool.close()
     result = tr.finish(validate)
     if env is not None:
         env.close()
