@@ -10,12 +10,13 @@ import math
 import re
 import signal
 import subprocess
+import sys
 import time
 from dataclasses import fields
 from pathlib import Path
 
 import pytest
-from training_helpers import small_training_args
+from training_helpers import children, group_gone, small_training_args, wait_for_checkpoint_with_updates
 
 from hylear_sumo.cli.main import main
 from hylear_sumo.learning.a2c import A2CConfig
@@ -24,6 +25,7 @@ from hylear_sumo.learning.hyperparameters import HyperparameterError, Hyperparam
 from hylear_sumo.learning.navsac import NavSACConfig
 from hylear_sumo.training.train_hylear import HyLEARConfig, MixSchedule
 
+CLI = [sys.executable, "-m", "hylear_sumo.cli.main"]
 DOCS = Path(__file__).resolve().parents[1] / "docs" / "learning.md"
 CONFIGS = (NavSACConfig, A2CConfig, HyLEAPConfig, HyLEARConfig, MixSchedule)
 TRAINERS = ("navsac-p", "hylear", "a2c-cadrl-p", "hyleap")
@@ -291,3 +293,22 @@ def test_train_ends_on_a_signal_with_its_code_after_its_last_checkpoint(signum, 
     assert f"{out / 'last.pt'}" in stdout and "interrupted" in stdout
     assert not (out / "best.pt").exists() and "best.pt" not in stdout.replace("writes best.pt", "")
     assert stderr.strip().splitlines()[-1] == f"hylear-sumo: {'terminated' if code == 143 else 'interrupted'}"
+
+
+@pytest.mark.slow
+def test_a_signalled_trainer_with_collectors_exits_143_and_leaves_no_worker(tmp_path):
+    out = tmp_path / "run"
+    tiny = ["--collectors", "1", "--set", "rollout_decisions=8", "--set", "features=32", "--set", "lstm_hidden=16"]
+    args = [*CLI, "train", "a2c-cadrl-p", "--out", str(out), "--checkpoint-every", "0.04", "--no-progress", *tiny]
+    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    try:
+        wait_for_checkpoint_with_updates(out, 400)
+        assert children(proc.pid), "no collector process"
+        proc.send_signal(signal.SIGTERM)
+        stdout, stderr = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 143 and "Traceback" not in stderr, stderr[-2000:]
+    assert group_gone(proc.pid), "a collector outlived its signalled learner"
+    assert "interrupted" in stdout and json.loads((out / "last.json").read_text())["updates"] > 0
