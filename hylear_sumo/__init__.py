@@ -3,7 +3,8 @@
 The package's layers follow the data flow and import only downward (``tests/test_layers.py`` checks it):
 ``config``, ``geometry``, ``actions`` and the checkpoint format ``checkpoint`` (the ground floor)
 → ``scenarios`` (the catalogue) → ``sim`` (the libsumo session, the episode context, the safety checks) →
-``parallel`` (the worker processes of the batch runner and of every trainer's collectors) → ``planning`` (paths, tracking and prediction, the risk field) → ``metrics`` and ``observation`` (the trace,
+``parallel`` (the worker processes of the batch runner and of every trainer's collectors) →
+``planning`` (paths, tracking and prediction, the risk field) → ``metrics`` and ``observation`` (the trace,
 the episode metrics and the benchmark's perceived risk, which is the planner's risk field along the driven
 path; what a learner sees and earns) → ``pomdp`` (IS-DESPOT, whose reward is the env's) → the learned
 models (``learning``'s networks, policies) → ``agents`` (the named methods) → ``envs`` (the Gymnasium
