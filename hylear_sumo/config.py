@@ -100,6 +100,10 @@ RAY_CONNECT_TIMEOUT_S = 10.0
 #: A batch episode's default wall-clock limit (``bench --timeout``): its worker is killed and replaced
 #: after this long and the episode stored as an error (s; 0 on the command line = none).
 EPISODE_TIMEOUT_S = 600.0
+#: How long a worker process may take to start (Python, the package's imports, its state) before the
+#: job it was given counts as failed (s). A job's own time limit (``bench --timeout``) runs from the
+#: moment its worker starts it, so a slow start on a loaded machine does not eat into an episode's time.
+WORKER_START_TIMEOUT_S = 300.0
 
 # --- safety and metrics (spec section 6) ----------------------------------------------------------------
 NEAR_MISS_FRONT = 1.5  # m the footprint grows to the front

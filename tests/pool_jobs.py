@@ -14,6 +14,14 @@ class Counter:
         self.tag, self.loads, self.jobs, self.version = tag, [], 0, None
 
 
+class SlowCounter(Counter):
+    """A state that takes 1.5 s to build (a worker's imports and simulation on a loaded machine)."""
+
+    def __init__(self, tag: str) -> None:
+        time.sleep(1.5)
+        super().__init__(tag)
+
+
 def load(state: Counter, weights) -> None:
     state.loads.append(weights.version)
     state.version = weights.version

@@ -74,6 +74,14 @@ def test_an_exception_a_death_and_an_overrun_fail_their_job_and_the_pool_goes_on
         assert p.map(jobs.echo, [5, 6])[1]["job"] == 6  # fresh workers took their places
 
 
+def test_a_jobs_time_limit_runs_from_its_start_not_from_the_workers_start_up():
+    with ProcessPool(1, jobs.SlowCounter, ("slow",), timeout_s=0.5) as p:
+        first = p.submit(jobs.sleep, 0.1)
+        assert first.result() == 0.1 and p.replaced == 0  # 1.5 s of start-up did not count
+        late = p.submit(jobs.sleep, 5)
+        assert list(p.as_completed([late])) == [late] and late.failure.startswith("Timeout: no result after 0.5 s")
+
+
 def test_a_worker_that_cannot_start_fails_each_job_with_the_reason():
     with ProcessPool(1, jobs.broken_setup, ("x",)) as p:
         with pytest.raises(WorkerFailed, match="could not start: RuntimeError: cannot build x"):

@@ -16,8 +16,9 @@ its next job, once per version, to ``load_weights(state, weights)`` in the worke
 them. A job can be given to any free worker or to one (a job that continues that worker's episode).
 
 A worker that dies during a job (a segfault inside SUMO, the OOM killer) or overruns ``timeout_s`` (from
-the moment it started the job) is killed if need be and replaced by a fresh one; its job fails with a
-one-line reason. The parent's side is single-threaded: answers arrive while it waits
+the moment it started the job: a fresh worker's start-up does not count, it has
+:data:`~hylear_sumo.config.WORKER_START_TIMEOUT_S` of its own) is killed if need be and replaced by a
+fresh one; its job fails with a one-line reason. The parent's side is single-threaded: answers arrive while it waits
 (:meth:`~ProcessPool.wait`, :meth:`~ProcessPool.as_completed`, :meth:`Job.result`).
 """
 
@@ -33,6 +34,8 @@ from collections import deque
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
 from multiprocessing.connection import wait as wait_for_ready
+
+from hylear_sumo import config
 
 #: How long a worker gets to exit after being told to stop, before it is killed.
 STOP_GRACE_S = 5.0
@@ -171,6 +174,7 @@ class Job:
         self.pool, self.fn, self.payload, self.worker = pool, fn, payload, worker
         self.slot: int | None = None
         self.started = 0.0
+        self.running_since: float | None = None  # when the worker said it started the job
         self.done = False
         self.answer = None
         self.failure: str | None = None
@@ -178,6 +182,14 @@ class Job:
     @property
     def running(self) -> bool:
         return self.slot is not None and not self.done
+
+    def deadline(self, timeout_s: float | None) -> float | None:
+        """When the job fails for want of an answer: ``timeout_s`` after its worker started it, or
+        :data:`~hylear_sumo.config.WORKER_START_TIMEOUT_S` after it was given where the worker has not
+        started it yet (a fresh worker still starting up)."""
+        if self.running_since is None:
+            return self.started + max(config.WORKER_START_TIMEOUT_S, timeout_s or 0.0)
+        return None if timeout_s is None else self.running_since + timeout_s
 
     def result(self):
         """The answer (waiting for it); :class:`WorkerFailed` if the job got none."""
@@ -350,8 +362,9 @@ class ProcessPool:
         busy = [s for s in self.slots if s.job is not None]
         if not busy:
             return []
-        if self.timeout_s:
-            first = min(s.job.started for s in busy) + self.timeout_s - time.monotonic()
+        deadlines = [d for d in (s.job.deadline(self.timeout_s) for s in busy) if d is not None]
+        if deadlines:
+            first = min(deadlines) - time.monotonic()
             timeout = max(0.0, first if timeout is None else min(timeout, first))
         wait_for_ready([s.conn for s in busy] + [s.proc.sentinel for s in busy], timeout)
         finished = []
@@ -366,7 +379,7 @@ class ProcessPool:
                 except (EOFError, OSError):
                     break
                 if kind == "started":
-                    job.started = time.monotonic()
+                    job.started = job.running_since = time.monotonic()
                 else:
                     got = True
                     job.answer, job.failure = (payload, None) if kind == "ok" else (None, payload)
@@ -375,8 +388,11 @@ class ProcessPool:
                 job.failure = _death_text(slot.proc.exitcode, self.job_name)
                 self._replace(i)
                 got = True
-            elif not got and self.timeout_s and time.monotonic() - job.started > self.timeout_s:
-                job.failure = f"Timeout: no result after {self.timeout_s:g} s; worker killed"
+            elif not got and (deadline := job.deadline(self.timeout_s)) is not None and time.monotonic() > deadline:
+                if job.running_since is None:
+                    job.failure = f"Timeout: the worker did not start within {config.WORKER_START_TIMEOUT_S:g} s"
+                else:
+                    job.failure = f"Timeout: no result after {self.timeout_s:g} s; worker killed"
                 self._replace(i)
                 got = True
             if got:
