@@ -91,7 +91,7 @@ def hylear_settings(args):
     """The HyLEAR settings of ``train hylear``'s options."""
     from dataclasses import replace
 
-    from hylear_sumo.training.train_hylear import ORIGINAL_MIX, HyLEARConfig, MixSchedule
+    from hylear_sumo.training.hylear_config import ORIGINAL_MIX, HyLEARConfig, MixSchedule
 
     mix = ORIGINAL_MIX if args.mix == "original" else MixSchedule()
     if args.anneal_steps is not None:
@@ -160,14 +160,14 @@ def config_class(method: str):
     """The config dataclass of a trained method's algorithm."""
     algorithm = ALGORITHM[method]
     if algorithm == "a2c":
-        from hylear_sumo.learning.a2c import A2CConfig
+        from hylear_sumo.learning.configs import A2CConfig
 
         return A2CConfig
     if algorithm == "hyleap":
-        from hylear_sumo.learning.hyleap import HyLEAPConfig
+        from hylear_sumo.learning.configs import HyLEAPConfig
 
         return HyLEAPConfig
-    from hylear_sumo.learning.navsac import NavSACConfig
+    from hylear_sumo.learning.configs import NavSACConfig
 
     return NavSACConfig
 
@@ -178,7 +178,7 @@ def hyperparameters(pairs: list[str], cls=None):
     from hylear_sumo.cli.common import UsageError
 
     if cls is None:
-        from hylear_sumo.learning.navsac import NavSACConfig as cls
+        from hylear_sumo.learning.configs import NavSACConfig as cls
     try:
         return cls.parse_pairs(pairs)
     except ValueError as exc:
@@ -210,9 +210,8 @@ class _Stop:
 def cmd_train_learner(args) -> int:
     from hylear_sumo.checkpoint import CheckpointError, read_meta
     from hylear_sumo.cli.common import UsageError, sumo_messages
+    from hylear_sumo.training.hylear_config import HyLEARConfig
     from hylear_sumo.training.run import RunConfig
-    from hylear_sumo.training.train_hylear import HyLEARConfig
-    from hylear_sumo.training.train_navsac import train_navsac
 
     cls = config_class(args.method)
     out = args.out or Path("runs") / f"{args.method}-s{args.seed}"
@@ -282,6 +281,8 @@ def cmd_train_learner(args) -> int:
 
                 result = train_hyleap(out, run, cfg, resume=args.resume, progress=not args.no_progress)
             else:
+                from hylear_sumo.training.train_navsac import train_navsac
+
                 result = train_navsac(out, run, cfg, resume=args.resume, progress=not args.no_progress)
     finally:
         stop.restore()

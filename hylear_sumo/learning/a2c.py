@@ -30,90 +30,19 @@ design, kept for comparison: ``episodes_per_update`` whole episodes per update (
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
-from dataclasses import dataclass
 
 import numpy as np
 import torch
 import torch.nn.functional as F
 from torch import nn
 
-from hylear_sumo import config
-from hylear_sumo.learning.hyperparameters import Range
-from hylear_sumo.learning.networks import IMAGE_RANGES, ImageConfig, ImageVectorTrunk
+from hylear_sumo.learning.configs import IMAGE_RANGES, A2CConfig, ImageConfig  # noqa: F401 (re-exported)
+from hylear_sumo.learning.networks import ImageVectorTrunk
 from hylear_sumo.observation.encoder import CADRL_PEDESTRIANS, N_ACTIONS, PEDESTRIAN_FEATURES, VECTOR_SIZE
 
 OBSERVATION = ("image", "vector", "pedestrians")
 LOSS_COLUMNS = ("policy_loss", "value_loss", "entropy", "advantage_abs", "value_mean", "grad_norm")
-
-
-@dataclass(frozen=True)
-class A2CConfig(ImageConfig):
-    """Every hyperparameter of A2C-CADRL-p (docs/learning.md says why)."""
-
-    KIND = "A2C hyperparameters"
-
-    decision_period: int = 5
-    """Simulation steps (0.05 s each) per decision: 0.25 s, as NavSAC-p."""
-    gamma: float = 0.98
-    """Discount per decision (0.996 per 0.05 s step; docs/learning.md, "Decision period and γ")."""
-    n_steps: int = 16
-    """n of the n-step return: 16 decisions = 4 s, about the time from seeing a crossing pedestrian
-    to meeting it."""
-    entropy_coef: float = 0.001
-    """Weight of the entropy bonus: small, as the reward is (about 1e-3 a step but at the episode's end).
-    Atari's 0.01 (rewards of ±1 a step) kept the policy near uniform here: the entropy rose from 0.90
-    to about 1.0 of ln 3 in 0.2 h and the greedy policy never braked (docs/learning.md)."""
-    value_coef: float = 0.5
-    """Weight of the critic's loss."""
-    learning_rate: float = 3e-4
-    """Adam step size."""
-    grad_clip: float = 0.5
-    """Gradient-norm clip of an update."""
-    features: int = 256
-    """Width of the CNN trunk's dense layer (image + vector)."""
-    pedestrian_hidden: int = 64
-    """Units of the MLP over the CADRL pedestrian features."""
-    lstm_hidden: int = 256
-    """LSTM state size."""
-    initial_probabilities: tuple[float, float, float] = (0.6, 0.25, 0.15)
-    """The actor's output bias starts at the log of these (accelerate / maintain / brake): a uniform
-    policy's mean acceleration is negative, so the first episodes would stand at the start and never
-    meet a pedestrian (NavSAC's warm-up lesson, docs/learning.md)."""
-    rollout_decisions: int = 16
-    """Decisions of every collector's episode per update (the n of the n-step return by default); 0:
-    whole episodes instead, ``episodes_per_update`` of them."""
-    episodes_per_update: int = 4
-    """Whole episodes per update, where ``rollout_decisions`` is 0."""
-    collectors: int = 2
-    """Processes that collect the episodes (each its own libsumo)."""
-    threads: int = 1
-    """torch threads of the learner."""
-
-    RANGES = {
-        **IMAGE_RANGES,
-        "decision_period": Range(1, config.MAX_STEPS),
-        "gamma": Range(0.0, 1.0, hi_open=True),
-        "n_steps": Range(1, config.MAX_STEPS),
-        "entropy_coef": Range(0.0, 10.0),
-        "value_coef": Range(0.0, 100.0, lo_open=True),
-        "learning_rate": Range(0.0, 1.0, lo_open=True),
-        "grad_clip": Range(0.0, 1e6, lo_open=True),
-        "features": Range(1, config.MAX_LAYER_WIDTH),
-        "pedestrian_hidden": Range(1, config.MAX_LAYER_WIDTH),
-        "lstm_hidden": Range(1, config.MAX_LAYER_WIDTH),
-        "initial_probabilities": Range(0.0, 1.0, lo_open=True),
-        "rollout_decisions": Range(0, config.MAX_STEPS),
-        "episodes_per_update": Range(1, config.MAX_BATCH),
-        "collectors": Range(1, config.MAX_COLLECTORS),
-        "threads": Range(1, config.MAX_TORCH_THREADS),
-    }
-
-    def check_more(self) -> None:
-        super().check_more()
-        if not math.isclose(sum(self.initial_probabilities), 1.0, abs_tol=1e-6):
-            self.refuse("initial_probabilities", f"must be {N_ACTIONS} positive probabilities that sum to 1")
 
 
 class A2CNet(nn.Module):

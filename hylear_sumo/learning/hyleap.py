@@ -40,16 +40,13 @@ Episodes are collected, and validation episodes driven, in ``collectors`` worker
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 import torch
 import torch.nn.functional as F
 from torch import nn
 
-from hylear_sumo import config
-from hylear_sumo.learning.hyperparameters import Range
-from hylear_sumo.learning.networks import IMAGE_RANGES, ImageConfig, ImageVectorTrunk
+from hylear_sumo.learning.configs import IMAGE_RANGES, HyLEAPConfig, ImageConfig  # noqa: F401 (re-exported)
+from hylear_sumo.learning.networks import ImageVectorTrunk
 from hylear_sumo.observation.encoder import N_ACTIONS, VECTOR_SIZE
 from hylear_sumo.pomdp.learned import N_FEATURES
 
@@ -57,97 +54,6 @@ LOSS_COLUMNS = ("value_loss", "policy_kl", "holdout_value_loss", "holdout_policy
 SAMPLE_FIELDS = ("image", "vector", "features", "value_target", "policy_target")
 #: updates between two evaluations of the held-out losses
 HOLDOUT_PERIOD = 50
-
-
-@dataclass(frozen=True)
-class HyLEAPConfig(ImageConfig):
-    """Every setting of HyLEAP's network and training (docs/learning.md says why)."""
-
-    KIND = "HyLEAP settings"
-
-    context_period: int = 5
-    """Simulation steps between two context updates (and training samples): 5 = the model's 0.25 s
-    step. The planner itself decides every step, as is-despot-p."""
-    gamma: float = 0.98
-    """Discount per model step of the value targets, and the planner's (IS-DESPOT's default)."""
-    features: int = 256
-    """Width of the CNN trunk's dense layer."""
-    context_size: int = 128
-    """LSTM state size: the context of a decision."""
-    head_hidden: int = 64
-    """Units of each of the node head's two hidden layers."""
-    rollout_steps: int = 3
-    """Model steps of the learned-policy rollout in a new node's lower bound (then the learned value):
-    each costs a model step and a head evaluation over the node's rows (docs/learning.md measures it)."""
-    rollout_leaf: str = "profiles"
-    """What ends the learned rollout in a lower bound: ``profiles`` (IS-DESPOT's open-loop profiles take
-    over, so it stays a lower bound) or ``value`` (the learned value: optimistic where the head is;
-    docs/learning.md, "HyLEAP's lower bound")."""
-    profiles: bool = True
-    """Whether a node's lower bound also takes IS-DESPOT's open-loop profiles (the best counts)."""
-    value_margin: float = 0.0
-    """Added to the learned value before it is cut to the optimistic bound (> 0: more exploration)."""
-    policy_temperature: float = 0.005
-    """τ of the policy target softmax(Q / τ): root action values differ by about 1e-3 where nothing is
-    at stake and by 0.1-1 where a crash is, so the target is near uniform in the first case and near
-    one-hot in the second."""
-    learning_rate: float = 3e-4
-    """Adam step size."""
-    value_coef: float = 1.0
-    """Weight of the value loss."""
-    policy_coef: float = 0.1
-    """Weight of the policy loss (the value, the upper bound, matters most to the search)."""
-    batch_episodes: int = 8
-    """Whole episodes per update (the LSTM runs over each from its start)."""
-    grad_clip: float = 1.0
-    """Gradient-norm clip."""
-    rounds: int = 3
-    """Collect -> train rounds; the time budget is split evenly between them."""
-    collect_fraction: float = 0.5
-    """Share of a round's time spent collecting (the rest trains)."""
-    episodes_per_round: int = 0
-    """Collected episodes after which a round's collection stops early (0: only its time)."""
-    updates_per_round: int = 0
-    """Updates after which a round's training stops early (0: only its time)."""
-    holdout_every: int = 10
-    """Every n-th collected episode is held out of training, for the held-out losses in train.csv."""
-    max_decisions: int = 150_000
-    """Recorded model steps kept for training (the oldest go first): about 1 GB of images."""
-    collectors: int = 2
-    """Worker processes that drive the planner's episodes (collection and validation)."""
-    threads: int = 1
-    """torch threads of the learner."""
-
-    RANGES = {
-        **IMAGE_RANGES,
-        "context_period": Range(1, config.MAX_STEPS),
-        "gamma": Range(0.0, 1.0, lo_open=True, hi_open=True),
-        "features": Range(1, config.MAX_LAYER_WIDTH),
-        "context_size": Range(1, config.MAX_LAYER_WIDTH),
-        "head_hidden": Range(1, config.MAX_LAYER_WIDTH),
-        "rollout_steps": Range(0, config.MAX_STEPS),
-        "value_margin": Range(-10.0, 10.0),
-        "policy_temperature": Range(0.0, 10.0, lo_open=True),
-        "learning_rate": Range(0.0, 1.0, lo_open=True),
-        "value_coef": Range(0.0, 100.0),
-        "policy_coef": Range(0.0, 100.0),
-        "batch_episodes": Range(1, config.MAX_BATCH),
-        "grad_clip": Range(0.0, 1e6, lo_open=True),
-        "rounds": Range(1, config.MAX_TRAINING_COUNT),
-        "collect_fraction": Range(0.0, 1.0, lo_open=True, hi_open=True),
-        "episodes_per_round": Range(0, config.MAX_TRAINING_COUNT),
-        "updates_per_round": Range(0, config.MAX_TRAINING_COUNT),
-        "holdout_every": Range(2, config.MAX_TRAINING_COUNT),
-        "max_decisions": Range(1, config.MAX_REPLAY_DECISIONS),
-        "collectors": Range(1, config.MAX_COLLECTORS),
-        "threads": Range(1, config.MAX_TORCH_THREADS),
-    }
-    CHOICES = {"rollout_leaf": ("profiles", "value")}
-
-    @property
-    def decision_period(self) -> int:
-        """Steps per training sample (the learned methods' common name for it)."""
-        return self.context_period
 
 
 class NodeHeadMLP:

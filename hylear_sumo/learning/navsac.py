@@ -21,90 +21,15 @@ from __future__ import annotations
 
 import copy
 import math
-from dataclasses import dataclass
 
 import numpy as np
 import torch
 import torch.nn.functional as F
 from torch import nn
 
-from hylear_sumo import config
-from hylear_sumo.learning.hyperparameters import Range
-from hylear_sumo.learning.networks import IMAGE_RANGES, Head, ImageConfig, ImageVectorTrunk
+from hylear_sumo.learning.configs import IMAGE_RANGES, ImageConfig, NavSACConfig  # noqa: F401 (re-exported)
+from hylear_sumo.learning.networks import Head, ImageVectorTrunk
 from hylear_sumo.observation.encoder import N_ACTIONS, VECTOR_SIZE
-
-
-@dataclass(frozen=True)
-class NavSACConfig(ImageConfig):
-    """Every hyperparameter of NavSAC. Defaults are this project's (docs/learning.md says why)."""
-
-    KIND = "NavSAC hyperparameters"
-
-    decision_period: int = 5
-    """Simulation steps (0.05 s each) per decision: 5 = 0.25 s, IS-DESPOT's model step."""
-    gamma: float = 0.98
-    """Discount per decision (0.98 per 0.25 s = 0.996 per 0.05 s step; 15 s ahead still weighs 0.30)."""
-    batch_size: int = 64
-    """Transitions per update (64: about 50 ms per update on one core for the 48 x 48 net)."""
-    learning_rate: float = 3e-4
-    """Adam step size of the networks."""
-    alpha_learning_rate: float = 1e-3
-    """Adam step size of log α."""
-    alpha_init: float = 1e-3
-    """Initial entropy weight (of the order of the per-step reward, not 1)."""
-    target_entropy_fraction: float = 0.3
-    """Target entropy as a fraction of the uniform policy's ln 3."""
-    tau: float = 0.005
-    """Polyak rate of the V target per update (a slow target; time constant 200 updates)."""
-    buffer_size: int = 100_000
-    """Replay capacity in decisions: 500k env steps, about an hour of training (1.4 GB of 48 x 48 images,
-    both ends of each transition)."""
-    warmup_decisions: int = 2_000
-    """Decisions taken by the warm-up behaviour before the first update."""
-    warmup_probabilities: tuple[float, float, float] = (0.6, 0.25, 0.15)
-    """Action probabilities of the warm-up behaviour: uniform ones would leave the ego standing (the
-    mean acceleration of a uniform choice is negative), and it would never meet a pedestrian."""
-    updates_per_decision: float = 1.0
-    """Gradient updates per decision after the warm-up (fractions allowed: 0.5 = every 2nd)."""
-    features: int = 256
-    """Width of the trunk's dense layer."""
-    head_hidden: int = 128
-    """Hidden units of each head."""
-    grad_clip: float = 10.0
-    """Gradient-norm clip of the network update."""
-    imitation_weight: float = 0.0
-    """Weight of the cross-entropy of π toward the transition's label action (0: none; HyLEAR's
-    option)."""
-    threads: int = 1
-    """torch threads: 1 leaves the other core to the environment and planner."""
-
-    RANGES = {
-        **IMAGE_RANGES,
-        "decision_period": Range(1, config.MAX_STEPS),
-        "gamma": Range(0.0, 1.0, hi_open=True),
-        "batch_size": Range(1, config.MAX_BATCH),
-        "learning_rate": Range(0.0, 1.0, lo_open=True),
-        "alpha_learning_rate": Range(0.0, 1.0),
-        "alpha_init": Range(0.0, 100.0, lo_open=True),
-        "target_entropy_fraction": Range(0.0, 1.0),
-        "tau": Range(0.0, 1.0, lo_open=True),
-        "buffer_size": Range(1, config.MAX_REPLAY_DECISIONS),
-        "warmup_decisions": Range(0, config.MAX_TRAINING_COUNT),
-        "warmup_probabilities": Range(0.0, 1.0),
-        "updates_per_decision": Range(0.0, 64.0, lo_open=True),
-        "features": Range(1, config.MAX_LAYER_WIDTH),
-        "head_hidden": Range(1, config.MAX_LAYER_WIDTH),
-        "grad_clip": Range(0.0, 1e6, lo_open=True),
-        "imitation_weight": Range(0.0, 100.0),
-        "threads": Range(1, config.MAX_TORCH_THREADS),
-    }
-
-    def check_more(self) -> None:
-        super().check_more()
-        if self.buffer_size < self.batch_size:
-            self.refuse("buffer_size", f"must hold a batch (batch_size={self.batch_size})")
-        if not math.isclose(sum(self.warmup_probabilities), 1.0, abs_tol=1e-6):
-            self.refuse("warmup_probabilities", f"must be {N_ACTIONS} probabilities that sum to 1")
 
 
 class NavSACPolicy(nn.Module):

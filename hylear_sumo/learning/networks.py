@@ -6,54 +6,12 @@ update on a CPU for no measured gain). Images arrive as uint8 (N, H, W, 3) and a
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import torch
 from torch import nn
 
-from hylear_sumo import config
-from hylear_sumo.learning.hyperparameters import Hyperparameters, Range
-from hylear_sumo.observation.image import LEARNER_IMAGE, ImageSpec
+from hylear_sumo.learning.configs import IMAGE_RANGES, ImageConfig  # noqa: F401 (re-exported)
 
 #: The observation image's fields and their ranges, the first of every learner's config.
-IMAGE_RANGES = {
-    "image_height": Range(36, config.MAX_IMAGE_PX),  # 36: the least the CNN's three convolutions take
-    "image_width": Range(36, config.MAX_IMAGE_PX),
-    "image_resolution": Range(0.0, 10.0, lo_open=True),
-    "image_ego_row": Range(0, config.MAX_IMAGE_PX - 1),
-    "image_ped_radius": Range(0.0, 10.0),
-}
-
-
-@dataclass(frozen=True)
-class ImageConfig(Hyperparameters):
-    """The observation image, the first fields of every learner's config, as an :class:`ImageSpec`;
-    its ranges (:data:`IMAGE_RANGES`) hold for every learner alike."""
-
-    image_height: int = LEARNER_IMAGE.height
-    """Observation image height, px (the learners' 48 x 48 crop at 0.8 m/px)."""
-    image_width: int = LEARNER_IMAGE.width
-    """Observation image width, px."""
-    image_resolution: float = LEARNER_IMAGE.resolution
-    """Metres per pixel of the observation image."""
-    image_ego_row: int = LEARNER_IMAGE.ego_row
-    """Image row of the ego's centre (rows above it show the road ahead)."""
-    image_ped_radius: float = LEARNER_IMAGE.ped_draw_radius
-    """Smallest radius a pedestrian is drawn with, m."""
-
-    def check_more(self) -> None:
-        if self.image_ego_row >= self.image_height:
-            self.refuse("image_ego_row", f"must be below image_height={self.image_height}")
-
-    @property
-    def image(self) -> ImageSpec:
-        return ImageSpec(
-            height=self.image_height,
-            width=self.image_width,
-            resolution=self.image_resolution,
-            ego_row=self.image_ego_row,
-            ped_draw_radius=self.image_ped_radius,
-        )
 
 
 class ImageVectorTrunk(nn.Module):
