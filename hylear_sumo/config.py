@@ -109,6 +109,10 @@ JERK_COMFORT_BOUND = 4.13  # m/s^3, nuPlan's longitudinal-jerk bound
 #: Contacts between two samples (``sim.safety.swept_crash``): where footprints come within what they
 #: can move in a step, the step is sub-sampled so that no point of either moves more than this (m).
 SWEEP_RESOLUTION = 0.02
+#: Arrays of at most this many entries (the few pedestrians of a CTS scene) take the plain-Python loop of
+#: the per-step geometry checks (same operations, same order, same bits): numpy's per-call overhead
+#: (about a microsecond a call) would be most of their cost; longer arrays (live mode's crowds) stay in numpy.
+SCALAR_PATH_MAX = 4
 RISK_ACCEPTABLE = 0.1
 SI_CRASH_LIMIT = 5.0  # % per scenario
 SI_NEAR_MISS_LIMIT = 10.0  # %

@@ -125,6 +125,14 @@ class RoadMap:
         out[inside] = self.classes[row[inside], col[inside]]
         return out
 
+    def lookup_points(self, pts: np.ndarray) -> np.ndarray:
+        """:meth:`lookup` of points (n, 2), with fewer numpy calls when all lie on the grid (the same cells)."""
+        cells = np.floor((pts - self.origin) / self.resolution).astype(np.int64)  # (col, row) per point
+        ny, nx = self.classes.shape
+        if cells.size and cells.min() >= 0 and cells[:, 0].max() < nx and cells[:, 1].max() < ny:
+            return self.classes[cells[:, 1], cells[:, 0]]
+        return self.lookup(pts[:, 0], pts[:, 1])
+
 
 class Network:
     """A layout's lanes (through sumolib) and the helpers built on them."""

@@ -56,8 +56,7 @@ def footprint_samples(x: float, y: float, heading: float) -> np.ndarray:
 
 
 def road_classes_under(road: RoadMap, x: float, y: float, heading: float) -> np.ndarray:
-    pts = footprint_samples(x, y, heading)
-    return road.lookup(pts[:, 0], pts[:, 1])
+    return road.lookup_points(footprint_samples(x, y, heading))
 
 
 def vehicle_boxes(actors: Actors) -> np.ndarray:
@@ -100,6 +99,11 @@ _EGO_HALF_DIAGONAL = math.hypot(_L / 2, _W / 2)
 
 def _wrap(angle):
     return (np.asarray(angle) + np.pi) % (2 * np.pi) - np.pi
+
+
+def _wrap_scalar(angle: float) -> float:
+    """:func:`_wrap` of one float: Python's ``%`` on floats is numpy's (fmod, then the divisor's sign)."""
+    return (angle + math.pi) % (2 * math.pi) - math.pi
 
 
 def box_clearance(x: float, y: float, heading: float, boxes: np.ndarray) -> np.ndarray:
@@ -147,7 +151,7 @@ def swept_crash(
         return ""
     x0, y0, h0 = prev_pose
     x1, y1, h1 = pose
-    dh = float(_wrap(h1 - h0))
+    dh = _wrap_scalar(float(h1 - h0))
     ego_move = math.hypot(x1 - x0, y1 - y0) + abs(dh) * _EGO_HALF_DIAGONAL
     turn = _wrap(actors.heading - prev_heading)
     reach = np.hypot(actors.length / 2, actors.width / 2)
@@ -301,9 +305,9 @@ def pedestrian_visibility(x: float, y: float, heading: float, actors: Actors) ->
     ex, ey = driver_eye(x, y, heading)
     centres = actors.xy[peds]
     in_range = np.hypot(centres[:, 0] - ex, centres[:, 1] - ey) <= config.VISIBILITY_RANGE
-    boxes = vehicle_boxes(actors)
-    if boxes.shape[0] == 0:
+    if not actors.vehicles.any():  # nothing to block the view
         return in_range
+    boxes = vehicle_boxes(actors)
     targets = (centres[:, None, :] + config.PEDESTRIAN_RADIUS * _RIM[None, :, :]).reshape(-1, 2)
     eye = np.broadcast_to(np.array([ex, ey]), targets.shape)
     blocked = segments_hit_boxes(eye, targets, boxes).reshape(len(peds), len(_RIM))

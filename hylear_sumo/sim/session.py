@@ -192,6 +192,7 @@ class Session:
         self._xy, self._heading = self.actors.poses()
         self._velocity = np.zeros_like(self._xy)
         self._moving = np.array([True] * n_ped + [c.spec.role != "parked" for c in self.actors.cars])
+        self._peds = self._kind == PEDESTRIAN
         self._insert_actors()
         self.step_count = 0
         self.time = 0.0
@@ -357,7 +358,7 @@ class Session:
         e = self.ego
         if s is None or lat is None:
             s, lat = self.route.project(e.x, e.y)
-        peds = self._kind == PEDESTRIAN
+        peds = self._peds
         visible = np.ones(len(self._ids), dtype=bool)
         actors = Actors(
             ids=self._ids,

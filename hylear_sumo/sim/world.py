@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -9,6 +10,11 @@ import numpy as np
 from hylear_sumo.geometry import Polyline
 
 PEDESTRIAN, VEHICLE = 0, 1
+
+
+def _frozen(a: np.ndarray) -> np.ndarray:
+    a.flags.writeable = False
+    return a
 
 
 @dataclass(frozen=True)
@@ -40,15 +46,19 @@ class Actors:
     def __len__(self) -> int:
         return len(self.ids)
 
-    @property
+    @functools.cached_property
     def pedestrians(self) -> np.ndarray:
-        return self.kind == PEDESTRIAN
+        """Read-only mask, computed once: the checks of a step ask for it many times."""
+        return _frozen(self.kind == PEDESTRIAN)
 
-    @property
+    @functools.cached_property
     def vehicles(self) -> np.ndarray:
-        return self.kind == VEHICLE
+        return _frozen(self.kind == VEHICLE)
 
     def subset(self, mask: np.ndarray) -> Actors:
+        """The actors of ``mask``; these very actors when it keeps them all (frozen: nothing to copy for)."""
+        if mask.all() and len(mask) == len(self.ids):
+            return self
         idx = np.flatnonzero(mask)
         return Actors(
             ids=tuple(self.ids[i] for i in idx),
@@ -92,4 +102,5 @@ class WorldState:
 
     def observed(self) -> WorldState:
         """What the agent may see: every vehicle, and the pedestrians in line of sight."""
-        return replace(self, actors=self.actors.subset(self.actors.vehicles | self.actors.visible))
+        actors = self.actors.subset(self.actors.vehicles | self.actors.visible)
+        return self if actors is self.actors else replace(self, actors=actors)
