@@ -172,14 +172,14 @@ def ray_box_entry_time(rel_x, rel_y, vel_x, vel_y, half_length: float, half_widt
     """First time t >= 0 at which points p + v t (in a box's frame) enter the box; inf if never.
 
     A few points (the pedestrians of a scene) take a plain-Python loop with the same operations in the
-    same order (``_entry_time``): numpy's per-call overhead would be most of the cost.
+    same order (``point_box_entry_time``): numpy's per-call overhead would be most of the cost.
     """
     rel_x, rel_y = np.asarray(rel_x, dtype=float), np.asarray(rel_y, dtype=float)
     vel_x, vel_y = np.asarray(vel_x, dtype=float), np.asarray(vel_y, dtype=float)
     if rel_x.ndim == 1 and rel_x.size <= config.SCALAR_PATH_MAX and rel_x.shape == vel_x.shape:
         rows = zip(rel_x.tolist(), rel_y.tolist(), vel_x.tolist(), vel_y.tolist())
         hl, hw = float(half_length), float(half_width)
-        return np.array([_entry_time(rx, ry, vx, vy, hl, hw) for rx, ry, vx, vy in rows], dtype=float)
+        return np.array([point_box_entry_time(rx, ry, vx, vy, hl, hw) for rx, ry, vx, vy in rows], dtype=float)
     t0 = np.zeros_like(rel_x)
     t1 = np.full_like(rel_x, np.inf)
     for a, d, half in ((rel_x, vel_x, half_length), (rel_y, vel_y, half_width)):
@@ -194,7 +194,7 @@ def ray_box_entry_time(rel_x, rel_y, vel_x, vel_y, half_length: float, half_widt
     return np.where(t0 <= t1, t0, np.inf)
 
 
-def _entry_time(rx: float, ry: float, vx: float, vy: float, half_length: float, half_width: float) -> float:
+def point_box_entry_time(rx: float, ry: float, vx: float, vy: float, half_length: float, half_width: float) -> float:
     """:func:`ray_box_entry_time` of one point, with its operations on Python floats (IEEE arithmetic).
     ``np.minimum(a, b)``/``np.maximum(a, b)`` return ``b`` on ties (0.0 against -0.0 tells), so do these."""
     t0, t1 = 0.0, math.inf

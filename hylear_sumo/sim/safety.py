@@ -20,6 +20,7 @@ from hylear_sumo.geometry import (
     box_corners,
     boxes_overlap,
     disc_box_distance,
+    point_box_entry_time,
     ray_box_entry_time,
     segments_hit_boxes,
 )
@@ -211,6 +212,8 @@ def pedestrian_checks(
     constant-velocity time until the centre enters the footprint grown by the radius (square corners,
     so it errs early). tests/test_world.py checks them against plainly written definitions.
     """
+    if len(xy) <= config.SCALAR_PATH_MAX:
+        return _pedestrian_checks_few(x, y, heading, speed, xy, vel)
     r = config.PEDESTRIAN_RADIUS
     c, s = math.cos(heading), math.sin(heading)
     dx, dy = xy[:, 0] - x, xy[:, 1] - y
@@ -226,6 +229,31 @@ def pedestrian_checks(
     rvx, rvy = vel[:, 0] - speed * c, vel[:, 1] - speed * s
     ttc = ray_box_entry_time(fx, fy, rvx * c + rvy * s, -rvx * s + rvy * c, _L / 2 + r, _W / 2 + r)
     return PedestrianChecks(np.maximum(dist - r, 0.0), dist <= r, near, ttc)
+
+
+def _pedestrian_checks_few(
+    x: float, y: float, heading: float, speed: float, xy: np.ndarray, vel: np.ndarray
+) -> PedestrianChecks:
+    """:func:`pedestrian_checks` for a few pedestrians: its operations on Python floats, in its order
+    (``np.maximum(a, 0.0)`` is ``a if a > 0.0 else 0.0``); the distances through the same ``np.hypot``."""
+    r = config.PEDESTRIAN_RADIUS
+    c, s = math.cos(heading), math.sin(heading)
+    front, back, side = _L / 2 + config.NEAR_MISS_FRONT, -_L / 2 - config.NEAR_MISS_SIDE, _W / 2 + config.NEAR_MISS_SIDE
+    out_x, out_y, ttc = [], [], []
+    inside_zone = False
+    svx, svy = speed * c, speed * s
+    for (px, py), (vx, vy) in zip(xy.tolist(), vel.tolist()):
+        dx, dy = px - x, py - y
+        fx, fy = dx * c + dy * s, -dx * s + dy * c
+        ax, ay = abs(fx) - _L / 2, abs(fy) - _W / 2
+        out_x.append(ax if ax > 0.0 else 0.0)
+        out_y.append(ay if ay > 0.0 else 0.0)
+        inside_zone = inside_zone or (fx <= front and fx >= back and abs(fy) <= side)
+        rvx, rvy = vx - svx, vy - svy
+        ttc.append(point_box_entry_time(fx, fy, rvx * c + rvy * s, -rvx * s + rvy * c, _L / 2 + r, _W / 2 + r))
+    dist = np.hypot(np.array(out_x, dtype=float), np.array(out_y, dtype=float))
+    near = speed > config.NEAR_MISS_MIN_SPEED and inside_zone
+    return PedestrianChecks(np.maximum(dist - r, 0.0), dist <= r, near, np.array(ttc, dtype=float))
 
 
 def path_conflict_time(

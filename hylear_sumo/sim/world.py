@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import functools
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -10,11 +9,6 @@ import numpy as np
 from hylear_sumo.geometry import Polyline
 
 PEDESTRIAN, VEHICLE = 0, 1
-
-
-def _frozen(a: np.ndarray) -> np.ndarray:
-    a.flags.writeable = False
-    return a
 
 
 @dataclass(frozen=True)
@@ -46,14 +40,22 @@ class Actors:
     def __len__(self) -> int:
         return len(self.ids)
 
-    @functools.cached_property
+    @property
     def pedestrians(self) -> np.ndarray:
-        """Read-only mask, computed once: the checks of a step ask for it many times."""
-        return _frozen(self.kind == PEDESTRIAN)
+        """Read-only mask, computed once (the checks of a step ask for it many times)."""
+        return self._mask("_pedestrians", PEDESTRIAN)
 
-    @functools.cached_property
+    @property
     def vehicles(self) -> np.ndarray:
-        return _frozen(self.kind == VEHICLE)
+        return self._mask("_vehicles", VEHICLE)
+
+    def _mask(self, name: str, kind: int) -> np.ndarray:
+        mask = self.__dict__.get(name)
+        if mask is None:  # a frozen dataclass: the cache goes in by object.__setattr__
+            mask = self.kind == kind
+            mask.flags.writeable = False
+            object.__setattr__(self, name, mask)
+        return mask
 
     def subset(self, mask: np.ndarray) -> Actors:
         """The actors of ``mask``; these very actors when it keeps them all (frozen: nothing to copy for)."""
