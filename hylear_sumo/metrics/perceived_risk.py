@@ -37,6 +37,12 @@ from hylear_sumo.sim.world import Actors
 #: memory (8 bytes each, a few temporaries) while keeping numpy's per-call overhead small.
 BLOCK_ELEMENTS = 1 << 18
 _FAR = 1e12  # m: where padded path samples are put
+#: Samples either side of an object's place along a straight row that the nearest-sample search looks at
+#: first (:func:`nearest_samples`: exact whatever its value, which only sets how often it must look further).
+NEAREST_WINDOW = 2
+#: Relative and absolute (m^2) slack of that search's test that no other sample is as near: far above
+#: rounding, so a tie or a near tie always goes to the plain search.
+NEAREST_MARGIN = 1e-9
 #: The constants of the benchmark's field: the planner's defaults, whatever a method's own settings.
 FIELD = DEFAULT
 
@@ -197,12 +203,7 @@ def _score(smp: _Samples, block: np.ndarray, chosen: list[np.ndarray], cfg: Plan
     ox, oy = obj[:, :, 0], obj[:, :, 1]
     fx = np.where(valid, px, _FAR)  # padded samples lie far away: never the nearest
     fy = np.where(valid, py, _FAR)
-    d2 = ox[:, :, None] - fx[:, None, :]
-    d2 *= d2
-    ty = oy[:, :, None] - fy[:, None, :]
-    ty *= ty
-    d2 += ty
-    near = np.argmin(d2, axis=2)  # (rows, objects): the nearest path sample of each object
+    near = nearest_samples(ox, oy, fx, fy, valid)  # (rows, objects): the nearest path sample of each object
     r_idx = np.arange(len(block))[:, None]
     dx, dy = ox - px[r_idx, near], oy - py[r_idx, near]
     l2 = dx * dx + dy * dy
@@ -215,6 +216,69 @@ def _score(smp: _Samples, block: np.ndarray, chosen: list[np.ndarray], cfg: Plan
     sigma = cfg.drf_c + (cfg.drf_m + k * np.abs(dj)) * sj
     a = cfg.drf_p * (sj - smp.d_la[block][:, None]) ** 2
     return np.sum(a * np.exp(-l2 / (2.0 * sigma * sigma)) * obj[:, :, 2], axis=1)
+
+
+def _squared_distances(ox: np.ndarray, oy: np.ndarray, fx: np.ndarray, fy: np.ndarray) -> np.ndarray:
+    """(ox - fx)^2 + (oy - fy)^2 for objects (m,) or (rows, objects) against samples (..., n), one per
+    object or row: always these operations in this order, so every search below sees the same values."""
+    d2 = ox[..., None] - fx
+    d2 *= d2
+    ty = oy[..., None] - fy
+    ty *= ty
+    d2 += ty
+    return d2
+
+
+def nearest_samples(ox: np.ndarray, oy: np.ndarray, fx: np.ndarray, fy: np.ndarray, valid: np.ndarray) -> np.ndarray:
+    """Index of each object's nearest path sample (the first of equals): ``argmin`` of the squared
+    distances to all samples, exactly, looking at a few samples where the row's path is straight enough.
+
+    ``ox``/``oy`` (rows, objects); ``fx``/``fy`` (rows, n) the samples, a prefix of each row valid (the
+    padding lies far away). In the frame of a row's chord (first to last sample: ``t`` along, ``w``
+    across) a sample is at least ``sqrt((t_o - t_j)^2 + (|w_o| - e)^2)`` from the object, ``e`` the
+    samples' largest ``|w|``. Where ``t`` grows along the row, the ``NEAREST_WINDOW`` samples either side
+    of the object's ``t`` get their squared distances as before, and where that bound puts every other
+    sample strictly further than their least (with ``NEAREST_MARGIN``), their argmin is the argmin; the
+    other objects (bends, ties at the window's edge) are searched over every sample.
+    """
+    n_rows, n = fx.shape
+    half = NEAREST_WINDOW
+    if ox.shape[1] == 0 or n <= 2 * half + 3:
+        return np.argmin(_squared_distances(ox, oy, fx[:, None, :], fy[:, None, :]), axis=2)
+    rows = np.arange(n_rows)
+    last = valid.sum(axis=1) - 1
+    x0, y0 = fx[:, :1], fy[:, :1]
+    ux, uy = fx[rows, last][:, None] - x0, fy[rows, last][:, None] - y0
+    span = np.hypot(ux, uy)
+    straight = (span[:, 0] > 0.0) & (last > 0)
+    span = np.where(span > 0.0, span, 1.0)
+    ux, uy = ux / span, uy / span
+    t = np.where(valid, (fx - x0) * ux + (fy - y0) * uy, 0.0)
+    e = np.where(valid, np.abs((fy - y0) * ux - (fx - x0) * uy), 0.0).max(axis=1)[:, None]
+    straight &= ((np.diff(t, axis=1) > 0.0) | ~valid[:, 1:]).all(axis=1)
+    to = (ox - x0) * ux + (oy - y0) * uy
+    lat = np.maximum(np.abs((oy - y0) * ux - (ox - x0) * uy) - e, 0.0)
+    spacing = t[rows, last][:, None] / np.maximum(last, 1)[:, None]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        guess = np.rint(to / np.where(spacing > 0.0, spacing, 1.0))
+    centre = np.clip(guess, 0, last[:, None]).astype(np.intp)
+    r3 = rows[:, None, None]
+    idx = np.clip(centre[:, :, None] + np.arange(-half, half + 1), 0, last[:, None, None])
+    d2 = _squared_distances(ox, oy, fx[r3, idx], fy[r3, idx])
+    loc = np.argmin(d2, axis=2)[:, :, None]
+    near = np.take_along_axis(idx, loc, axis=2)[:, :, 0]
+    bound = np.take_along_axis(d2, loc, axis=2)[:, :, 0] * (1.0 + NEAREST_MARGIN) + NEAREST_MARGIN
+    r2 = rows[:, None]
+    left, right = centre - half - 1, centre + half + 1
+    gap_left = to - t[r2, np.maximum(left, 0)]
+    gap_right = t[r2, np.minimum(right, last[:, None])] - to
+    clear = (left < 0) | ((gap_left > 0.0) & (gap_left * gap_left + lat * lat > bound))
+    clear &= (right > last[:, None]) | ((gap_right > 0.0) & (gap_right * gap_right + lat * lat > bound))
+    clear &= straight[:, None]
+    rr, oo = np.nonzero(~clear)
+    if rr.size:  # the plain search for the objects the window does not settle
+        near[rr, oo] = np.argmin(_squared_distances(ox[rr, oo], oy[rr, oo], fx[rr], fy[rr]), axis=1)
+    return near
 
 
 def trace_risks(trace, cfg: PlannerConfig = FIELD) -> np.ndarray | None:
