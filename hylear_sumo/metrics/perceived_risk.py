@@ -124,17 +124,10 @@ def row_risks(
         return out
     static = np.zeros((0, 3)) if static is None else np.asarray(static, dtype=float)
     static = static[np.argsort(static[:, 0], kind="stable")]
-    sx = static[:, 0]
     smp = _samples(path, arc[rows], d_la[rows], cfg)
     # the objects of each row inside its box (the planner's filter), then rows of alike object counts
     # scored together in padded blocks of at most BLOCK_ELEMENTS row x object x sample entries
-    chosen = []
-    for i, k in enumerate(rows):
-        x_lo, x_hi, y_lo, y_hi = smp.box[i]
-        lo, hi = np.searchsorted(sx, (x_lo, x_hi))
-        cand = np.vstack([static[lo:hi], objects[k]]) if len(objects[k]) else static[lo:hi]
-        keep = (cand[:, 0] >= x_lo) & (cand[:, 0] <= x_hi) & (cand[:, 1] >= y_lo) & (cand[:, 1] <= y_hi)
-        chosen.append(cand[keep])
+    chosen = _objects_in_boxes(smp.box, static, [objects[k] for k in rows])
     counts = np.array([len(c) for c in chosen])
     by_count = np.argsort(counts, kind="stable")
     sorted_counts = np.maximum(counts[by_count], 1) * smp.s.shape[1]
@@ -149,6 +142,34 @@ def row_risks(
     scale = cfg.risk_scale or riskmod.RISK_SCALE
     out[rows] = 1.0 - np.exp(-np.maximum(raw, 0.0) / scale)
     return out
+
+
+def _objects_in_boxes(box: np.ndarray, static: np.ndarray, dynamic: Sequence[np.ndarray]) -> list[np.ndarray]:
+    """Each row's objects inside its box (x_lo, x_hi, y_lo, y_hi): the static ones (sorted by x) whose x
+    lies in [x_lo, x_hi) by a sorted search, then the row's dynamic ones, each part in its order; all rows
+    in a few calls rather than a few calls a row."""
+    n_rows = len(box)
+    lo, hi = np.searchsorted(static[:, 0], box[:, 0]), np.searchsorted(static[:, 0], box[:, 1])
+    lengths = np.maximum(hi - lo, 0)
+    row_of = np.repeat(np.arange(n_rows), lengths)
+    first = np.cumsum(lengths) - lengths
+    idx = np.arange(int(lengths.sum())) - np.repeat(first - lo, lengths)
+    y = static[idx, 1]
+    keep = (y >= box[row_of, 2]) & (y <= box[row_of, 3])  # x passes already: x_lo <= x < x_hi
+    parts_xy, parts_row = [static[idx[keep]]], [row_of[keep]]
+    n_dyn = np.array([len(d) for d in dynamic], dtype=np.intp)
+    if n_dyn.sum():
+        dyn = np.vstack([d for d in dynamic if len(d)])
+        d_row = np.repeat(np.arange(n_rows), n_dyn)
+        b = box[d_row]
+        inside = (dyn[:, 0] >= b[:, 0]) & (dyn[:, 0] <= b[:, 1]) & (dyn[:, 1] >= b[:, 2]) & (dyn[:, 1] <= b[:, 3])
+        parts_xy.append(dyn[inside])
+        parts_row.append(d_row[inside])
+    flat_row = np.concatenate(parts_row)
+    order = np.argsort(flat_row, kind="stable")  # by row; in a row the static part first, each in its order
+    flat = np.concatenate(parts_xy)[order]
+    counts = np.bincount(flat_row, minlength=n_rows)
+    return np.split(flat, np.cumsum(counts)[:-1])
 
 
 @dataclass(frozen=True)
