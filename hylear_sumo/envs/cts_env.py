@@ -321,10 +321,17 @@ class CTSEnv(gym.Env):
         self._plan = self._paths.plan(state.observed())
         self._plan_ms = (time.perf_counter() - t0) * 1e3
 
+    def _scene_info(self) -> dict:
+        """The scene as a dict, made once per scene (its fields are flat: a copy a step does what asdict did)."""
+        cached = self.__dict__.get("_scene_dict")
+        if cached is None or cached[0] is not self.scene:
+            cached = self._scene_dict = (self.scene, self.scene.to_dict())
+        return dict(cached[1])
+
     def _info(self, state: WorldState, metrics: dict | None) -> dict:
         sf = state.safety
         info = {
-            "scene": self.scene.to_dict(),
+            "scene": self._scene_info(),
             "scene_key": self.scene.key,
             "step": state.step,
             "crash": sf.crash,
