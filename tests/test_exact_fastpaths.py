@@ -1,0 +1,118 @@
+"""The env step's fast paths give the very bits of the numpy code they stand for (issue 20, item 3).
+
+Each fast path is compared with the general code on random inputs and on the edge cases that tell
+(signed zeros, points on a box's edge, ties between samples): byte for byte, not approximately.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import numpy as np
+import pytest
+
+from hylear_sumo import config, geometry
+from hylear_sumo.metrics import perceived_risk as pr
+from hylear_sumo.sim import safety
+
+
+def _bits(a) -> tuple:
+    a = np.asarray(a)
+    return a.dtype.str, a.shape, a.tobytes()
+
+
+@pytest.fixture
+def numpy_only(monkeypatch):
+    """Switches the plain-Python paths off: every call takes the numpy code."""
+
+    def use_numpy(on: bool) -> None:
+        monkeypatch.setattr(config, "SCALAR_PATH_MAX", -1 if on else 4)
+
+    return use_numpy
+
+
+def test_ray_box_entry_time_few_points_as_numpy(numpy_only):
+    hl, hw = 2.6, 1.2
+    cases = list(
+        itertools.product(
+            [0.0, -0.0, hl, -hl, 1.5, -4.0],
+            [0.0, -0.0, hw, -hw, 5.0],
+            [0.0, -0.0, 1.0, -2.5, 1e-300],
+            [0.0, -0.0, -0.7],
+        )
+    )
+    cases += [tuple(r) for r in np.random.default_rng(1).normal(0, 3, (400, 4))]
+    for case in cases:
+        args = [np.array([v]) for v in case]
+        numpy_only(False)
+        fast = geometry.ray_box_entry_time(*args, hl, hw)
+        numpy_only(True)
+        assert _bits(fast) == _bits(geometry.ray_box_entry_time(*args, hl, hw)), case
+
+
+def test_pedestrian_checks_few_as_numpy(numpy_only):
+    rng = np.random.default_rng(0)
+    for i in range(1500):
+        n = int(rng.integers(0, 5))
+        x, y, h = rng.normal(0, 10), rng.normal(0, 3), 0.0 if i % 4 == 0 else rng.uniform(-np.pi, np.pi)
+        speed = float(rng.choice([0.0, 0.05, 5.0, rng.uniform(0, 14)]))
+        xy = np.column_stack([x + rng.normal(0, 3, n), y + rng.normal(0, 2, n)])
+        if i % 3 == 0:  # on the grid of the footprint's and the near-miss box's edges
+            xy, x, y = np.round(xy * 4) / 4, round(x * 4) / 4, round(y * 4) / 4
+        vel = rng.normal(0, 1.5, (n, 2)) * (rng.random((n, 1)) > 0.3)
+        numpy_only(False)
+        fast = safety.pedestrian_checks(x, y, h, speed, xy, vel)
+        numpy_only(True)
+        ref = safety.pedestrian_checks(x, y, h, speed, xy, vel)
+        for name in ("clearance", "hit", "ttc"):
+            assert _bits(getattr(fast, name)) == _bits(getattr(ref, name)), (i, name)
+        assert fast.near_miss == ref.near_miss
+
+
+def test_scalar_heading_wrap_as_numpy():
+    rng = np.random.default_rng(0)
+    values = [*rng.normal(0, 4, 5000), *rng.uniform(-1e-3, 1e-3, 500), 0.0, -0.0, math.pi, -math.pi, 3 * math.pi]
+    for v in values:
+        assert _bits(np.float64(safety._wrap_scalar(float(v)))) == _bits(np.float64(safety._wrap(v))), v
+
+
+def test_nearest_samples_is_the_full_argmin():
+    rng = np.random.default_rng(0)
+    for trial in range(300):
+        rows, objs, n = int(rng.integers(1, 12)), int(rng.integers(0, 40)), int(rng.integers(2, 75))
+        bend = rng.choice([0.0, 0.001, 0.01, 0.3, 1.5])
+        h = np.cumsum(rng.normal(0, bend, (rows, n)), axis=1) + rng.uniform(-3, 3, (rows, 1))
+        ds = rng.uniform(0.2, 1.0, rows)[:, None]
+        px, py = np.cumsum(np.cos(h) * ds, axis=1), np.cumsum(np.sin(h) * ds, axis=1)
+        ox, oy = rng.normal(0, 30, (rows, objs)) + px[:, :1], rng.normal(0, 10, (rows, objs)) + py[:, :1]
+        if trial % 3 == 0:  # ties: samples and objects on a half-metre grid
+            px, py, ox, oy = (np.round(a * 2) / 2 for a in (px, py, ox, oy))
+        if trial % 4 == 0 and objs:  # objects on samples
+            j = rng.integers(0, n, (rows, objs))
+            ox, oy = np.take_along_axis(px, j, 1), np.take_along_axis(py, j, 1)
+        valid = np.arange(n)[None, :] < rng.integers(2, n + 1, rows)[:, None]
+        fx, fy = np.where(valid, px, pr._FAR), np.where(valid, py, pr._FAR)
+        full = np.argmin(pr._squared_distances(ox, oy, fx[:, None, :], fy[:, None, :]), axis=2)
+        assert np.array_equal(pr.nearest_samples(ox, oy, fx, fy, valid), full), trial
+
+
+def test_objects_in_boxes_as_the_row_loop():
+    rng = np.random.default_rng(0)
+    for _ in range(200):
+        ns = int(rng.integers(0, 200))
+        static = np.column_stack([np.round(rng.uniform(0, 50, ns)), np.round(rng.uniform(-10, 10, ns)), np.ones(ns)])
+        static = static[np.argsort(static[:, 0], kind="stable")]
+        rows = int(rng.integers(1, 20))
+        x_lo, y_lo = np.round(rng.uniform(-5, 45, rows)), np.round(rng.uniform(-12, 5, rows))
+        box = np.column_stack([x_lo, x_lo + rng.choice([0, 1, 5, 20], rows), y_lo, y_lo + rng.choice([0, 2, 10], rows)])
+        dynamic = [
+            np.column_stack([rng.uniform(-5, 50, m), rng.uniform(-10, 10, m), np.full(m, 0.5)])
+            for m in rng.integers(0, 4, rows)
+        ]
+        got = pr._objects_in_boxes(box, static, dynamic)
+        for (xl, xh, yl, yh), d, g in zip(box, dynamic, got):  # the loop the function replaced
+            lo, hi = np.searchsorted(static[:, 0], (xl, xh))
+            cand = np.vstack([static[lo:hi], d]) if len(d) else static[lo:hi]
+            keep = (cand[:, 0] >= xl) & (cand[:, 0] <= xh) & (cand[:, 1] >= yl) & (cand[:, 1] <= yh)
+            assert _bits(g) == _bits(cand[keep])
