@@ -113,6 +113,10 @@ SWEEP_RESOLUTION = 0.02
 #: line-of-sight checks where nothing can be near: any positive value gives the same results (it only
 #: absorbs rounding between the pre-filter's and the check's arithmetic).
 CHECK_PREFILTER_MARGIN = 0.01
+#: Arrays of at most this many entries (the few pedestrians of a CTS scene) take the plain-Python loop of
+#: the per-step geometry checks (same operations, same order, same bits): numpy's per-call overhead
+#: (about a microsecond a call) would be most of their cost; longer arrays (live mode's crowds) stay in numpy.
+SCALAR_PATH_MAX = 4
 RISK_ACCEPTABLE = 0.1
 SI_CRASH_LIMIT = 5.0  # % per scenario
 SI_NEAR_MISS_LIMIT = 10.0  # %
