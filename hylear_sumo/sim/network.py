@@ -126,9 +126,12 @@ class RoadMap:
         return out
 
     def lookup_points(self, points: np.ndarray) -> np.ndarray:
-        """:meth:`lookup` of an (n, 2) array of points, in fewer array operations (the per-step footprint)."""
+        """:meth:`lookup` of an (n, 2) array of points (the per-step footprint), in fewer array operations:
+        one gather when all lie on the grid (the usual case), else a mask of those that do."""
         cells = np.floor((points - self.origin) / self.resolution).astype(np.int64)  # (n, 2): column, row
         ny, nx = self.classes.shape
+        if cells.size and cells.min() >= 0 and cells[:, 0].max() < nx and cells[:, 1].max() < ny:
+            return self.classes[cells[:, 1], cells[:, 0]]
         inside = ((cells >= 0) & (cells < (nx, ny))).all(axis=1)
         out = np.zeros(len(points), dtype=np.uint8)
         out[inside] = self.classes[cells[inside, 1], cells[inside, 0]]

@@ -61,6 +61,9 @@ class Actors:
         return mask
 
     def subset(self, mask: np.ndarray) -> Actors:
+        """The actors of ``mask``; these very actors when it keeps them all (frozen: nothing to copy for)."""
+        if mask.all() and len(mask) == len(self.ids):
+            return self
         idx = np.flatnonzero(mask)
         return Actors(
             ids=tuple(self.ids[i] for i in idx),
