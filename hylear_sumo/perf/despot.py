@@ -40,14 +40,17 @@ class _Recorder:
         return self.agent.act(observation)
 
 
-def record_states(scenes=PERF_SCENES, max_per_scene: int = 150) -> list:
-    """(context, observation) pairs of real episodes, every second step, at most ``max_per_scene`` each."""
+def record_states(scenes=PERF_SCENES, max_per_scene: int = 150, session: Session | None = None) -> list:
+    """(context, observation) pairs of real episodes, every second step, at most ``max_per_scene`` each
+    (in ``session``, or a session of its own)."""
+    if session is None:
+        with Session() as own:
+            return record_states(scenes, max_per_scene, own)
     out = []
-    with Session() as session:
-        for scene in scenes:
-            states: list = []
-            run_episode(scene, _Recorder(make_agent("is-despot-p", path="lane", K=30, trials=3), states), session)
-            out.extend(states[::2][:max_per_scene])
+    for scene in scenes:
+        states: list = []
+        run_episode(scene, _Recorder(make_agent("is-despot-p", path="lane", K=30, trials=3), states), session)
+        out.extend(states[::2][:max_per_scene])
     return out
 
 
