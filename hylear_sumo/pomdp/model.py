@@ -34,6 +34,7 @@ from hylear_sumo import config
 from hylear_sumo.actions import ACCELERATE, BRAKE, MAINTAIN, N_ACTIONS  # noqa: F401 - N_ACTIONS kept here for old imports
 from hylear_sumo.geometry import Polyline
 from hylear_sumo.observation.reward import REWARD
+from hylear_sumo.pomdp import kernels
 from hylear_sumo.sim.ego import braking_distance
 
 _ACC = np.array(config.ACTION_ACCELERATIONS, dtype=float)
@@ -203,6 +204,63 @@ class SpeedModel:
         self.PY = np.concatenate([y0[None], y0[None] + np.cumsum(step_y, axis=0)], axis=0)
         self.PVX = np.cos(self.pdir) * self.pspeed  # intended velocity (K, P)
         self.PVY = np.sin(self.pdir) * self.pspeed
+        self._kernel_model = None
+
+    @property
+    def kernel_model(self) -> kernels.KernelModel:
+        """This model's tables for the compiled step and profiles (built once per set of pedestrians)."""
+        if self._kernel_model is None:
+            p = self.p
+            has_cap = self._gcap is not None
+            self._kernel_model = kernels.KernelModel(
+                fail_u=self.fail_u,
+                action_failure=float(p.action_failure),
+                acc_table=_ACC,
+                gx=self._gx,
+                gy=self._gy,
+                gc=self._gc,
+                gs=self._gs,
+                gcap=self._gcap if has_cap else np.zeros(1),
+                s_lo=float(self._s_lo),
+                inv_res=1.0 / self._res,
+                gmax=int(self._gmax),
+                has_cap=has_cap,
+                v_lo=self.v_lo,
+                v_hi=self.v_hi,
+                curve_tolerance=float(p.curve_tolerance),
+                brake_accel=float(config.BRAKE_ACCEL),
+                accelerate_accel=float(config.ACCELERATE_ACCEL),
+                speed_limit=float(config.SPEED_LIMIT),
+                dt=float(p.dt),
+                px=np.ascontiguousarray(self.PX),
+                py=np.ascontiguousarray(self.PY),
+                ped_rx=float(self._ped_rx),
+                ped_ry=float(self._ped_ry),
+                vx=np.ascontiguousarray(self._vx),
+                vy=np.ascontiguousarray(self._vy),
+                vc=self._vc,
+                vs=self._vs,
+                vhl=self._vhl,
+                vhw=self._vhw,
+                veh_grow_x=float(self._half_l + p.veh_margin + 0.0),
+                veh_grow_y=float(self._half_w + p.veh_margin + 0.0),
+                d_goal=self.d_goal,
+                s0=self.s0,
+                inv_route_length=1.0 / self.route_length,
+                goal_tolerance=float(config.GOAL_TOLERANCE),
+                progress_coef=float(-REWARD.progress_scale * p.env_steps),
+                progress_exponent=float(REWARD.progress_exponent),
+                pointless_coef=float(REWARD.pointless_action * p.env_steps),
+                switch_cost=float(REWARD.switch),
+                crash_scale=float(REWARD.crash_speed_scale),
+                crash_offset=float(REWARD.crash_offset),
+                goal_reward=float(REWARD.goal),
+                gamma=float(self.gamma),
+                brake=int(BRAKE),
+                accelerate=int(ACCELERATE),
+                maintain=int(MAINTAIN),
+            )
+        return self._kernel_model
 
     # --- geometry ------------------------------------------------------------------------------------
     def ego_pose(self, s: np.ndarray):
@@ -289,7 +347,16 @@ class SpeedModel:
         return r, remaining
 
     def step(self, rows: Rows, actions: np.ndarray, depth: int) -> StepResult:
-        """Advance ``rows`` one model step with ``actions`` from tree depth ``depth``."""
+        """Advance ``rows`` one model step with ``actions`` from tree depth ``depth`` (the compiled
+        kernel; :meth:`step_reference` is the same in numpy)."""
+        actions = np.asarray(actions, dtype=np.intp)
+        s, v, r, terminal, crash = kernels.model_step(
+            self.kernel_model, rows.idx, rows.s, rows.v, rows.prev, actions, int(depth)
+        )
+        return StepResult(Rows(rows.idx, s, v, actions), r, terminal, crash)
+
+    def step_reference(self, rows: Rows, actions: np.ndarray, depth: int) -> StepResult:
+        """:meth:`step` in numpy: the readable definition that the kernel must match bit for bit."""
         p = self.p
         actions = np.asarray(actions, dtype=np.intp)
         acc = _ACC[actions]
@@ -396,6 +463,24 @@ class SpeedModel:
 
     # --- open-loop speed profiles, evaluated over the whole horizon at once ---------------------------
     def profile_values(self, rows: Rows, depth: int, brake_steps: tuple[int, ...]) -> np.ndarray:
+        """The open-loop profiles' values (n, len(brake_steps) + 1), by the compiled kernel
+        (:meth:`profile_values_reference` says what they are, in numpy)."""
+        m = self.p.depth - depth
+        if m <= 0:
+            return np.repeat(self.optimistic_value(rows.s, rows.v)[:, None], len(brake_steps) + 1, axis=1)
+        sv, inv = unique_pairs(rows.s, rows.v)
+        return kernels.profile_values(
+            self.kernel_model,
+            np.ascontiguousarray(sv[:, 0]),
+            np.ascontiguousarray(sv[:, 1]),
+            inv,
+            rows.idx,
+            int(depth),
+            np.asarray(brake_steps, dtype=np.intp),
+            int(m),
+        )
+
+    def profile_values_reference(self, rows: Rows, depth: int, brake_steps: tuple[int, ...]) -> np.ndarray:
         """Value (n, len(brake_steps) + 1) of open-loop speed profiles from ``rows`` at ``depth`` to the
         horizon, plus the optimistic value after it: profile i brakes for ``brake_steps[i]`` model steps
         and then accelerates to the limit; the last profile holds the current speed. Collisions are

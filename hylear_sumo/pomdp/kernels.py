@@ -1,0 +1,307 @@
+"""Compiled (numba) loops of the speed model's hot path (issue 20): one model step of many rows and the
+open-loop profile values, the two calls that made up most of IS-DESPOT's search.
+
+Each kernel does, per row, exactly the arithmetic of the numpy expressions it replaces
+(:meth:`SpeedModel.step` and :meth:`SpeedModel.profile_values` kept the same order of operations), so
+the search's values and decisions are bit-for-bit those of the vectorised version
+(tests/test_traces.py, tests/test_despot.py's comparison with the numpy reference). Powers use a float
+exponent (libm's ``pow``, as numpy's), never an integer one (numba multiplies those out). Every
+constant comes in as an argument: a cached kernel must not keep a constant of an older config.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+
+_JIT = {"cache": True, "nogil": True}
+
+
+@njit(**_JIT)
+def _pose_index(s, s_lo, inv_res, gmax):
+    i = int((s - s_lo) * inv_res + 0.5)
+    if i < 0:
+        return 0
+    if i > gmax:
+        return gmax
+    return i
+
+
+@njit(**_JIT)
+def _advance(v, acc, t, vmin, vmax):
+    """(distance, speed) of ``SpeedModel.advance`` for one row."""
+    if acc > 0:
+        tc = (vmax - v) / acc
+    elif acc < 0:
+        tc = (v - vmin) / -acc
+    else:
+        tc = np.inf
+    t1 = max(min(t, tc), 0.0)
+    v_end = v + acc * t1
+    return v * t1 + 0.5 * acc * t1 * t1 + v_end * (t - t1), v_end
+
+
+@njit(**_JIT)
+def _ped_hit(px, py, j, k, ex, ey, c, sn, rx, ry):
+    """Whether any pedestrian of scenario ``k`` at half step ``j`` is in the ego's grown box."""
+    for q in range(px.shape[2]):
+        dx = px[j, k, q] - ex
+        dy = py[j, k, q] - ey
+        fx = dx * c + dy * sn
+        fy = dy * c - dx * sn
+        if abs(fx) <= rx and abs(fy) <= ry:
+            return True
+    return False
+
+
+@njit(**_JIT)
+def _veh_hit(vx, vy, vc, vs, vhl, vhw, j, ex, ey, c, sn, grow_x, grow_y):
+    """Whether any vehicle box at half step ``j`` meets the ego's footprint (grown by ``grow_x/y``)."""
+    for q in range(vx.shape[1]):
+        dx = vx[j, q] - ex
+        dy = vy[j, q] - ey
+        fx = dx * c + dy * sn
+        fy = dy * c - dx * sn
+        cd = abs(vc[q] * c + vs[q] * sn)
+        sd = abs(vs[q] * c - vc[q] * sn)
+        if abs(fx) <= cd * vhl[q] + sd * vhw[q] + grow_x and abs(fy) <= sd * vhl[q] + cd * vhw[q] + grow_y:
+            return True
+    return False
+
+
+class KernelModel(NamedTuple):
+    """A :class:`SpeedModel`'s tables and constants for the kernels (built once per decision)."""
+
+    fail_u: np.ndarray  # (D + 1, K)
+    action_failure: float
+    acc_table: np.ndarray  # acceleration of each action
+    gx: np.ndarray  # the path's poses on the fine grid
+    gy: np.ndarray
+    gc: np.ndarray
+    gs: np.ndarray
+    gcap: np.ndarray  # the governor's speed on the grid (unused without ``has_cap``)
+    s_lo: float
+    inv_res: float
+    gmax: int
+    has_cap: bool
+    v_lo: float
+    v_hi: float
+    curve_tolerance: float
+    brake_accel: float
+    accelerate_accel: float
+    speed_limit: float
+    dt: float
+    px: np.ndarray  # (n_half, K, P) pedestrians
+    py: np.ndarray
+    ped_rx: float
+    ped_ry: float
+    vx: np.ndarray  # (n_half, m) vehicles
+    vy: np.ndarray
+    vc: np.ndarray
+    vs: np.ndarray
+    vhl: np.ndarray
+    vhw: np.ndarray
+    veh_grow_x: float
+    veh_grow_y: float
+    d_goal: float
+    s0: float
+    inv_route_length: float
+    goal_tolerance: float
+    progress_coef: float  # −progress_scale · env steps
+    progress_exponent: float
+    pointless_coef: float  # pointless_action · env steps
+    switch_cost: float
+    crash_scale: float
+    crash_offset: float
+    goal_reward: float
+    gamma: float
+    brake: int
+    accelerate: int
+    maintain: int
+
+
+@njit(**_JIT)
+def _cap(m, s):
+    return m.gcap[_pose_index(s, m.s_lo, m.inv_res, m.gmax)] if m.has_cap else m.v_hi
+
+
+@njit(**_JIT)
+def _collides(m, s, k, j):
+    """``SpeedModel.collides`` for one row: scenario ``k``, arc ``s``, half step ``j``."""
+    i = _pose_index(s, m.s_lo, m.inv_res, m.gmax)
+    ex, ey, c, sn = m.gx[i], m.gy[i], m.gc[i], m.gs[i]
+    if m.px.shape[2] > 0 and _ped_hit(m.px, m.py, j, k, ex, ey, c, sn, m.ped_rx, m.ped_ry):
+        return True
+    return m.vx.shape[1] > 0 and _veh_hit(
+        m.vx, m.vy, m.vc, m.vs, m.vhl, m.vhw, j, ex, ey, c, sn, m.veh_grow_x, m.veh_grow_y
+    )
+
+
+@njit(**_JIT)
+def model_step(m, idx, s, v, prev, actions, depth):
+    """One model step of every row (:meth:`SpeedModel.step`): (s, v, reward, terminal, crash)."""
+    n = len(s)
+    s_out = np.empty(n)
+    v_out = np.empty(n)
+    reward = np.empty(n)
+    terminal = np.empty(n, dtype=np.bool_)
+    crash = np.empty(n, dtype=np.bool_)
+    for r in range(n):
+        k, vr, sr, a = idx[r], v[r], s[r], actions[r]
+        acc = m.acc_table[a]
+        if m.fail_u[depth, k] < m.action_failure:
+            acc = 0.0
+        cap = _cap(m, sr)
+        if vr > cap + m.curve_tolerance:
+            acc = m.brake_accel
+        if vr < m.v_lo - 1e-9:
+            acc = m.accelerate_accel
+        vmin = min(vr, m.v_lo)
+        vmax = max(min(cap, m.speed_limit), 0.0 if acc > 0 else vr)
+        d_half, v_half = _advance(vr, acc, m.dt / 2.0, vmin, vmax)
+        d_full, v_full = _advance(vr, acc, m.dt, vmin, vmax)
+        s_full = sr + d_full
+        hit_half = _collides(m, sr + d_half, k, 2 * depth + 1)
+        hit_full = (not hit_half) and _collides(m, s_full, k, 2 * depth + 2)
+        remaining = m.d_goal - (s_full - m.s0)
+        frac = max(remaining, 0.0) * m.inv_route_length
+        rw = m.progress_coef * frac**m.progress_exponent
+        useless = (a == m.brake and vr <= 1e-6) or (a == m.accelerate and vr >= m.speed_limit - 1e-6)
+        rw -= m.pointless_coef * (1.0 if useless else 0.0)
+        rw -= m.switch_cost * (1.0 if (a != prev[r] and prev[r] != m.maintain) else 0.0)
+        crashed = hit_half or hit_full
+        goal = (not crashed) and remaining <= m.goal_tolerance
+        x = -(v_half / m.crash_scale + m.crash_offset) if hit_half else 0.0
+        y = -(v_full / m.crash_scale + m.crash_offset) if hit_full else 0.0
+        rw += x + y
+        rw += m.goal_reward * (1.0 if goal else 0.0)
+        s_out[r], v_out[r], reward[r] = s_full, v_full, rw
+        terminal[r] = crashed or goal
+        crash[r] = crashed
+    return s_out, v_out, reward, terminal, crash
+
+
+@njit(**_JIT)
+def _optimistic(m, s, v):
+    """``SpeedModel.optimistic_value`` of one row."""
+    d = max(m.d_goal - (s - m.s0) - m.goal_tolerance, 0.0)
+    ta = (m.speed_limit - v) / m.accelerate_accel
+    da = v * ta + 0.5 * m.accelerate_accel * ta * ta
+    if d <= da:
+        t = (np.sqrt(v * v + 2.0 * m.accelerate_accel * d) - v) / m.accelerate_accel
+    else:
+        t = ta + (d - da) / m.speed_limit
+    n = np.ceil(t / m.dt - 1e-9)
+    return m.goal_reward * m.gamma ** max(n - 1.0, 0.0)
+
+
+@njit(**_JIT)
+def profile_values(m, us, uv, inv, idx, depth, brake_steps, steps):
+    """:meth:`SpeedModel.profile_values` for ``steps`` > 0 model steps: the ego's part once per distinct
+    (s, v) (``us``, ``uv``; row r has pair ``inv[r]``), then the pedestrians and the end per row."""
+    n_u, n_b, n_t = len(us), len(brake_steps), steps
+    n_p = n_b + 1
+    shape = (n_u, n_p, n_t)
+    ex, ey, ec, es = np.empty(shape), np.empty(shape), np.empty(shape), np.empty(shape)
+    vel, cum = np.empty(shape), np.empty(shape)
+    veh_hit = np.zeros(shape, dtype=np.bool_)
+    goal = np.empty(shape, dtype=np.bool_)
+    leaf = np.empty((n_u, n_p))
+    dist = np.empty(n_t)
+    has_veh = m.vx.shape[1] > 0
+    j0 = 2 * depth + 2
+    for u in range(n_u):
+        v0, su = uv[u], us[u]
+        vmin = min(v0, m.v_lo)
+        for i in range(n_p):
+            for k in range(n_t):
+                t = (k + 1) * m.dt
+                if i < n_b:
+                    b = float(brake_steps[i]) * m.dt
+                    d_b, v_b = _advance(v0, m.brake_accel, min(t, b), vmin, m.speed_limit)
+                    d_a, v_a = _advance(v_b, m.accelerate_accel, max(t - b, 0.0), 0.0, m.speed_limit)
+                    dist[k], vel[u, i, k] = d_b + d_a, v_a
+                else:
+                    dist[k], vel[u, i, k] = v0 * t, v0
+            if m.has_cap:
+                for k in range(n_t):
+                    vel[u, i, k] = min(vel[u, i, k], _cap(m, su + dist[k]))
+                acc = 0.0
+                for k in range(n_t):
+                    acc += 0.5 * ((v0 if k == 0 else vel[u, i, k - 1]) + vel[u, i, k]) * m.dt
+                    dist[k] = acc
+            total = 0.0
+            for k in range(n_t):
+                s = su + dist[k]
+                g = _pose_index(s, m.s_lo, m.inv_res, m.gmax)
+                ex[u, i, k], ey[u, i, k], ec[u, i, k], es[u, i, k] = m.gx[g], m.gy[g], m.gc[g], m.gs[g]
+                if has_veh:
+                    veh_hit[u, i, k] = _veh_hit(
+                        m.vx,
+                        m.vy,
+                        m.vc,
+                        m.vs,
+                        m.vhl,
+                        m.vhw,
+                        j0 + 2 * k,
+                        ex[u, i, k],
+                        ey[u, i, k],
+                        ec[u, i, k],
+                        es[u, i, k],
+                        m.veh_grow_x,
+                        m.veh_grow_y,
+                    )
+                remaining = m.d_goal - (s - m.s0)
+                goal[u, i, k] = remaining <= m.goal_tolerance
+                v_start = v0 if k == 0 else vel[u, i, k - 1]
+                if i == n_b:
+                    act = m.maintain
+                else:
+                    act = m.brake if k < brake_steps[i] else m.accelerate
+                frac = max(remaining, 0.0) * m.inv_route_length
+                cost = m.progress_coef * frac**m.progress_exponent
+                useless = (act == m.brake and v_start <= 1e-6) or (
+                    act == m.accelerate and v_start >= m.speed_limit - 1e-6
+                )
+                cost = (cost - m.pointless_coef * (1.0 if useless else 0.0)) * m.gamma ** float(k)
+                total = cost if k == 0 else total + cost
+                cum[u, i, k] = total
+            leaf[u, i] = _optimistic(m, su + dist[n_t - 1], vel[u, i, n_t - 1]) * m.gamma ** float(n_t)
+    n = len(inv)
+    out = np.empty((n, n_p))
+    has_peds = m.px.shape[2] > 0
+    for r in range(n):
+        u, sc = inv[r], idx[r]
+        for i in range(n_p):
+            q, ended, hit = n_t - 1, False, False
+            for k in range(n_t):
+                hit = veh_hit[u, i, k] or (
+                    has_peds
+                    and _ped_hit(
+                        m.px,
+                        m.py,
+                        j0 + 2 * k,
+                        sc,
+                        ex[u, i, k],
+                        ey[u, i, k],
+                        ec[u, i, k],
+                        es[u, i, k],
+                        m.ped_rx,
+                        m.ped_ry,
+                    )
+                )
+                if hit or goal[u, i, k]:
+                    q, ended = k, True
+                    break
+            total = cum[u, i, q]
+            disc = m.gamma ** float(q)
+            if ended and hit:
+                total += -(vel[u, i, q] / m.crash_scale + m.crash_offset) * disc
+            elif ended:
+                total += m.goal_reward * disc
+            else:
+                total += leaf[u, i]
+            out[r, i] = total
+    return out

@@ -1,0 +1,75 @@
+"""The compiled speed-model kernels (issue 20) against the numpy reference they replace: bit for bit."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from hylear_sumo import config
+from hylear_sumo.geometry import Polyline
+from hylear_sumo.pomdp.model import ModelParams, Rows, SpeedModel
+
+
+def _model(seed: int, peds: int, vehicles: int, governed: bool) -> SpeedModel:
+    rng = np.random.default_rng(seed)
+    xs = np.linspace(0.0, 200.0, 41)
+    path = Polyline(np.column_stack([xs, 3.0 * np.sin(xs / 30.0)]))
+    s0 = float(rng.uniform(5.0, 60.0))
+    veh = np.column_stack(
+        [
+            rng.uniform(s0, s0 + 60.0, vehicles),
+            rng.uniform(-3.0, 3.0, vehicles),
+            rng.uniform(-np.pi, np.pi, vehicles),
+            rng.uniform(-8.0, 8.0, vehicles),
+            rng.uniform(-2.0, 2.0, vehicles),
+            np.full(vehicles, 4.5),
+            np.full(vehicles, 1.8),
+        ]
+    )
+    k = 40
+    model = SpeedModel(
+        ModelParams(),
+        path,
+        s0,
+        d_goal=float(rng.uniform(10.0, 90.0)),
+        route_length=150.0,
+        vehicles=veh,
+        n_scenarios=k,
+        rng=rng,
+        speed_band=(2.0, 11.0) if governed else None,
+        curve_speed=(lambda s: 6.0 + 4.0 * np.cos(s / 15.0)) if governed else None,
+    )
+    x0 = rng.uniform(s0, s0 + 40.0, (k, peds))
+    y0 = rng.uniform(-6.0, 6.0, (k, peds))
+    model.set_pedestrians(x0, y0, rng.uniform(-np.pi, np.pi, (k, peds)), rng.uniform(0.0, 2.5, (k, peds)))
+    return model
+
+
+def _rows(model: SpeedModel, rng, n: int) -> Rows:
+    # a few distinct (s, v) pairs, as in a node, and some at the speed limit or standing
+    pairs = np.column_stack([model.s0 + rng.uniform(0.0, 30.0, 6), rng.choice([0.0, 3.3, 7.1, config.SPEED_LIMIT], 6)])
+    pick = rng.integers(0, len(pairs), n)
+    return Rows(
+        rng.integers(0, model.n_scenarios, n),
+        pairs[pick, 0].copy(),
+        pairs[pick, 1].copy(),
+        rng.integers(0, 3, n).astype(np.intp),
+    )
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_kernels_match_numpy_reference(seed):
+    rng = np.random.default_rng(100 + seed)
+    model = _model(seed, peds=seed % 4, vehicles=seed % 3, governed=seed % 2 == 0)
+    for depth in (0, 7, 19):
+        rows = _rows(model, rng, 150)
+        actions = rng.integers(0, 3, len(rows)).astype(np.intp)
+        got, want = model.step(rows, actions, depth), model.step_reference(rows, actions, depth)
+        for name in ("reward", "terminal", "crash"):
+            np.testing.assert_array_equal(getattr(got, name), getattr(want, name), err_msg=name)
+        np.testing.assert_array_equal(got.rows.s, want.rows.s)
+        np.testing.assert_array_equal(got.rows.v, want.rows.v)
+        steps = (0, 2, 4, 8, 20)
+        np.testing.assert_array_equal(
+            model.profile_values(rows, depth, steps), model.profile_values_reference(rows, depth, steps)
+        )
