@@ -73,3 +73,44 @@ def test_kernels_match_numpy_reference(seed):
         np.testing.assert_array_equal(
             model.profile_values(rows, depth, steps), model.profile_values_reference(rows, depth, steps)
         )
+
+
+def test_compiled_hybrid_astar_matches_python_loop(session, monkeypatch):
+    """Every search of a hybrid-planner episode (a crossing and a car scene), compiled and in Python."""
+    from hylear_sumo.agents import make_agent
+    from hylear_sumo.planning import hybrid_astar, planner
+    from hylear_sumo.runner.episode import run_episode
+    from hylear_sumo.scenarios.scenes import Scene
+
+    calls = []
+
+    def both(*args, **kwargs):
+        fast = hybrid_astar.search(*args, **kwargs)
+        slow = hybrid_astar.search(*args, **kwargs, python_loop=True)
+        calls.append(fast.found)
+        assert (fast.found, fast.cost, fast.expansions, fast.epsilon, fast.rounds) == (
+            slow.found,
+            slow.cost,
+            slow.expansions,
+            slow.epsilon,
+            slow.rounds,
+        )
+        np.testing.assert_array_equal(fast.points, slow.points)
+        return fast
+
+    monkeypatch.setattr(planner, "search", both)
+    for scene in (Scene("07", ped_speed=1.5, trigger=25.0), Scene("11", car_speed_kmh=16.0)):
+        run_episode(scene, make_agent("ttc", path="hybrid"), session)
+    assert len(calls) > 20 and any(calls)
+
+
+def test_compiled_hypot_and_modulo_are_pythons():
+    import math
+
+    from hylear_sumo.planning.astar_kernel import _py_mod, py_hypot
+
+    rng = np.random.default_rng(3)
+    for x, y in rng.uniform(-200.0, 200.0, (20000, 2)):
+        assert py_hypot(x, y) == math.hypot(x, y)
+        assert _py_mod(x, 2.0 * math.pi) == x % (2.0 * math.pi)
+    assert py_hypot(0.0, 0.0) == 0.0 and py_hypot(-3.0, 4.0) == 5.0

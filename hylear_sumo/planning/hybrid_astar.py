@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from hylear_sumo import config
+from hylear_sumo.planning import astar_kernel
 from hylear_sumo.planning.settings import DEFAULT, PlannerConfig
 
 #: Centres of the three discs (radius hypot(L/6, W/2)) that cover the ego footprint, along its axis.
@@ -74,6 +75,17 @@ def primitive_table(length: float, heading_bins: int, turns: tuple[int, ...], sp
     return tuple(table)
 
 
+@functools.lru_cache(maxsize=32)
+def primitive_arrays(length: float, heading_bins: int, turns: tuple[int, ...], spacing: float) -> tuple:
+    """:func:`primitive_table` as arrays for the compiled loop: samples (bins, prims, n, 2), body
+    (bins, prims, 4, 2), ends (bins, prims, 2) and the turns (prims,)."""
+    table = primitive_table(length, heading_bins, turns, spacing)
+    samples = np.array([[p.samples for p in row] for row in table], dtype=np.float64)
+    body = np.array([[p.body for p in row] for row in table], dtype=np.float64)
+    ends = np.array([[p.end for p in row] for row in table], dtype=np.float64)
+    return samples, body, ends, np.array([p.turn for p in table[0]], dtype=np.int64)
+
+
 @dataclass(frozen=True)
 class Goal:
     x: float
@@ -107,12 +119,14 @@ def search(
     speed: float,
     cfg: PlannerConfig = DEFAULT,
     occupancy: tuple[np.ndarray, np.ndarray] | None = None,
+    python_loop: bool = False,
 ) -> SearchResult:
     """Anytime weighted hybrid A* from ``start`` (x, y, heading) to the goal line on ``cost``.
 
     ``cost`` is the flat cost grid (inf impassable) of shape ``shape`` (ny, nx); ``occupancy`` the
     moving vehicles' (t_enter, t_exit) per cell (``CostMaps.add_moving``). Never raises for an
-    unreachable goal: returns ``found=False``.
+    unreachable goal: returns ``found=False``. The loop runs compiled (``astar_kernel``) unless a
+    wall-clock cap is set or ``python_loop`` asks for the Python loop (the same search, step for step).
     """
     nbins = cfg.heading_bins
     bin_w = 2.0 * math.pi / nbins
@@ -142,6 +156,59 @@ def search(
     sx, sy, sh = start
     past = not goal.crossing or (sx - gx) * gux + (sy - gy) * guy >= 0.0  # no crossing needed
     hb0 = int(round(sh / bin_w)) % nbins
+    if deadline is None and not python_loop:
+        samples, body, ends, turns = primitive_arrays(length, nbins, cfg.primitive_turns, cfg.sample_spacing)
+        no_occ = np.zeros(1)
+        best_node, best_cost, best_eps, expansions, rounds, *nodes = astar_kernel.search_loop(
+            np.ascontiguousarray(cost, dtype=np.float64).reshape(-1),
+            nx,
+            ny,
+            float(ox),
+            float(oy),
+            inv,
+            samples,
+            body,
+            ends,
+            turns,
+            nbins,
+            bin_w,
+            float(length),
+            step_len,
+            float(w_change),
+            float(w_steer),
+            float(gx),
+            float(gy),
+            gux,
+            guy,
+            float(goal.heading),
+            float(lat_tol),
+            float(head_tol),
+            bool(past),
+            xyb,
+            occ,
+            np.ascontiguousarray(occupancy[0], dtype=np.float64).reshape(-1) if occ else no_occ,
+            np.ascontiguousarray(occupancy[1], dtype=np.float64).reshape(-1) if occ else no_occ,
+            inv_fast if occ else 0.0,
+            inv_slow if occ else 0.0,
+            float(tau) if occ else 0.0,
+            float(ego_len) if occ else 0.0,
+            float(sx),
+            float(sy),
+            hb0,
+            np.asarray(cfg.epsilons, dtype=np.float64),
+            int(cfg.max_expansions),
+        )
+        if best_node < 0:
+            return SearchResult(False, np.array([[sx, sy]]), inf, expansions, inf, rounds)
+        nxs, nys, nhb, npar, nturn = (a.tolist() for a in nodes)
+        return SearchResult(
+            True,
+            _reconstruct(best_node, nxs, nys, nhb, npar, nturn, table, nbins),
+            best_cost,
+            expansions,
+            best_eps,
+            rounds,
+        )
 
     # node arrays (shared by all rounds)
     nxs, nys, nhb, ngs, npar, nturn, ngoal, ndist = [sx], [sy], [hb0], [0.0], [-1], [0], [False], [0.0]
