@@ -1,0 +1,40 @@
+"""Issue 20: HyLEAR's collector (training/train_hylear.py's InterposedCollector, IS-DESPOT labelling every
+step) in labelled transitions per CPU second (process time, so that the machine's load does not count),
+over the quick split's middle scene of each scenario (as scripts/episode_cost.py); one JSON line.
+
+    PYTHONPATH=. python scripts/collector_cost.py
+"""
+
+import json
+import time
+
+from hylear_sumo.learning.navsac import NavSACConfig
+from hylear_sumo.scenarios.scenes import split_scenes
+
+try:
+    from hylear_sumo.training.train_hylear import HyLEARConfig, InterposedCollector
+except ImportError:  # a checkout from before the training loops moved to hylear_sumo/training
+    from hylear_sumo.learning.hylear import HyLEARConfig, InterposedCollector
+
+quick = split_scenes("quick")
+by = {}
+for sc in quick:
+    by.setdefault(sc.scenario, []).append(sc)
+middle = [g[len(g) // 2] for g in by.values()]
+collector = InterposedCollector(NavSACConfig(), HyLEARConfig(), seed=0)
+collector.episode(middle[0], 0)  # warm the layouts (and the compiled loops' cache)
+c0, steps, transitions = time.process_time(), 0, 0
+for sc in middle:
+    ep = collector.episode(sc, 0)
+    steps += ep.env_steps
+    transitions += len(ep.action)
+c = time.process_time() - c0
+out = {
+    "episodes": len(middle),
+    "cpu_s": round(c, 1),
+    "env_steps": steps,
+    "transitions": transitions,
+    "env_steps_per_cpu_s": round(steps / c, 2),
+    "transitions_per_cpu_hour": round(transitions / c * 3600),
+}
+print(json.dumps(out), flush=True)
