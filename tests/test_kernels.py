@@ -67,11 +67,12 @@ def test_kernels_match_numpy_reference(seed):
         got, want = model.step(rows, actions, depth), model.step_reference(rows, actions, depth)
         for name in ("reward", "terminal", "crash"):
             np.testing.assert_array_equal(getattr(got, name), getattr(want, name), err_msg=name)
-        np.testing.assert_array_equal(got.rows.s, want.rows.s)
-        np.testing.assert_array_equal(got.rows.v, want.rows.v)
+        np.testing.assert_array_equal(got.rows.s.view(np.uint64), want.rows.s.view(np.uint64))
+        np.testing.assert_array_equal(got.rows.v.view(np.uint64), want.rows.v.view(np.uint64))
         steps = (0, 2, 4, 8, 20)
         np.testing.assert_array_equal(
-            model.profile_values(rows, depth, steps), model.profile_values_reference(rows, depth, steps)
+            model.profile_values(rows, depth, steps).view(np.uint64),
+            model.profile_values_reference(rows, depth, steps).view(np.uint64),
         )
 
 
@@ -114,3 +115,16 @@ def test_compiled_hypot_and_modulo_are_pythons():
         assert py_hypot(x, y) == math.hypot(x, y)
         assert _py_mod(x, 2.0 * math.pi) == x % (2.0 * math.pi)
     assert py_hypot(0.0, 0.0) == 0.0 and py_hypot(-3.0, 4.0) == 5.0
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_node_features_match_numpy_reference(seed):
+    from hylear_sumo.pomdp.learned import node_features, node_features_reference
+
+    rng = np.random.default_rng(200 + seed)
+    model = _model(seed, peds=seed % 4, vehicles=(0, 1, 2, 5)[seed % 4], governed=seed % 2 == 1)
+    for depth in (0, 9, 20):
+        rows = _rows(model, rng, 120)
+        got, want = node_features(model, rows, depth), node_features_reference(model, rows, depth)
+        assert got.dtype == want.dtype == np.float32
+        np.testing.assert_array_equal(got.view(np.uint32), want.view(np.uint32))  # to the bit, signs of zero too

@@ -17,9 +17,11 @@ import numpy as np
 from numba import njit
 
 _JIT = {"cache": True, "nogil": True}
+#: the helpers, inlined into the kernels (no call passing the whole model tuple)
+_INLINE = {**_JIT, "inline": "always"}
 
 
-@njit(**_JIT)
+@njit(**_INLINE)
 def _pose_index(s, s_lo, inv_res, gmax):
     i = int((s - s_lo) * inv_res + 0.5)
     if i < 0:
@@ -29,7 +31,7 @@ def _pose_index(s, s_lo, inv_res, gmax):
     return i
 
 
-@njit(**_JIT)
+@njit(**_INLINE)
 def _advance(v, acc, t, vmin, vmax):
     """(distance, speed) of ``SpeedModel.advance`` for one row."""
     if acc > 0:
@@ -43,7 +45,7 @@ def _advance(v, acc, t, vmin, vmax):
     return v * t1 + 0.5 * acc * t1 * t1 + v_end * (t - t1), v_end
 
 
-@njit(**_JIT)
+@njit(**_INLINE)
 def _ped_hit(px, py, j, k, ex, ey, c, sn, rx, ry):
     """Whether any pedestrian of scenario ``k`` at half step ``j`` is in the ego's grown box."""
     for q in range(px.shape[2]):
@@ -56,7 +58,7 @@ def _ped_hit(px, py, j, k, ex, ey, c, sn, rx, ry):
     return False
 
 
-@njit(**_JIT)
+@njit(**_INLINE)
 def _veh_hit(vx, vy, vc, vs, vhl, vhw, j, ex, ey, c, sn, grow_x, grow_y):
     """Whether any vehicle box at half step ``j`` meets the ego's footprint (grown by ``grow_x/y``)."""
     for q in range(vx.shape[1]):
@@ -122,12 +124,12 @@ class KernelModel(NamedTuple):
     maintain: int
 
 
-@njit(**_JIT)
+@njit(**_INLINE)
 def _cap(m, s):
     return m.gcap[_pose_index(s, m.s_lo, m.inv_res, m.gmax)] if m.has_cap else m.v_hi
 
 
-@njit(**_JIT)
+@njit(**_INLINE)
 def _collides(m, s, k, j):
     """``SpeedModel.collides`` for one row: scenario ``k``, arc ``s``, half step ``j``."""
     i = _pose_index(s, m.s_lo, m.inv_res, m.gmax)
@@ -183,7 +185,7 @@ def model_step(m, idx, s, v, prev, actions, depth):
     return s_out, v_out, reward, terminal, crash
 
 
-@njit(**_JIT)
+@njit(**_INLINE)
 def _optimistic(m, s, v):
     """``SpeedModel.optimistic_value`` of one row."""
     d = max(m.d_goal - (s - m.s0) - m.goal_tolerance, 0.0)
@@ -304,4 +306,72 @@ def profile_values(m, us, uv, inv, idx, depth, brake_steps, steps):
             else:
                 total += leaf[u, i]
             out[r, i] = total
+    return out
+
+
+@njit(**_INLINE)
+def _clip(x, lo, hi):
+    """numpy's clip: max(x, lo) then min(·, hi), each keeping x unless strictly beyond."""
+    x = x if x > lo else lo
+    return x if x < hi else hi
+
+
+@njit(**_JIT)
+def node_features(m, pvx, pvy, vvx, vvy, idx, s, v, prev, depth, n_peds, n_veh, scale, low, high, v_scale, d_scale):
+    """``learned.node_features`` (its docstring says what the columns are) for rows without an observed
+    pedestrian velocity: ``n_peds`` pedestrian and ``n_veh`` vehicle slots filled of the 3 + 2."""
+    n = len(s)
+    n_slots = 5
+    out = np.empty((n, 6 + 5 * n_slots), dtype=np.float32)
+    j = min(2 * depth, m.px.shape[0] - 1)
+    ax, ay, avx, avy, present = (
+        np.empty(n_slots),
+        np.empty(n_slots),
+        np.empty(n_slots),
+        np.empty(n_slots),
+        np.empty(n_slots),
+    )
+    feats = np.empty(6 + 5 * n_slots)
+    n_all_veh = m.vx.shape[1]
+    for r in range(n):
+        g = _pose_index(s[r], m.s_lo, m.inv_res, m.gmax)
+        ex, ey, c, sn = m.gx[g], m.gy[g], m.gc[g], m.gs[g]
+        vr, k = v[r], idx[r]
+        for q in range(n_slots):
+            ax[q] = ay[q] = avx[q] = avy[q] = present[q] = 0.0
+        for q in range(n_peds):
+            ax[q], ay[q] = m.px[j, k, q], m.py[j, k, q]
+            avx[q], avy[q] = pvx[k, q], pvy[k, q]
+            present[q] = 1.0
+        # the nearest vehicles, in the order of a stable sort by squared distance
+        taken = -1
+        for q in range(n_veh):
+            best, best_d = -1, 0.0
+            for w in range(n_all_veh):
+                if w == taken:
+                    continue
+                d = (m.vx[j, w] - ex) ** 2 + (m.vy[j, w] - ey) ** 2
+                if best < 0 or d < best_d:
+                    best, best_d = w, d
+            taken = best
+            slot = 3 + q
+            ax[slot], ay[slot], avx[slot], avy[slot] = m.vx[j, best], m.vy[j, best], vvx[best], vvy[best]
+            present[slot] = 1.0
+        vc, vs = vr * c, vr * sn
+        feats[0] = vr / v_scale
+        feats[1] = _cap(m, s[r]) / v_scale
+        feats[2] = (m.d_goal - (s[r] - m.s0)) / d_scale
+        for a in range(3):
+            feats[3 + a] = 1.0 if prev[r] == a else 0.0
+        for q in range(n_slots):
+            dx, dy = ax[q] - ex, ay[q] - ey
+            rvx, rvy = avx[q] - vc, avy[q] - vs
+            o = 6 + 5 * q
+            feats[o] = (dx * c + dy * sn) * (scale[0] * present[q])
+            feats[o + 1] = (dy * c - dx * sn) * (scale[1] * present[q])
+            feats[o + 2] = (rvx * c + rvy * sn) * (scale[2] * present[q])
+            feats[o + 3] = (rvy * c - rvx * sn) * (scale[3] * present[q])
+            feats[o + 4] = present[q] * (scale[4] * present[q])
+        for f in range(len(feats)):
+            out[r, f] = np.float32(_clip(feats[f], low[f], high[f]))
     return out

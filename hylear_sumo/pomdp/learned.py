@@ -30,6 +30,7 @@ import numpy as np
 
 from hylear_sumo import config
 from hylear_sumo.actions import N_ACTIONS
+from hylear_sumo.pomdp import kernels
 from hylear_sumo.pomdp.despot import OpenLoopLowerBound, RolloutLowerBound
 from hylear_sumo.pomdp.model import Rows, SpeedModel
 
@@ -64,6 +65,34 @@ _ONE_HOT = np.eye(N_ACTIONS)
 
 
 def node_features(model: SpeedModel, rows: Rows, depth: int, ped_velocity: np.ndarray | None = None) -> np.ndarray:
+    """(n, N_FEATURES) float32: the model state of ``rows`` at the start of the step taken at ``depth``
+    (see :func:`node_features_reference`); the search's calls run compiled (``kernels.node_features``)."""
+    if ped_velocity is not None:
+        return node_features_reference(model, rows, depth, ped_velocity)
+    return kernels.node_features(
+        model.kernel_model,
+        np.ascontiguousarray(model.PVX),
+        np.ascontiguousarray(model.PVY),
+        model._vvx,
+        model._vvy,
+        rows.idx,
+        rows.s,
+        rows.v,
+        rows.prev,
+        int(depth),
+        min(model.n_peds, FEATURE_PEDESTRIANS),
+        min(model.n_veh, FEATURE_VEHICLES),
+        _ACTOR_SCALE,
+        FEATURE_LOW,
+        FEATURE_HIGH,
+        float(VELOCITY_SCALE),
+        float(DISTANCE_SCALE),
+    )
+
+
+def node_features_reference(
+    model: SpeedModel, rows: Rows, depth: int, ped_velocity: np.ndarray | None = None
+) -> np.ndarray:
     """(n, N_FEATURES) float32: the model state of ``rows`` at the start of the step taken at ``depth``.
 
     Pedestrians move with their scenario's intended velocity (the model's hidden state);
