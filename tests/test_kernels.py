@@ -128,3 +128,21 @@ def test_node_features_match_numpy_reference(seed):
         got, want = node_features(model, rows, depth), node_features_reference(model, rows, depth)
         assert got.dtype == want.dtype == np.float32
         np.testing.assert_array_equal(got.view(np.uint32), want.view(np.uint32))  # to the bit, signs of zero too
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_compiled_search_matches_numpy_search(seed):
+    """The whole search, expansions compiled or in numpy: the same tree, bounds and action."""
+    from hylear_sumo.pomdp.despot import Despot, DespotParams
+    from hylear_sumo.pomdp.model import rows_for
+
+    model = _model(seed, peds=1 + seed % 3, vehicles=seed % 3, governed=seed % 2 == 0)
+    w = np.random.default_rng(seed).uniform(0.5, 1.5, model.n_scenarios)
+    rows = rows_for(model.n_scenarios, model.s0, (0.0, 4.0, 9.0)[seed % 3], seed % 3)
+    params = DespotParams(scenarios=model.n_scenarios, max_trials=8)
+    fast = Despot(params).search(model, rows, w)
+    slow = Despot(params, compiled=False).search(model, rows, w)
+    assert (fast.action, fast.trials, fast.nodes) == (slow.action, slow.trials, slow.nodes)
+    assert fast.action_lower == slow.action_lower and fast.action_upper == slow.action_upper
+    assert (fast.root_lower, fast.root_upper) == (slow.root_lower, slow.root_upper)
+    assert fast.nodes > 10

@@ -27,6 +27,7 @@ import numpy as np
 
 from hylear_sumo import config
 from hylear_sumo.actions import ACCELERATE, BRAKE, MAINTAIN, N_ACTIONS
+from hylear_sumo.pomdp import kernels
 from hylear_sumo.pomdp.model import ModelParams, Rows, SpeedModel, unique_pairs
 
 # --- pluggable parts -----------------------------------------------------------------------------------
@@ -67,7 +68,7 @@ class OptimisticUpperBound:
     """The goal reward discounted by the time to goal at full acceleration, ignoring obstacles."""
 
     def value(self, model: SpeedModel, rows: Rows, depth: int) -> np.ndarray:
-        return model.optimistic_value(rows.s, rows.v)
+        return model.optimistic_values(rows.s, rows.v)
 
 
 class OpenLoopLowerBound:
@@ -222,9 +223,16 @@ class SearchResult:
 
 class Despot:
     def __init__(
-        self, params: DespotParams | None = None, lower: LowerBound | None = None, upper: UpperBound | None = None
+        self,
+        params: DespotParams | None = None,
+        lower: LowerBound | None = None,
+        upper: UpperBound | None = None,
+        compiled: bool = True,
     ) -> None:
+        """``compiled`` False: the numpy expansion (:meth:`_expand_reference`), to check the compiled one."""
         self.params = params or DespotParams()
+        if not compiled:
+            self._expand = self._expand_reference
         self.lower_bound = lower or OpenLoopLowerBound()
         self.upper_bound = upper or OptimisticUpperBound()
 
@@ -238,7 +246,44 @@ class Despot:
         return lo, np.maximum(up, lo.max(axis=1))
 
     def _expand(self, model: SpeedModel, node: Node) -> int:
-        """Children of ``node`` under all actions at once; returns how many were made."""
+        """Children of ``node`` under all actions at once; returns how many were made. The step, the
+        observation keys and the grouping run compiled (``kernels.expand_step``); the bounds are the
+        pluggable ones, on the live rows in their order; :meth:`_expand_reference` is the numpy one."""
+        K = self.params.scenarios
+        rows = node.rows
+        depth = node.depth
+        disc = model.gamma**depth
+        idx, s, v, actions, cw, rho, order, starts, group_action = kernels.expand_step(
+            model.kernel_model, rows.idx, rows.s, rows.v, rows.prev, node.w, depth, N_ACTIONS, model.p.obs_resolution
+        )
+        node.rho = rho * (disc / K) - self.params.lam
+        node.children = [[] for _ in range(N_ACTIONS)]
+        node.expanded = True
+        if not len(s):
+            return 0
+        child_rows = Rows(idx, s, v, actions)
+        lo, up = self._bounds(model, child_rows, depth + 1)
+        cdisc = disc * model.gamma / K
+        best, upper, weight = kernels.group_sums(order, starts, cw, np.ascontiguousarray(lo), up)
+        l0, u0, wsum = best * cdisc, upper * cdisc, weight / K
+        # the children's rows, group after group: each child's rows are a slice
+        g_idx, g_s, g_v, g_a, g_w = idx[order], s[order], v[order], actions[order], cw[order]
+        children = node.children
+        for g in range(len(group_action)):  # over child nodes
+            a, b = starts[g], starts[g + 1]
+            child = Node(
+                depth + 1,
+                Rows(g_idx[a:b], g_s[a:b], g_v[a:b], g_a[a:b]),
+                g_w[a:b],
+                float(l0[g]),
+                float(u0[g]),
+                float(wsum[g]),
+            )
+            children[group_action[g]].append(child)
+        return len(group_action)
+
+    def _expand_reference(self, model: SpeedModel, node: Node) -> int:
+        """:meth:`_expand` in numpy (the step and the bounds as the model and the bounds give them)."""
         K = self.params.scenarios
         rows = node.rows
         n = len(rows)
@@ -271,9 +316,9 @@ class Despot:
         u0 = np.bincount(inverse, weights=cw * up, minlength=n_groups) * cdisc
         wsum = np.bincount(inverse, weights=cw, minlength=n_groups) / K
         order = np.argsort(inverse, kind="stable")
-        bounds = np.searchsorted(inverse[order], np.arange(n_groups + 1))
+        group_bounds = np.searchsorted(inverse[order], np.arange(n_groups + 1))
         for g in range(n_groups):  # over child nodes
-            sel = order[bounds[g] : bounds[g + 1]]
+            sel = order[group_bounds[g] : group_bounds[g + 1]]
             child = Node(depth + 1, child_rows.take(sel), cw[sel], float(l0[g]), float(u0[g]), float(wsum[g]))
             node.children[int(uniq[g, 0])].append(child)
         return n_groups

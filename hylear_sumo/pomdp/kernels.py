@@ -375,3 +375,116 @@ def node_features(m, pvx, pvy, vvx, vvy, idx, s, v, prev, depth, n_peds, n_veh, 
         for f in range(len(feats)):
             out[r, f] = np.float32(_clip(feats[f], low[f], high[f]))
     return out
+
+
+@njit(**_JIT)
+def optimistic_values(m, s, v):
+    """``SpeedModel.optimistic_value`` of every row."""
+    out = np.empty(len(s))
+    for r in range(len(s)):
+        out[r] = _optimistic(m, s[r], v[r])
+    return out
+
+
+@njit(**_JIT)
+def expand_step(m, idx, s, v, prev, w, depth, n_actions, obs_resolution):
+    """The step of ``Despot._expand``: every row under every action (the rows tiled, action after
+    action) and each action's weighted reward sum (the numpy search's ``np.bincount``, in the same
+    order); then the live rows (not terminal: scenario, s, v, action, weight) grouped by (action,
+    observation key) as ``unique_pairs`` groups them (keys as ``SpeedModel.observation_keys``):
+    ``order`` lists the live rows group after group (each group's in their live order), ``starts``
+    (n_groups + 1) the group bounds, ``group_action`` each group's action."""
+    n = len(s)
+    tiled_idx = np.empty(n * n_actions, dtype=idx.dtype)
+    tiled_s = np.empty(n * n_actions)
+    tiled_v = np.empty(n * n_actions)
+    tiled_prev = np.empty(n * n_actions, dtype=prev.dtype)
+    actions = np.empty(n * n_actions, dtype=np.intp)
+    for a in range(n_actions):
+        for r in range(n):
+            i = a * n + r
+            tiled_idx[i], tiled_s[i], tiled_v[i], tiled_prev[i], actions[i] = idx[r], s[r], v[r], prev[r], a
+    s2, v2, reward, terminal, _ = model_step(m, tiled_idx, tiled_s, tiled_v, tiled_prev, actions, depth)
+    rho = np.zeros(n_actions)
+    n_live = 0
+    for i in range(n * n_actions):
+        rho[actions[i]] += w[i % n] * reward[i]
+        if not terminal[i]:
+            n_live += 1
+    live = np.empty(n_live, dtype=np.intp)
+    keys = np.empty(n_live, dtype=np.uint64)
+    n_peds = m.px.shape[2]
+    j = 2 * depth + 2
+    q = 0
+    for i in range(n * n_actions):
+        if terminal[i]:
+            continue
+        live[q] = i
+        key = np.uint64(np.rint(v2[i] * 100.0))
+        k = tiled_idx[i]
+        for p in range(n_peds):
+            ix = np.uint64(np.int64(np.floor(m.px[j, k, p] / obs_resolution)))
+            iy = np.uint64(np.int64(np.floor(m.py[j, k, p] / obs_resolution)))
+            key = key * np.uint64(1_000_003) + ix
+            key = key * np.uint64(998_244_353) + iy
+        keys[q] = key
+        q += 1
+    # groups: live rows are in action order already; within an action, a stable sort by key
+    order = np.empty(n_live, dtype=np.intp)
+    starts = np.empty(n_live + 1, dtype=np.intp)
+    group_action = np.empty(n_live, dtype=np.intp)
+    n_groups = 0
+    lo = 0
+    while lo < n_live:
+        a = actions[live[lo]]
+        hi = lo
+        while hi < n_live and actions[live[hi]] == a:
+            hi += 1
+        sub = np.argsort(keys[lo:hi], kind="mergesort")
+        for t in range(hi - lo):
+            order[lo + t] = lo + sub[t]
+            if t == 0 or keys[lo + sub[t]] != keys[lo + sub[t - 1]]:
+                starts[n_groups] = lo + t
+                group_action[n_groups] = a
+                n_groups += 1
+        lo = hi
+    starts[n_groups] = n_live
+    w_live = np.empty(n_live)
+    for q in range(n_live):
+        w_live[q] = w[live[q] % n]
+    return (
+        tiled_idx[live],
+        s2[live],
+        v2[live],
+        actions[live],
+        w_live,
+        rho,
+        order,
+        starts[: n_groups + 1].copy(),
+        group_action[:n_groups].copy(),
+    )
+
+
+@njit(**_JIT)
+def group_sums(order, starts, cw, lo, up):
+    """Per group: the best column's weighted lower-bound sum, the weighted upper-bound sum and the weight
+    sum, each summed over the group's rows in their order (as ``np.bincount`` sums)."""
+    n_groups = len(starts) - 1
+    best = np.empty(n_groups)
+    upper = np.empty(n_groups)
+    weight = np.empty(n_groups)
+    for g in range(n_groups):
+        u, wsum = 0.0, 0.0
+        for t in range(starts[g], starts[g + 1]):
+            r = order[t]
+            u += cw[r] * up[r]
+            wsum += cw[r]
+        for c in range(lo.shape[1]):
+            total = 0.0
+            for t in range(starts[g], starts[g + 1]):
+                r = order[t]
+                total += cw[r] * lo[r, c]
+            if c == 0 or total > best[g]:
+                best[g] = total
+        upper[g], weight[g] = u, wsum
+    return best, upper, weight

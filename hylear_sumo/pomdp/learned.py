@@ -171,7 +171,7 @@ class LearnedUpperBound:
     def value(self, model: SpeedModel, rows: Rows, depth: int) -> np.ndarray:
         learned, _ = self.evaluator(model, rows, depth)
         learned = np.asarray(learned, dtype=float) + self.margin
-        optimistic = model.optimistic_value(rows.s, rows.v)
+        optimistic = model.optimistic_values(rows.s, rows.v)
         self.rows += len(rows)
         self.clipped += int((learned > optimistic).sum())
         return np.minimum(learned, optimistic)

@@ -413,6 +413,10 @@ class SpeedModel:
         t_acc = (np.sqrt(v * v + 2.0 * a * d) - v) / a
         return np.where(d <= da, t_acc, ta + (d - da) / vmax)
 
+    def optimistic_values(self, s: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """:meth:`optimistic_value` of rows (1-d ``s`` and ``v``), by the compiled kernel."""
+        return kernels.optimistic_values(self.kernel_model, s, v)
+
     def optimistic_value(self, s, v) -> np.ndarray:
         """γ^(n−1): the discounted goal reward if nothing were in the way (n steps to the goal)."""
         n = np.ceil(self.time_to_goal(s, v) / self.p.dt - 1e-9)
