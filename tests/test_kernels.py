@@ -146,3 +146,21 @@ def test_compiled_search_matches_numpy_search(seed):
     assert fast.action_lower == slow.action_lower and fast.action_upper == slow.action_upper
     assert (fast.root_lower, fast.root_upper) == (slow.root_lower, slow.root_upper)
     assert fast.nodes > 10
+
+
+def test_compiled_box_cells_match_numpy(session):
+    from hylear_sumo.planning.costmap import box_cells, box_cells_reference, static_layer
+    from hylear_sumo.scenarios.scenes import Scene
+    from hylear_sumo.sim.context import EpisodeContext
+
+    session.reset(Scene("11", car_speed_kmh=16.0))
+    ctx = EpisodeContext.of(session, 0)
+    spec = ctx.scenario.ego
+    layer = static_layer(ctx.network, tuple(ctx.network.route_lanes(spec.edges, spec.lane_index)))
+    rng = np.random.default_rng(5)
+    (x0, y0), (ny, nx) = layer.origin, layer.shape
+    for _ in range(300):
+        x = x0 + rng.uniform(-5.0, nx * layer.resolution + 5.0)
+        y = y0 + rng.uniform(-5.0, ny * layer.resolution + 5.0)
+        args = (layer, x, y, rng.uniform(-4.0, 4.0), rng.uniform(0.2, 4.0), rng.uniform(0.2, 2.0))
+        np.testing.assert_array_equal(box_cells(*args), box_cells_reference(*args))

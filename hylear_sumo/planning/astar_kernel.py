@@ -1,4 +1,5 @@
-"""Hybrid A*'s search loop compiled with numba (issue 20): :func:`hybrid_astar.search` in one call.
+"""Hybrid A*'s search loop compiled with numba (issue 20): :func:`hybrid_astar.search` in one call;
+and the cost map's box rasteriser (:func:`box_cells`).
 
 The loop is the same as the Python one, step for step: the same heap of (f, g, node) with the same
 tie-breaking (numba's heapq is CPython's algorithm), the same closed set and best-g table (keyed by
@@ -253,3 +254,19 @@ def search_loop(
         _to_array(npar, np.int64),
         _to_array(nturn, np.int64),
     )
+
+
+@njit(**_JIT)
+def box_cells(ox, oy, res, nx, c0, c1, r0, r1, x, y, c, s, hl, hw):
+    """``costmap.box_cells``'s cell test over the window [r0, r1) x [c0, c1), row after row (the order of
+    ``np.nonzero``): the flat indices of the cells whose centres lie in the box."""
+    out = np.empty((r1 - r0) * (c1 - c0), dtype=np.int64)
+    n = 0
+    for row in range(r0, r1):
+        cy = oy + (row + 0.5) * res - y
+        for col in range(c0, c1):
+            cx = ox + (col + 0.5) * res - x
+            if abs(cx * c + cy * s) <= hl and abs(-cx * s + cy * c) <= hw:
+                out[n] = row * nx + col
+                n += 1
+    return out[:n]

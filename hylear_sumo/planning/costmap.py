@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from hylear_sumo import config
+from hylear_sumo.planning import astar_kernel
 from hylear_sumo.planning.settings import DEFAULT, PlannerConfig
 from hylear_sumo.sim.network import ROAD, SIDEWALK, Network, build_road_map, fill_polygon, lane_polygons
 from hylear_sumo.sim.world import WorldState
@@ -150,6 +151,29 @@ def box_cells(
     layer: StaticLayer, x: float, y: float, heading: float, half_length: float, half_width: float
 ) -> np.ndarray:
     """Flat indices of the cells whose centres lie in an oriented box (grown by half a cell diagonal)."""
+    res = layer.resolution
+    pad = res * math.sqrt(0.5)
+    hl, hw = half_length + pad, half_width + pad
+    c, s = math.cos(heading), math.sin(heading)
+    ex = abs(hl * c) + abs(hw * s)
+    ey = abs(hl * s) + abs(hw * c)
+    ny, nx = layer.shape
+    ox, oy = layer.origin
+    c0 = max(int((x - ex - ox) / res), 0)
+    c1 = min(int((x + ex - ox) / res) + 1, nx)
+    r0 = max(int((y - ey - oy) / res), 0)
+    r1 = min(int((y + ey - oy) / res) + 1, ny)
+    if c1 <= c0 or r1 <= r0:
+        return np.zeros(0, dtype=np.int64)
+    return astar_kernel.box_cells(
+        float(ox), float(oy), float(res), nx, c0, c1, r0, r1, float(x), float(y), c, s, float(hl), float(hw)
+    )
+
+
+def box_cells_reference(
+    layer: StaticLayer, x: float, y: float, heading: float, half_length: float, half_width: float
+) -> np.ndarray:
+    """:func:`box_cells` in numpy (the compiled test checks the same cells, in the same order)."""
     res = layer.resolution
     pad = res * math.sqrt(0.5)
     hl, hw = half_length + pad, half_width + pad

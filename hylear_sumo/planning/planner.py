@@ -76,6 +76,7 @@ class HybridPlanner:
         self.rulebook = rulebook or Rulebook(acceptable_risk=cfg.risk_acceptable)
         self.predictor = make_predictor(cfg.predictor)
         self.yielding = TrafficYield(self)
+        self._shortcuts: dict[tuple[float, float], tuple[Polyline, PathInfo]] = {}
 
     def reset(self, context: EpisodeContext) -> None:
         spec = context.scenario.ego
@@ -86,6 +87,7 @@ class HybridPlanner:
         self.predictor.reset()
         self.yielding.reset()
         self.rejoin = LaneRejoin(self.route, self.layer, self.cfg, self.goal_s)
+        self._shortcuts = {}
 
     def observe(self, observation: WorldState) -> None:
         """Feed the step's observation to the predictor (every step, planned or not)."""
@@ -98,6 +100,13 @@ class HybridPlanner:
 
     # --- one plan ---------------------------------------------------------------------------------------
     def plan(self, observation: WorldState) -> PlanResult:
+        self._shortcuts = {}  # this call's lane paths (``candidate``)
+        try:
+            return self._plan(observation)
+        finally:
+            self._shortcuts = {}
+
+    def _plan(self, observation: WorldState) -> PlanResult:
         cfg = self.cfg
         preds = self.predictions()
         obstacles = observed_obstacles(observation, preds, cfg)
@@ -329,6 +338,13 @@ class HybridPlanner:
         shortcut = False
         expansions = 0
         if abs(lat) <= cfg.shortcut_lateral and dh <= cfg.shortcut_heading and self._lane_is_free(s_ego, goal_s, cost):
+            # the lane to the same local goal is the same path with the same measurements, whichever
+            # variant's map found it free: measured once per planning call
+            known = self._shortcuts.get((s_ego, goal_s))
+            if known is not None:
+                path, info = known
+                ms = (time.perf_counter() - t0) * 1e3
+                return Candidate(variant, path, replace(info, name=variant), goal_s, ms, 0, True)
             path = self.route.sub(s_ego, goal_s + cfg.path_extension)
             shortcut = True
             found = True
@@ -355,6 +371,8 @@ class HybridPlanner:
             info = PathInfo(variant, True, 1.0, math.inf, math.inf, math.inf)
             return Candidate(variant, None, info, goal_s, ms, expansions, shortcut)
         info = self.path_info(variant, path, obs, objects, goal_s)
+        if shortcut:
+            self._shortcuts[(s_ego, goal_s)] = (path, info)
         return Candidate(variant, path, info, goal_s, (time.perf_counter() - t0) * 1e3, expansions, shortcut)
 
     def path_info(self, variant: str, path: Polyline, obs: WorldState, objects: np.ndarray, goal_s: float) -> PathInfo:
