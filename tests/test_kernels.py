@@ -1,0 +1,166 @@
+"""The compiled speed-model kernels (issue 20) against the numpy reference they replace: bit for bit."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from hylear_sumo import config
+from hylear_sumo.geometry import Polyline
+from hylear_sumo.pomdp.model import ModelParams, Rows, SpeedModel
+
+
+def _model(seed: int, peds: int, vehicles: int, governed: bool) -> SpeedModel:
+    rng = np.random.default_rng(seed)
+    xs = np.linspace(0.0, 200.0, 41)
+    path = Polyline(np.column_stack([xs, 3.0 * np.sin(xs / 30.0)]))
+    s0 = float(rng.uniform(5.0, 60.0))
+    veh = np.column_stack(
+        [
+            rng.uniform(s0, s0 + 60.0, vehicles),
+            rng.uniform(-3.0, 3.0, vehicles),
+            rng.uniform(-np.pi, np.pi, vehicles),
+            rng.uniform(-8.0, 8.0, vehicles),
+            rng.uniform(-2.0, 2.0, vehicles),
+            np.full(vehicles, 4.5),
+            np.full(vehicles, 1.8),
+        ]
+    )
+    k = 40
+    model = SpeedModel(
+        ModelParams(),
+        path,
+        s0,
+        d_goal=float(rng.uniform(10.0, 90.0)),
+        route_length=150.0,
+        vehicles=veh,
+        n_scenarios=k,
+        rng=rng,
+        speed_band=(2.0, 11.0) if governed else None,
+        curve_speed=(lambda s: 6.0 + 4.0 * np.cos(s / 15.0)) if governed else None,
+    )
+    x0 = rng.uniform(s0, s0 + 40.0, (k, peds))
+    y0 = rng.uniform(-6.0, 6.0, (k, peds))
+    model.set_pedestrians(x0, y0, rng.uniform(-np.pi, np.pi, (k, peds)), rng.uniform(0.0, 2.5, (k, peds)))
+    return model
+
+
+def _rows(model: SpeedModel, rng, n: int) -> Rows:
+    # a few distinct (s, v) pairs, as in a node, and some at the speed limit or standing
+    pairs = np.column_stack([model.s0 + rng.uniform(0.0, 30.0, 6), rng.choice([0.0, 3.3, 7.1, config.SPEED_LIMIT], 6)])
+    pick = rng.integers(0, len(pairs), n)
+    return Rows(
+        rng.integers(0, model.n_scenarios, n),
+        pairs[pick, 0].copy(),
+        pairs[pick, 1].copy(),
+        rng.integers(0, 3, n).astype(np.intp),
+    )
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_kernels_match_numpy_reference(seed):
+    rng = np.random.default_rng(100 + seed)
+    model = _model(seed, peds=seed % 4, vehicles=seed % 3, governed=seed % 2 == 0)
+    for depth in (0, 7, 19):
+        rows = _rows(model, rng, 150)
+        actions = rng.integers(0, 3, len(rows)).astype(np.intp)
+        got, want = model.step(rows, actions, depth), model.step_reference(rows, actions, depth)
+        for name in ("reward", "terminal", "crash"):
+            np.testing.assert_array_equal(getattr(got, name), getattr(want, name), err_msg=name)
+        np.testing.assert_array_equal(got.rows.s.view(np.uint64), want.rows.s.view(np.uint64))
+        np.testing.assert_array_equal(got.rows.v.view(np.uint64), want.rows.v.view(np.uint64))
+        steps = (0, 2, 4, 8, 20)
+        np.testing.assert_array_equal(
+            model.profile_values(rows, depth, steps).view(np.uint64),
+            model.profile_values_reference(rows, depth, steps).view(np.uint64),
+        )
+
+
+def test_compiled_hybrid_astar_matches_python_loop(session, monkeypatch):
+    """Every search of a hybrid-planner episode (a crossing and a car scene), compiled and in Python."""
+    from hylear_sumo.agents import make_agent
+    from hylear_sumo.planning import hybrid_astar, planner
+    from hylear_sumo.runner.episode import run_episode
+    from hylear_sumo.scenarios.scenes import Scene
+
+    calls = []
+
+    def both(*args, **kwargs):
+        fast = hybrid_astar.search(*args, **kwargs)
+        slow = hybrid_astar.search(*args, **kwargs, python_loop=True)
+        calls.append(fast.found)
+        assert (fast.found, fast.cost, fast.expansions, fast.epsilon, fast.rounds) == (
+            slow.found,
+            slow.cost,
+            slow.expansions,
+            slow.epsilon,
+            slow.rounds,
+        )
+        np.testing.assert_array_equal(fast.points, slow.points)
+        return fast
+
+    monkeypatch.setattr(planner, "search", both)
+    for scene in (Scene("07", ped_speed=1.5, trigger=25.0), Scene("11", car_speed_kmh=16.0)):
+        run_episode(scene, make_agent("ttc", path="hybrid"), session)
+    assert len(calls) > 20 and any(calls)
+
+
+def test_compiled_hypot_and_modulo_are_pythons():
+    import math
+
+    from hylear_sumo.planning.astar_kernel import _py_mod, py_hypot
+
+    rng = np.random.default_rng(3)
+    for x, y in rng.uniform(-200.0, 200.0, (20000, 2)):
+        assert py_hypot(x, y) == math.hypot(x, y)
+        assert _py_mod(x, 2.0 * math.pi) == x % (2.0 * math.pi)
+    assert py_hypot(0.0, 0.0) == 0.0 and py_hypot(-3.0, 4.0) == 5.0
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_node_features_match_numpy_reference(seed):
+    from hylear_sumo.pomdp.learned import node_features, node_features_reference
+
+    rng = np.random.default_rng(200 + seed)
+    model = _model(seed, peds=seed % 4, vehicles=(0, 1, 2, 5)[seed % 4], governed=seed % 2 == 1)
+    for depth in (0, 9, 20):
+        rows = _rows(model, rng, 120)
+        got, want = node_features(model, rows, depth), node_features_reference(model, rows, depth)
+        assert got.dtype == want.dtype == np.float32
+        np.testing.assert_array_equal(got.view(np.uint32), want.view(np.uint32))  # to the bit, signs of zero too
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_compiled_search_matches_numpy_search(seed):
+    """The whole search, expansions compiled or in numpy: the same tree, bounds and action."""
+    from hylear_sumo.pomdp.despot import Despot, DespotParams
+    from hylear_sumo.pomdp.model import rows_for
+
+    model = _model(seed, peds=1 + seed % 3, vehicles=seed % 3, governed=seed % 2 == 0)
+    w = np.random.default_rng(seed).uniform(0.5, 1.5, model.n_scenarios)
+    rows = rows_for(model.n_scenarios, model.s0, (0.0, 4.0, 9.0)[seed % 3], seed % 3)
+    params = DespotParams(scenarios=model.n_scenarios, max_trials=8)
+    fast = Despot(params).search(model, rows, w)
+    slow = Despot(params, compiled=False).search(model, rows, w)
+    assert (fast.action, fast.trials, fast.nodes) == (slow.action, slow.trials, slow.nodes)
+    assert fast.action_lower == slow.action_lower and fast.action_upper == slow.action_upper
+    assert (fast.root_lower, fast.root_upper) == (slow.root_lower, slow.root_upper)
+    assert fast.nodes > 10
+
+
+def test_compiled_box_cells_match_numpy(session):
+    from hylear_sumo.planning.costmap import box_cells, box_cells_reference, static_layer
+    from hylear_sumo.scenarios.scenes import Scene
+    from hylear_sumo.sim.context import EpisodeContext
+
+    session.reset(Scene("11", car_speed_kmh=16.0))
+    ctx = EpisodeContext.of(session, 0)
+    spec = ctx.scenario.ego
+    layer = static_layer(ctx.network, tuple(ctx.network.route_lanes(spec.edges, spec.lane_index)))
+    rng = np.random.default_rng(5)
+    (x0, y0), (ny, nx) = layer.origin, layer.shape
+    for _ in range(300):
+        x = x0 + rng.uniform(-5.0, nx * layer.resolution + 5.0)
+        y = y0 + rng.uniform(-5.0, ny * layer.resolution + 5.0)
+        args = (layer, x, y, rng.uniform(-4.0, 4.0), rng.uniform(0.2, 4.0), rng.uniform(0.2, 2.0))
+        np.testing.assert_array_equal(box_cells(*args), box_cells_reference(*args))
