@@ -26,10 +26,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from hylear_sumo import config
-from hylear_sumo.planning import astar_kernel
+from hylear_sumo.lazy import lazy_import
 from hylear_sumo.planning.settings import DEFAULT, PlannerConfig
 from hylear_sumo.sim.network import ROAD, SIDEWALK, Network, build_road_map, fill_polygon, lane_polygons
 from hylear_sumo.sim.world import WorldState
+
+astar_kernel = lazy_import("hylear_sumo.planning.astar_kernel")  # numba loads when a search first runs
 
 #: Footprint classes of the static layer (worst class under the ego's width around a cell).
 FP_EGO_LANE, FP_OTHER_ROAD, FP_SIDEWALK, FP_OFFROAD = 0, 1, 2, 3

@@ -26,8 +26,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from hylear_sumo import config
-from hylear_sumo.planning import astar_kernel
+from hylear_sumo.lazy import lazy_import
 from hylear_sumo.planning.settings import DEFAULT, PlannerConfig
+
+astar_kernel = lazy_import("hylear_sumo.planning.astar_kernel")  # numba loads when a search first runs
 
 #: Centres of the three discs (radius hypot(L/6, W/2)) that cover the ego footprint, along its axis.
 BODY_OFFSET = config.EGO_LENGTH / 3.0

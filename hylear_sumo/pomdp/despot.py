@@ -27,8 +27,10 @@ import numpy as np
 
 from hylear_sumo import config
 from hylear_sumo.actions import ACCELERATE, BRAKE, MAINTAIN, N_ACTIONS
-from hylear_sumo.pomdp import kernels
+from hylear_sumo.lazy import lazy_import
 from hylear_sumo.pomdp.model import ModelParams, Rows, SpeedModel, unique_pairs
+
+kernels = lazy_import("hylear_sumo.pomdp.kernels")  # numba (and scipy) load when a search first runs
 
 # --- pluggable parts -----------------------------------------------------------------------------------
 

@@ -30,9 +30,11 @@ import numpy as np
 
 from hylear_sumo import config
 from hylear_sumo.actions import N_ACTIONS
-from hylear_sumo.pomdp import kernels
+from hylear_sumo.lazy import lazy_import
 from hylear_sumo.pomdp.despot import OpenLoopLowerBound, RolloutLowerBound
 from hylear_sumo.pomdp.model import Rows, SpeedModel
+
+kernels = lazy_import("hylear_sumo.pomdp.kernels")  # numba (and scipy) load when a search first runs
 
 #: pedestrians and vehicles in a node's features (the model holds at most ModelParams.max_peds = 3)
 FEATURE_PEDESTRIANS = 3

@@ -33,9 +33,11 @@ import numpy as np
 from hylear_sumo import config
 from hylear_sumo.actions import ACCELERATE, BRAKE, MAINTAIN, N_ACTIONS  # noqa: F401 - N_ACTIONS kept here for old imports
 from hylear_sumo.geometry import Polyline
+from hylear_sumo.lazy import lazy_import
 from hylear_sumo.observation.reward import REWARD
-from hylear_sumo.pomdp import kernels
 from hylear_sumo.sim.ego import braking_distance
+
+kernels = lazy_import("hylear_sumo.pomdp.kernels")  # numba (and scipy) load when a search first runs
 
 _ACC = np.array(config.ACTION_ACCELERATIONS, dtype=float)
 
