@@ -7,14 +7,13 @@ split, unreadable store, a table over mixed scene sets) gets one line on stderr 
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 import tempfile
 from pathlib import Path
 
 from hylear_sumo import config
 from hylear_sumo.cli import args as types
-from hylear_sumo.cli.common import UsageError, add_log_options, log_file, same_scene_sets, usage_error
+from hylear_sumo.cli.common import UsageError, add_log_options, batch_config, same_scene_sets, usage_error
 
 DEFAULT_STORE = Path("results") / "cts.sqlite"
 
@@ -217,24 +216,9 @@ def cmd_bench(args) -> int:
     if not scenes:
         raise UsageError(f"no scenes in split {args.split} for scenarios {args.scenarios}")
     from hylear_sumo.reporting.table import per_scenario, render  # the batch's libraries once the input is good
-    from hylear_sumo.runner.batch import BatchConfig, batch_frame, run_batch
+    from hylear_sumo.runner.batch import batch_frame, run_batch
 
-    workers = args.workers or (None if args.executor == "ray" else (os.cpu_count() or 1))
-    cfg = BatchConfig(
-        methods=methods,
-        scenes=scenes,
-        store=args.store,
-        seed=args.seed,
-        workers=workers,
-        executor=args.executor,
-        address=args.address,
-        traces=args.traces,
-        timeout_s=args.timeout or None,
-        retry_errors=args.retry_errors,
-        split=args.split,
-        log_file=None if args.verbose else log_file(args),
-        verbose=args.verbose,
-    )
+    cfg = batch_config(args, methods, scenes, args.split)
     try:
         summary = run_batch(cfg, progress=not args.no_progress)
     except RuntimeError as exc:

@@ -70,3 +70,26 @@ def same_scene_sets(df) -> bool:
     except TableError:
         return False
     return True
+
+
+def batch_config(args, methods, scenes, split: str):
+    """The batch that ``bench`` runs (CTS scenes or a live suite's seeded episodes) from its options."""
+    import os
+
+    from hylear_sumo.runner.batch import BatchConfig
+
+    return BatchConfig(
+        methods=methods,
+        scenes=scenes,
+        store=args.store,
+        seed=args.seed,
+        workers=args.workers or (None if args.executor == "ray" else (os.cpu_count() or 1)),
+        executor=args.executor,
+        address=args.address,
+        traces=args.traces,
+        timeout_s=args.timeout or None,
+        retry_errors=args.retry_errors,
+        split=split,
+        log_file=None if args.verbose else log_file(args),
+        verbose=args.verbose,
+    )

@@ -15,7 +15,14 @@ from pathlib import Path
 
 from hylear_sumo import config
 from hylear_sumo.cli import args as types
-from hylear_sumo.cli.common import UsageError, add_log_options, log_file, same_scene_sets, sumo_messages, usage_error
+from hylear_sumo.cli.common import (
+    UsageError,
+    add_log_options,
+    batch_config,
+    same_scene_sets,
+    sumo_messages,
+    usage_error,
+)
 from hylear_sumo.outputs import atomic_output
 
 #: perf live: at most this many actors in one measurement (the town's demand is generated for them).
@@ -223,7 +230,7 @@ def cts_gui(enabled: bool, binary: str | None = None):
 # --- bench --suite live -----------------------------------------------------------------------------------
 def cmd_bench_live(args) -> int:
     from hylear_sumo.reporting.table import per_scenario, render
-    from hylear_sumo.runner.batch import BatchConfig, batch_frame, run_batch
+    from hylear_sumo.runner.batch import batch_frame, run_batch
     from hylear_sumo.runner.live import LIVE_SPLIT, live_scenes
     from hylear_sumo.runner.methods import MethodError, parse_methods
     from hylear_sumo.runner.store import StoreError
@@ -253,24 +260,7 @@ def cmd_bench_live(args) -> int:
         ego = config.LIVE_TOWN_EGO
     scenes = live_scenes(str(Path(sumocfg).resolve()), ego, ego_type, args.episodes, args.seed)
     LiveSession()._check(scenes[0])  # a bad configuration or ego: one line before any worker starts
-    import os
-
-    workers = args.workers or (None if args.executor == "ray" else (os.cpu_count() or 1))
-    cfg = BatchConfig(
-        methods=methods,
-        scenes=scenes,
-        store=args.store,
-        seed=args.seed,
-        workers=workers,
-        executor=args.executor,
-        address=args.address,
-        traces=args.traces,
-        timeout_s=args.timeout or None,
-        retry_errors=args.retry_errors,
-        split=LIVE_SPLIT,
-        log_file=None if args.verbose else log_file(args),
-        verbose=args.verbose,
-    )
+    cfg = batch_config(args, methods, scenes, LIVE_SPLIT)
     try:
         summary = run_batch(cfg, progress=not args.no_progress)
     except StoreError as exc:
