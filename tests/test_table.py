@@ -384,3 +384,15 @@ def test_rows_split_by_the_training_ranges():
     assert t.loc["inside", "episodes"] == 4 and t.loc["inside", "crash_pct"] == 25.0
     assert t.loc["outside", "episodes"] == 2 and t.loc["outside", "crash_pct"] == 100.0
     assert t.loc["outside", "goal_pct"] == 0.0 and t.loc["inside", "crash_lo"] < 25.0 < t.loc["inside", "crash_hi"]
+
+
+def test_claims_common_keeps_the_shared_scenes(uneven, capsys):
+    """claims refuses rows of different coverage as table does, and --common keeps the shared scenes."""
+    store, _ = uneven
+    assert main(["claims", "--store", str(store)]) == 2
+    assert "different scene sets" in capsys.readouterr().err
+    assert main(["claims", "--store", str(store), "--common", "--compare", "beta,alpha", "--format", "json"]) == 0
+    out, err = capsys.readouterr()
+    assert "common scenes only: the 40 scenes all 2 rows ran" in err.splitlines()[0]
+    rows = json.loads(out)
+    assert any("beta crashes less than alpha" in json.dumps(r) for r in rows)

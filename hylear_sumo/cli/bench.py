@@ -103,6 +103,11 @@ def register(sub, perf_sub, parser_class) -> None:
     )
     c.add_argument("--no-per-scenario", action="store_true", help="only the tests over all scenes")
     c.add_argument("--format", default="md", choices=("md", "csv", "json"))
+    c.add_argument(
+        "--common",
+        action="store_true",
+        help="rows that ran on different scenes: only the scenes every row ran (said on stderr first)",
+    )
     c.set_defaults(func=cmd_claims)
 
     r = sub.add_parser("replay", help="draw a stored episode from above (gif animation or png strip)")
@@ -292,7 +297,13 @@ def cmd_claims(args) -> int:
     import pandas as pd
 
     from hylear_sumo.reporting.claims import compare_crashes, paper_claims, render_findings
+    from hylear_sumo.reporting.table import common_note, common_scenes
 
+    if args.common:
+        df, left_out = common_scenes(df)
+        if df.empty:
+            raise UsageError("--common: no scene was run by every row")
+        print(f"claims: {common_note(df, left_out)}", file=sys.stderr)
     per = not args.no_per_scenario
     findings = [paper_claims(df, per_scenario=per)]
     known = set(df["method_label"]) | set(df["method"])

@@ -140,7 +140,7 @@ def check_scene_sets(df: pd.DataFrame) -> None:
         sizes = ", ".join(f"{label} {len(s)}" for label, s in sets.items())
         raise TableError(
             f"methods ran on different scene sets ({sizes} scenes); e.g. {worst} lacks {example[0]} seed {example[1]}"
-            " - finish the runs, pick a split/methods they share, or keep the shared scenes (table --common)"
+            " - finish the runs, pick a split/methods they share, or keep the shared scenes (--common)"
         )
 
 
