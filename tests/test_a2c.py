@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
-from training_helpers import bench_rows
+from training_helpers import bench_rows, children
 
 from hylear_sumo.agents.learned import RecurrentPolicyAgent
 from hylear_sumo.checkpoint import load_state, read_meta, save_checkpoint
@@ -231,18 +231,6 @@ def test_segments_continue_their_episode_and_the_lstm_starts_at_zero_each_episod
     assert np.isfinite(list(A2C(cfg).update(batch).values())).all()
 
 
-def _children(pid: int) -> list[int]:
-    out = []
-    for stat in Path("/proc").glob("[0-9]*/stat"):
-        try:
-            fields = stat.read_text().rsplit(")", 1)[1].split()
-        except OSError:
-            continue
-        if int(fields[1]) == pid:
-            out.append(int(stat.parent.name))
-    return out
-
-
 def _alive(pid: int) -> bool:
     try:
         return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
@@ -291,7 +279,7 @@ def test_kill_9_mid_training_leaves_no_worker_and_resume_goes_on(tmp_path):
     proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, start_new_session=True)
     try:
         _wait_for_updates(out, 400)  # the pool starts and an episode runs first (minutes on a loaded machine)
-        workers = _children(proc.pid)
+        workers = children(proc.pid)
         os.kill(proc.pid, signal.SIGKILL)  # the learner only: its workers must follow it
         proc.wait(timeout=30)
         deadline = time.monotonic() + 20

@@ -149,10 +149,9 @@ def build_static_layer(network: Network, route_lane_ids: tuple[str, ...], cfg: P
     )
 
 
-def box_cells(
-    layer: StaticLayer, x: float, y: float, heading: float, half_length: float, half_width: float
-) -> np.ndarray:
-    """Flat indices of the cells whose centres lie in an oriented box (grown by half a cell diagonal)."""
+def _box_window(layer: StaticLayer, x: float, y: float, heading: float, half_length: float, half_width: float):
+    """The oriented box grown by half a cell diagonal and the grid window around it: (hl, hw, cos, sin,
+    c0, c1, r0, r1), or None where the window is empty. Shared by :func:`box_cells` and its reference."""
     res = layer.resolution
     pad = res * math.sqrt(0.5)
     hl, hw = half_length + pad, half_width + pad
@@ -166,7 +165,19 @@ def box_cells(
     r0 = max(int((y - ey - oy) / res), 0)
     r1 = min(int((y + ey - oy) / res) + 1, ny)
     if c1 <= c0 or r1 <= r0:
+        return None
+    return hl, hw, c, s, c0, c1, r0, r1
+
+
+def box_cells(
+    layer: StaticLayer, x: float, y: float, heading: float, half_length: float, half_width: float
+) -> np.ndarray:
+    """Flat indices of the cells whose centres lie in an oriented box (grown by half a cell diagonal)."""
+    window = _box_window(layer, x, y, heading, half_length, half_width)
+    if window is None:
         return np.zeros(0, dtype=np.int64)
+    hl, hw, c, s, c0, c1, r0, r1 = window
+    res, (ox, oy), nx = layer.resolution, layer.origin, layer.shape[1]
     return astar_kernel.box_cells(
         float(ox), float(oy), float(res), nx, c0, c1, r0, r1, float(x), float(y), c, s, float(hl), float(hw)
     )
@@ -176,20 +187,11 @@ def box_cells_reference(
     layer: StaticLayer, x: float, y: float, heading: float, half_length: float, half_width: float
 ) -> np.ndarray:
     """:func:`box_cells` in numpy (the compiled test checks the same cells, in the same order)."""
-    res = layer.resolution
-    pad = res * math.sqrt(0.5)
-    hl, hw = half_length + pad, half_width + pad
-    c, s = math.cos(heading), math.sin(heading)
-    ex = abs(hl * c) + abs(hw * s)
-    ey = abs(hl * s) + abs(hw * c)
-    ny, nx = layer.shape
-    ox, oy = layer.origin
-    c0 = max(int((x - ex - ox) / res), 0)
-    c1 = min(int((x + ex - ox) / res) + 1, nx)
-    r0 = max(int((y - ey - oy) / res), 0)
-    r1 = min(int((y + ey - oy) / res) + 1, ny)
-    if c1 <= c0 or r1 <= r0:
+    window = _box_window(layer, x, y, heading, half_length, half_width)
+    if window is None:
         return np.zeros(0, dtype=np.int64)
+    hl, hw, c, s, c0, c1, r0, r1 = window
+    res, (ox, oy), nx = layer.resolution, layer.origin, layer.shape[1]
     cx = ox + (np.arange(c0, c1) + 0.5) * res - x
     cy = oy + (np.arange(r0, r1) + 0.5) * res - y
     fx = cx[None, :] * c + cy[:, None] * s
