@@ -202,6 +202,18 @@ LIVE_PERF_STEPS = 1000
 #: Share of persons among the actors of perf live (the others are cars).
 LIVE_PERF_PERSON_SHARE = 0.6
 
+# --- the layered observation (hylear_sumo/observation/layers.py) -------------------------------------------
+#: uint8 levels per m/s of a pedestrian's velocity component in the ``ped_forward`` / ``ped_left``
+#: channels, around LAYER_ZERO_VELOCITY (0 m/s): 40 resolves 0.025 m/s and spans +-3.2 m/s, beyond the
+#: fastest walker of any split (2.85 m/s).
+LAYER_VELOCITY_SCALE = 40.0
+LAYER_ZERO_VELOCITY = 128
+#: ``ground`` channel levels of off-road, road and sidewalk cells, and the ``route`` channel's level
+#: of the planned path; ``vehicles`` holds other vehicles at FULL and the ego's footprint at EGO.
+LAYER_GROUND_LEVELS = (0, 128, 255)
+LAYER_FULL = 255
+LAYER_EGO = 128
+
 # --- Learning (the learners' own hyperparameters are their config dataclasses in hylear_sumo/learning/)
 #: The weight of HyLEAR's imitation loss toward IS-DESPOT's action that ``train hylear`` uses unless
 #: ``--imitation`` says otherwise: the annealed mix with this term won the measured comparison of the

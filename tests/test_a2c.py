@@ -34,7 +34,15 @@ from hylear_sumo.sim.session import Session
 from hylear_sumo.training.train_a2c import worker_segment, worker_setup
 
 CLI = [sys.executable, "-m", "hylear_sumo.cli.main"]
-SMALL = A2CConfig(image_height=36, image_width=36, image_ego_row=30, features=32, pedestrian_hidden=8, lstm_hidden=16)
+SMALL = A2CConfig(
+    observation="rgb",
+    image_height=36,
+    image_width=36,
+    image_ego_row=30,
+    features=32,
+    pedestrian_hidden=8,
+    lstm_hidden=16,
+)
 
 
 def test_n_step_returns_and_advantages_match_hand_computed_values():

@@ -132,7 +132,8 @@ BAD_SETS = [
     # the observation image: the same range for every learner (one trainer refused it, the others' collectors died)
     ("image_resolution=0", "all", "image_resolution"),
     ("image_resolution=-0.8", "all", "image_resolution"),
-    ("image_ego_row=48", "all", "image_ego_row"),
+    ("image_ego_row=60", "all", "image_ego_row"),
+    ("observation=depth", "all", "observation"),
     ("image_ego_row=-1", "all", "image_ego_row"),
     ("image_height=20", "all", "image_height"),
     ("image_height=100000", "all", "image_height"),

@@ -25,6 +25,7 @@ from hylear_sumo.learning.navsac import NavSAC, NavSACConfig
 from hylear_sumo.learning.policy import load_policy
 from hylear_sumo.learning.replay import ReplayBuffer
 from hylear_sumo.observation.encoder import VECTOR_SIZE
+from hylear_sumo.observation.layers import PEDESTRIANS
 from hylear_sumo.runner.episode import run_episode
 from hylear_sumo.scenarios.scenes import Scene
 from hylear_sumo.sim.session import Session
@@ -62,8 +63,13 @@ def _random_obs(rng, cfg: NavSACConfig) -> dict:
 
 
 # --- one observation, two users --------------------------------------------------------------------------------
-def test_encoder_gives_the_env_and_the_policy_agent_identical_arrays(tmp_path):
-    cfg = NavSACConfig()
+RGB_NAVSAC = NavSACConfig(
+    observation="rgb", image_height=48, image_width=48, image_resolution=0.8, image_ego_row=42, image_ped_radius=0.8
+)
+
+
+@pytest.mark.parametrize("cfg", [NavSACConfig(), RGB_NAVSAC], ids=["layers", "rgb"])
+def test_encoder_gives_the_env_and_the_policy_agent_identical_arrays(tmp_path, cfg):
     scene = Scene("01", ped_speed=1.5, trigger=25.0)  # the pedestrian crosses in view while the ego drives
     agent = PolicyAgent(
         "navsac-p", load_policy(_policy_file(tmp_path, cfg, favour=ACCELERATE)), "astar", keep_observations=True
@@ -85,7 +91,11 @@ def test_encoder_gives_the_env_and_the_policy_agent_identical_arrays(tmp_path):
         assert np.array_equal(e["image"], p["image"]), f"image differs at decision {i}"
         assert np.array_equal(e["vector"], p["vector"]), f"vector differs at decision {i}"
     # the pictures are not trivial: the pedestrian shows in some, the reward and speed change
-    assert any((o["image"] == (255, 0, 0)).all(axis=-1).any() for o in seen)
+    if cfg.image.layers:
+        assert any(o["image"][..., PEDESTRIANS].any() for o in seen)
+        assert not any(o["vector"][2:].any() for o in seen)  # no previous action
+    else:
+        assert any((o["image"] == (255, 0, 0)).all(axis=-1).any() for o in seen)
     assert len({float(o["vector"][0]) for o in seen}) > 3 and seen[-1]["vector"][1] > 0.5
 
 
@@ -157,6 +167,7 @@ class SignalTask(gym.Env):
 def test_a_short_training_run_learns_a_task_whose_answer_is_known(tmp_path):
     uniform = (1 / 3, 1 / 3, 1 / 3)
     cfg = NavSACConfig(
+        observation="rgb",  # the task's picture is red or grey
         image_height=36,
         image_width=36,
         image_ego_row=30,

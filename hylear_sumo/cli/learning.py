@@ -49,7 +49,11 @@ def register_train(tr_sub, parser_class) -> None:
         t.add_argument("--max-steps", type=integer(1, MAX_COUNT), help="also stop after this many env steps")
         t.add_argument("--eval-every", type=positive_number, default=10.0, help="minutes between validations")
         t.add_argument(
-            "--eval-per-scenario", type=integer(1, 552), default=6, help="validation scenes per scenario (default 6)"
+            "--eval-per-scenario",
+            type=integer(1, 552),
+            default=12,
+            help="validation scenes per scenario, stratified over the speed x trigger grid (default 12: 108 "
+            "episodes, enough to tell checkpoints apart)",
         )
         t.add_argument("--checkpoint-every", type=positive_number, default=3.0, help="minutes between checkpoints")
         t.add_argument(
@@ -141,6 +145,11 @@ def register(sub, perf_sub, parser_class) -> None:
     p.add_argument("--json", action="store_true")
     p.add_argument("--repeats", type=integer(10, 100_000), default=200, help="timed updates (decisions x10)")
     p.add_argument("--checkpoint", type=input_file, help="time this policy's decisions (default: the shipped one)")
+    p.add_argument(
+        "--observations",
+        action="store_true",
+        help="compare the layered and the RGB observation: update, decision and drawing, side by side",
+    )
     add_log_options(p)
     p.set_defaults(func=cmd_perf_learner)
     h = perf_sub.add_parser("hyleap", help="µs per new node of HyLEAP's learned bounds beside IS-DESPOT's defaults")
@@ -332,8 +341,15 @@ def cmd_perf_hyleap(args) -> int:
 
 
 def cmd_perf_learner(args) -> int:
-    from hylear_sumo.perf.learner import format_learner, measure_learner
+    from hylear_sumo.perf.learner import compare_observations, format_learner, format_observations, measure_learner
 
+    if args.observations:
+        from hylear_sumo.cli.common import sumo_messages
+
+        with sumo_messages(args):
+            result = compare_observations(repeats=args.repeats)
+        print(json.dumps(result) if args.json else format_observations(result))
+        return 0
     result = measure_learner(repeats=args.repeats, checkpoint=args.checkpoint)
     print(json.dumps(result) if args.json else format_learner(result))
     return 0

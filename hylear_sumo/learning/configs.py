@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from hylear_sumo import config
 from hylear_sumo.actions import N_ACTIONS
 from hylear_sumo.learning.hyperparameters import Hyperparameters, Range
-from hylear_sumo.observation.image import LEARNER_IMAGE, ImageSpec
+from hylear_sumo.observation.image import LAYERED_IMAGE, LEARNER_IMAGE, ImageSpec
 
 IMAGE_RANGES = {
     "image_height": Range(36, config.MAX_IMAGE_PX),  # 36: the least the CNN's three convolutions take
@@ -20,36 +20,57 @@ IMAGE_RANGES = {
     "image_ego_row": Range(0, config.MAX_IMAGE_PX - 1),
     "image_ped_radius": Range(0.0, 10.0),
 }
+IMAGE_CHOICES = {"observation": ("layers", "rgb")}
 
 
 @dataclass(frozen=True)
 class ImageConfig(Hyperparameters):
     """The observation image, the first fields of every learner's config, as an :class:`ImageSpec`;
-    its ranges (:data:`IMAGE_RANGES`) hold for every learner alike."""
+    its ranges (:data:`IMAGE_RANGES`) hold for every learner alike.
 
-    image_height: int = LEARNER_IMAGE.height
-    """Observation image height, px (the learners' 48 x 48 crop at 0.8 m/px)."""
-    image_width: int = LEARNER_IMAGE.width
+    The defaults are the layered image (issue 21, :data:`LAYERED_IMAGE`). A config written before it
+    (a checkpoint or JSON file that gives the image's size but no ``observation``) is the RGB picture:
+    :meth:`from_dict` reads it so, and the shipped weights of that time load as they were trained."""
+
+    RANGES = IMAGE_RANGES
+    CHOICES = IMAGE_CHOICES
+
+    observation: str = "layers"
+    """``layers``: one quantity per channel (observation/layers.py: ground, route, vehicles, pedestrians
+    and their velocity, unseen cells) and no previous action in the vector; ``rgb``: the RGB picture of
+    benchmark.md section 7 with the previous action."""
+    image_height: int = LAYERED_IMAGE.height
+    """Observation image height, px (the layered 60 x 40 crop at 1.0 m/px; RGB weights: 48 x 48 at 0.8)."""
+    image_width: int = LAYERED_IMAGE.width
     """Observation image width, px."""
-    image_resolution: float = LEARNER_IMAGE.resolution
+    image_resolution: float = LAYERED_IMAGE.resolution
     """Metres per pixel of the observation image."""
-    image_ego_row: int = LEARNER_IMAGE.ego_row
+    image_ego_row: int = LAYERED_IMAGE.ego_row
     """Image row of the ego's centre (rows above it show the road ahead)."""
-    image_ped_radius: float = LEARNER_IMAGE.ped_draw_radius
+    image_ped_radius: float = LAYERED_IMAGE.ped_draw_radius
     """Smallest radius a pedestrian is drawn with, m."""
 
     def check_more(self) -> None:
         if self.image_ego_row >= self.image_height:
             self.refuse("image_ego_row", f"must be below image_height={self.image_height}")
 
+    @classmethod
+    def from_dict(cls, data: dict):
+        if isinstance(data, dict) and "image_height" in data and "observation" not in data:
+            data = {**data, "observation": "rgb"}  # written before the layered image existed
+        return super().from_dict(data)
+
     @property
     def image(self) -> ImageSpec:
+        layers = self.observation == "layers"
         return ImageSpec(
             height=self.image_height,
             width=self.image_width,
             resolution=self.image_resolution,
             ego_row=self.image_ego_row,
             ped_draw_radius=self.image_ped_radius,
+            planned_length=(LAYERED_IMAGE if layers else LEARNER_IMAGE).planned_length,
+            layers=layers,
         )
 
 
@@ -71,6 +92,9 @@ class NavSACConfig(ImageConfig):
     """Adam step size of log α."""
     alpha_init: float = 1e-3
     """Initial entropy weight (of the order of the per-step reward, not 1)."""
+    alpha_min: float = 1e-4
+    """Floor of the entropy weight (0: none): without one α of the shipped HyLEAR fell to about 1e-6 by
+    50k steps and the entropy term was off for the rest of the run (issue 21)."""
     target_entropy_fraction: float = 0.3
     """Target entropy as a fraction of the uniform policy's ln 3."""
     tau: float = 0.005
@@ -105,6 +129,7 @@ class NavSACConfig(ImageConfig):
         "learning_rate": Range(0.0, 1.0, lo_open=True),
         "alpha_learning_rate": Range(0.0, 1.0),
         "alpha_init": Range(0.0, 100.0, lo_open=True),
+        "alpha_min": Range(0.0, 100.0),
         "target_entropy_fraction": Range(0.0, 1.0),
         "tau": Range(0.0, 1.0, lo_open=True),
         "buffer_size": Range(1, config.MAX_REPLAY_DECISIONS),
@@ -277,7 +302,7 @@ class HyLEAPConfig(ImageConfig):
         "collectors": Range(1, config.MAX_COLLECTORS),
         "threads": Range(1, config.MAX_TORCH_THREADS),
     }
-    CHOICES = {"rollout_leaf": ("profiles", "value")}
+    CHOICES = {**IMAGE_CHOICES, "rollout_leaf": ("profiles", "value")}
 
     @property
     def decision_period(self) -> int:

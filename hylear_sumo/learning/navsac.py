@@ -140,6 +140,9 @@ class NavSAC:
         self.alpha_optimizer.zero_grad(set_to_none=True)
         alpha_loss.backward()
         self.alpha_optimizer.step()
+        if cfg.alpha_min > 0.0:  # a floor keeps the entropy term alive (it fell to 1e-6 without one)
+            with torch.no_grad():
+                self.log_alpha.clamp_(min=math.log(cfg.alpha_min))
 
         # the slow V target
         with torch.no_grad():

@@ -33,6 +33,7 @@ from hylear_sumo.observation.image import (
     Predictor,
     constant_velocity_prediction,
 )
+from hylear_sumo.observation.layers import LayerRenderer
 from hylear_sumo.sim.network import RoadMap
 from hylear_sumo.sim.world import WorldState
 
@@ -62,8 +63,15 @@ class ObservationSpec:
 
     parts: tuple[str, ...] = OBSERVATION_PARTS
     image: ImageSpec = OBSERVATION_IMAGE
+    #: Whether the vector shows the previous action (one-hot): None = as the image's kind says, yes for
+    #: the RGB picture, no for the layered image (a policy that sees its own last brake can hold it for
+    #: ever: docs/learning.md, "The layered observation"). Its entries stay, at zero, so that every
+    #: network reads the same vector size.
+    previous_action: bool | None = None
 
     def __post_init__(self) -> None:
+        if self.previous_action is None:
+            object.__setattr__(self, "previous_action", not self.image.layers)
         parts = (self.parts,) if isinstance(self.parts, str) else tuple(self.parts)
         allowed = OBSERVATION_PARTS + EXTRA_PARTS
         bad = [p for p in parts if p not in allowed]
@@ -116,7 +124,7 @@ class ObservationEncoder:
         vec = np.zeros(VECTOR_SIZE, dtype=np.float32)
         vec[0] = np.clip(self.last_reward, VECTOR_LOW[0], VECTOR_HIGH[0])
         vec[1] = min(max(self._state.ego.speed / config.SPEED_LIMIT, 0.0), 1.0)
-        if self.previous_action is not None:
+        if self.previous_action is not None and self.spec.previous_action:
             vec[2 + self.previous_action] = 1.0
         return vec
 
@@ -147,6 +155,8 @@ class ObservationEncoder:
         state = self._state
         e = state.ego
         actors = state.actors
+        if image.layers:
+            return self.renderer(image).draw((e.x, e.y, e.heading), actors=actors, planned=self._planned)
         peds = np.flatnonzero(actors.pedestrians)
         past = [np.asarray(self._ped_hist[actors.ids[i]]) for i in peds]
         seen = actors.subset(actors.pedestrians)
@@ -175,7 +185,8 @@ class ObservationEncoder:
         key = hash((id(self._road_map), image))
         hit = self._renderers.get(key)
         if hit is None or hit[0] is not self._road_map:
-            hit = (self._road_map, BirdsEyeRenderer(self._road_map, image))
+            kind = LayerRenderer if image.layers else BirdsEyeRenderer
+            hit = (self._road_map, kind(self._road_map, image))
             self._renderers[key] = hit
         return hit[1]
 

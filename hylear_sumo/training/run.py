@@ -51,8 +51,8 @@ class RunConfig:
     """Seed of the networks, the replay sampling, the behaviour and the scene draws."""
     eval_every_s: float = 600.0
     """Seconds of training between validations (and one at the end)."""
-    eval_per_scenario: int = 4
-    """Validation scenes per scenario (an even stride through the validation split)."""
+    eval_per_scenario: int = 12
+    """Validation scenes per scenario (stratified over the validation grid: `validation_scenes`)."""
     checkpoint_every_s: float = 180.0
     """Seconds between resumable checkpoints: what a kill can lose at most."""
     log_every_s: float = 30.0
@@ -75,16 +75,28 @@ DEFAULT_RUN = RunConfig()
 
 
 def validation_scenes(per_scenario: int, split: str = "validation", seed: int = 0) -> list[Scene]:
-    """``per_scenario`` scenes of each scenario of ``split``, drawn once with a fixed seed: the same list
-    every run, spread over the whole speed x trigger grid."""
+    """``per_scenario`` scenes of each scenario of ``split``, stratified over its speed x trigger grid (a
+    Latin-hypercube draw, fixed by ``seed``): the pedestrian speeds taken in turn, each scene's trigger
+    from its own equal share of the trigger range, so that a small validation still spans both
+    dimensions (a plain random draw of 6 left whole speed bands out). The same list every run."""
     out = []
     by_scenario: dict[str, list[Scene]] = {}
     for s in split_scenes(split):
         by_scenario.setdefault(s.scenario, []).append(s)
     rng = np.random.default_rng(seed)
     for _, scenes in sorted(by_scenario.items()):
-        pick = rng.choice(len(scenes), size=min(per_scenario, len(scenes)), replace=False)
-        out.extend(scenes[i] for i in sorted(pick))
+        n = min(per_scenario, len(scenes))
+        speeds = sorted({s.ped_speed for s in scenes})
+        lo, hi = min(s.trigger for s in scenes), max(s.trigger for s in scenes)
+        speed_of = np.concatenate([rng.permutation(len(speeds)) for _ in range(-(-n // len(speeds)))])[:n]
+        stratum = rng.permutation(n)
+        left = list(scenes)
+        for i in range(n):
+            want = lo + (stratum[i] + 0.5) / n * (hi - lo)
+            same = [s for s in left if s.ped_speed == speeds[speed_of[i]]] or left
+            pick = min(same, key=lambda s: (abs(s.trigger - want), s.trigger))
+            left.remove(pick)
+            out.append(pick)
     return out
 
 

@@ -1,0 +1,138 @@
+"""The layered observation image (issue 21): what the speed decision needs, one quantity per channel.
+
+The RGB picture of section 7 shows a pedestrian as 2-5 red pixels and its speed only as the length of
+a predicted-path line; it says nothing of what the driver cannot see. A learner had to read all that
+out of colours. Here each channel holds one quantity, drawn on the same heading-up grid as the picture
+(:class:`~hylear_sumo.observation.image.BirdsEyeRenderer`), uint8 (h, w, 7):
+
+``ground``       off-road, road, sidewalk cells at ``config.LAYER_GROUND_LEVELS``;
+``route``        the planned path ahead (``spec.planned_length`` metres), at ``LAYER_FULL``;
+``vehicles``     other vehicles' footprints at ``LAYER_FULL``, the ego's at ``LAYER_EGO``;
+``pedestrians``  each visible pedestrian's disc (at least ``spec.ped_draw_radius``) at ``LAYER_FULL``;
+``ped_forward``  on each disc, the pedestrian's velocity along the ego's heading, and
+``ped_left``     to the ego's left, each ``LAYER_ZERO_VELOCITY + LAYER_VELOCITY_SCALE · v`` (m/s), clipped
+                 to 0..255; ``LAYER_ZERO_VELOCITY`` (0 m/s) everywhere else;
+``unseen``       ``LAYER_FULL`` where the driver cannot see the cell's centre: beyond the visibility range
+                 from the driver's eye, or behind (or inside) a vehicle — the sight-line test the
+                 simulation uses for pedestrians (``sim.safety.pedestrian_visibility``).
+
+Velocities are the pedestrians' own (over the ground), in the ego's frame: a standing walker reads 0
+whatever the ego does; the ego's speed is in the vector part.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from hylear_sumo import config
+from hylear_sumo.geometry import Polyline, segments_hit_boxes
+from hylear_sumo.observation.image import LAYER_NAMES, BirdsEyeRenderer, ImageSpec
+from hylear_sumo.sim.network import OFFROAD, ROAD, SIDEWALK, RoadMap
+from hylear_sumo.sim.safety import driver_eye, vehicle_boxes
+from hylear_sumo.sim.world import Actors
+
+GROUND, ROUTE, VEHICLES, PEDESTRIANS, PED_FORWARD, PED_LEFT, UNSEEN = range(len(LAYER_NAMES))
+
+#: ``ground`` level by road-raster class.
+GROUND_LEVELS = np.zeros(256, dtype=np.uint8)
+for _cls, _level in zip((OFFROAD, ROAD, SIDEWALK), config.LAYER_GROUND_LEVELS, strict=True):
+    GROUND_LEVELS[_cls] = _level
+
+
+def velocity_level(v: np.ndarray | float) -> np.ndarray:
+    """The uint8 level that encodes a velocity component ``v`` (m/s)."""
+    level = np.rint(config.LAYER_ZERO_VELOCITY + config.LAYER_VELOCITY_SCALE * np.asarray(v, dtype=float))
+    return np.clip(level, 0, 255).astype(np.uint8)
+
+
+def level_velocity(level: np.ndarray | int) -> np.ndarray:
+    """The velocity component (m/s) a level encodes: the inverse of :func:`velocity_level`."""
+    return (np.asarray(level, dtype=float) - config.LAYER_ZERO_VELOCITY) / config.LAYER_VELOCITY_SCALE
+
+
+class LayerRenderer(BirdsEyeRenderer):
+    """Draws layered crops of one layout's road raster (``spec.layers`` must be set)."""
+
+    def __init__(self, road_map: RoadMap, spec: ImageSpec) -> None:
+        if not spec.layers:
+            raise ValueError("LayerRenderer draws layered images: spec.layers must be True")
+        super().__init__(road_map, spec)
+        classes = np.pad(road_map.classes, 1, constant_values=OFFROAD)
+        self._colours = GROUND_LEVELS[classes].reshape(-1)  # ground() now returns (h, w) levels
+        self._fwd_flat = self._fwd.reshape(-1)
+        self._left_flat = self._left.reshape(-1)
+
+    def draw(
+        self,
+        ego: tuple[float, float, float],
+        actors: Actors | None = None,
+        planned: Polyline | None = None,
+    ) -> np.ndarray:
+        """One layered frame, (h, w, 7) uint8. ``actors``: what the agent observes."""
+        x, y, h = ego
+        sp = self.spec
+        img = np.zeros(sp.shape, dtype=np.uint8)
+        img[..., GROUND] = self.ground(x, y, h)
+        img[..., PED_FORWARD] = config.LAYER_ZERO_VELOCITY
+        img[..., PED_LEFT] = config.LAYER_ZERO_VELOCITY
+        if planned is not None:
+            s0, _ = planned.project(x, y)
+            s = np.arange(s0, min(s0 + sp.planned_length, planned.length) + 1e-9, sp.resolution * sp.path_spacing)
+            if s.size:
+                px, py, _ = planned.poses(s)
+                f, l_ = self._to_ego(ego, np.column_stack([px, py]))
+                row, col = self._pixels(f, l_)
+                img[row, col, ROUTE] = config.LAYER_FULL
+        vehicles = img[..., VEHICLES]
+        if actors is not None and len(actors):
+            for i in np.flatnonzero(actors.vehicles):
+                self._draw_box(
+                    vehicles, ego, actors.xy[i], actors.heading[i], actors.length[i], actors.width[i], config.LAYER_FULL
+                )
+            c, s_ = math.cos(h), math.sin(h)
+            radius = max(sp.ped_draw_radius, config.PEDESTRIAN_RADIUS)
+            for i in np.flatnonzero(actors.pedestrians):
+                hit = self._disc(ego, actors.xy[i], radius)
+                if hit is None:
+                    continue
+                win, mask = hit
+                vx, vy = actors.velocity[i]
+                img[win + (PEDESTRIANS,)][mask] = config.LAYER_FULL
+                img[win + (PED_FORWARD,)][mask] = velocity_level(vx * c + vy * s_)
+                img[win + (PED_LEFT,)][mask] = velocity_level(-vx * s_ + vy * c)
+        self._draw_box(vehicles, ego, (x, y), h, config.EGO_LENGTH, config.EGO_WIDTH, config.LAYER_EGO)
+        img[..., UNSEEN] = self.unseen(ego, actors)
+        return img
+
+    def unseen(self, ego: tuple[float, float, float], actors: Actors | None) -> np.ndarray:
+        """(h, w) uint8: ``LAYER_FULL`` where the driver's line of sight to the cell's centre is out of
+        range or crosses a vehicle."""
+        x, y, h = ego
+        ex, ey = driver_eye(x, y, h)
+        c, s = math.cos(h), math.sin(h)
+        wx = x + self._fwd_flat * c - self._left_flat * s
+        wy = y + self._fwd_flat * s + self._left_flat * c
+        hidden = np.hypot(wx - ex, wy - ey) > config.VISIBILITY_RANGE
+        if actors is not None and actors.vehicles.any():
+            boxes = vehicle_boxes(actors)
+            reach = config.VISIBILITY_RANGE + 0.5 * np.hypot(boxes[:, 3], boxes[:, 4])
+            boxes = boxes[np.hypot(boxes[:, 0] - ex, boxes[:, 1] - ey) <= reach]
+            look = np.flatnonzero(~hidden)
+            if boxes.shape[0] and look.size:
+                targets = np.column_stack([wx[look], wy[look]])
+                eye = np.broadcast_to(np.array([ex, ey]), targets.shape)
+                hidden[look[segments_hit_boxes(eye, targets, boxes)]] = True
+        out = np.zeros(hidden.shape, dtype=np.uint8)
+        out[hidden] = config.LAYER_FULL
+        return out.reshape(self.spec.height, self.spec.width)
+
+    def _disc(self, ego, centre, radius: float):
+        """The window and mask of the pixels within ``radius`` of world point ``centre``, or None."""
+        f, l_ = self._to_ego(ego, np.asarray(centre, dtype=float))
+        win = self._window(float(f), float(l_), radius)
+        if win is None:
+            return None
+        mask = (self._fwd[win] - f) ** 2 + (self._left[win] - l_) ** 2 <= radius * radius
+        return (win, mask) if mask.any() else None
