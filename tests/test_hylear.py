@@ -79,6 +79,43 @@ def test_the_collector_plans_once_per_step_and_the_teacher_uses_that_plan():
     assert np.mean(ep.action == ep.label) > 0.6
 
 
+def test_the_labels_are_what_the_every_step_is_despot_decides_at_those_states():
+    """Issue 21 item 2: the teacher decides every 5 steps, but at each decision state its label is the
+    action the ``is-despot`` row's agent (deciding every step) takes in that state, given the actions the
+    ego executed: an every-step IS-DESPOT fed the same observations, plans and executed actions agrees
+    at every decision."""
+    from hylear_sumo.agents.despot import make_is_despot
+
+    cfg = NavSACConfig()
+    hcfg = HyLEARConfig(mix=MixSchedule(start=0.5, floor=0.5))  # half the executed actions the learner's
+    collector = InterposedCollector(cfg, hcfg, seed=3)
+    every_step = make_is_despot("lane", **hcfg.despot_options)
+    every_step.paths = collector.given
+    assert every_step.options["period"] == 1 and collector.teacher.options["period"] == cfg.decision_period
+    shadow: dict[int, int] = {}
+    teacher_reset, teacher_act, acted = collector.teacher.reset, collector.teacher.act, collector.feed.acted
+
+    def reset(ctx):
+        teacher_reset(ctx)
+        every_step.reset(ctx)
+
+    def act(ob):
+        shadow[ob.step] = int(every_step.act(ob).action)
+        return teacher_act(ob)
+
+    def executed(action):
+        every_step.executed(action)
+        acted(action)
+
+    collector.teacher.reset, collector.teacher.act, collector.feed.acted = reset, act, executed
+    ep = collector.episode(Scene("07", ped_speed=1.5, trigger=25.0), 0)
+    labels = [shadow[t] for t in range(0, ep.env_steps, cfg.decision_period)]
+    assert len(labels) == len(ep.label) > 20
+    assert labels == ep.label.tolist()
+    assert (ep.action != ep.label).any()  # the learner's actions did drive some of it
+    assert len(set(labels)) > 1
+
+
 def _alive(pid: int) -> bool:
     try:
         os.kill(pid, 0)

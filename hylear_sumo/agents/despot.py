@@ -193,6 +193,12 @@ class DespotAgent:
     def act(self, observation: WorldState) -> Decision:
         return self.decide(observation, self.paths.plan(observation))
 
+    def executed(self, action: int) -> None:
+        """The action the ego executed after this agent's last decision, where it was not this agent's
+        own (HyLEAR's collector mixes the learner's actions in): the next search's model starts from it
+        as its previous action, as the ``is-despot`` row's does from the action it executed itself."""
+        self._last_action = int(action)
+
     def decide_next_step(self) -> None:
         """Search at the next step whatever the decision period (``perf`` times every recorded state)."""
         self._last_decision_step = -(10**9)

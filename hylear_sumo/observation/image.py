@@ -85,15 +85,16 @@ LAYER_NAMES = ("ground", "route", "vehicles", "pedestrians", "ped_forward", "ped
 
 #: The observation image of section 7: 84 x 84 px at 0.5 m/px (42 m square, 36 m ahead, 6 m behind).
 OBSERVATION_IMAGE = ImageSpec()
-#: The learners' image (NavSAC and the methods built on it): 48 x 48 px at 0.8 m/px, the ego's centre at
-#: row 42 (33.6 m ahead: more than the 19.3 m braking distance at the limit plus 2 s of a walker), and
-#: pedestrians drawn at least 0.8 m in radius so that each covers whole pixels. The small image keeps a
-#: CNN update near 50 ms on one core (shared/spec/cpu-learning.md).
+#: The learners' RGB image (the weights trained before issue 21's layered image): 48 x 48 px at 0.8 m/px,
+#: the ego's centre at row 42 (33.6 m ahead: more than the 19.3 m braking distance at the limit plus 2 s
+#: of a walker), and pedestrians drawn at least 0.8 m in radius so that each covers whole pixels. The
+#: small image keeps a CNN update near 50 ms on one core (shared/spec/cpu-learning.md).
 LEARNER_IMAGE = ImageSpec(height=48, width=48, resolution=0.8, ego_row=42, ped_draw_radius=0.8)
 #: The learners' layered image (issue 21): 60 x 40 px at 1.0 m/px, the ego's centre at row 55, so the view
 #: reaches 55 m ahead (beyond the driver's 50 m visibility range and the 47 m at which IS-DESPOT was seen
-#: to brake) and 20 m to each side, with as many pixels as the 48 x 48 image (the same CNN cost per
-#: channel-free layer). Pedestrians are discs of at least 1 m radius, with their velocity in two channels.
+#: to brake) and 20 m to each side in 2,400 pixels (the 48 x 48 image has 2,304); seven channels make the
+#: first convolution dearer (docs/learning.md, "The layered observation", measures an update). Pedestrians
+#: are discs of at least 1 m radius, with their velocity in two channels.
 LAYERED_IMAGE = ImageSpec(
     height=60, width=40, resolution=1.0, ego_row=55, ped_draw_radius=1.0, planned_length=60.0, layers=True
 )

@@ -157,6 +157,7 @@ class InterposedCollector:
                 obs = self.feed.encoder.encode()
                 obs_seen.append(obs)
                 action = choose_action(self.hcfg.mix, label, self._pi(obs), env_steps_so_far + step, self.rng)
+                self.teacher.executed(action)  # its next label starts from what the ego did, not its own label
                 actions.append(action)
                 labels.append(label)
             self.feed.acted(action)
