@@ -94,9 +94,11 @@ SPLITS = ("train", "validation", "test", "quick")
 # --- the results store and the executors (docs/results-store.md, docs/cluster.md) ------------------------
 #: How long a writer of the results store waits for another writer's lock before it gives up (s).
 STORE_BUSY_TIMEOUT_S = 60.0
-#: How long ``bench --executor ray --address X`` tries to reach the cluster before it gives up (s):
-#: a TCP connection to the address first, then Ray's own start-up, each within this time.
+#: How long ``bench`` / ``train --executor ray --address X`` tries to reach the cluster before it gives
+#: up (s): a TCP connection to the address first, then Ray's own start-up, each within this time.
 RAY_CONNECT_TIMEOUT_S = 10.0
+#: CPUs each Ray actor reserves (a batch worker, a trainer's collector): an episode is single-threaded.
+RAY_WORKER_CPUS = 1
 #: A batch episode's default wall-clock limit (``bench --timeout``): its worker is killed and replaced
 #: after this long and the episode stored as an error (s; 0 on the command line = none).
 EPISODE_TIMEOUT_S = 600.0

@@ -254,6 +254,11 @@ CASES = [
     ("train hylear --collectors 0", "--collectors"),
     ("train hylear --floor 2", "--floor"),
     ("train hylear --imitation nan", "--imitation"),
+    # train: the collectors' executor (issue 21 item 6)
+    ("train hylear --address 127.0.0.1:1", "goes with --executor ray"),
+    ("train a2c-cadrl-p --address auto", "goes with --executor ray"),
+    ("train hyleap --executor slurm", "--executor"),
+    ("train navsac-p --executor ray", "unrecognized arguments: --executor"),
     # table and replay: files (item 3), numbers
     ("table --store DIR/missing.sqlite", "no such file"),
     ("table --store FOREIGN", "not a hylear-sumo results store"),
@@ -498,6 +503,77 @@ def test_an_unreachable_ray_cluster_fails_fast_and_records_no_run(files, capsys,
     assert code == 2 and len(err) == 1 and f"cannot reach the Ray cluster at {address}" in err[0], err
     assert took < 30
     assert sqlite3.connect(path).execute("SELECT COUNT(*), COUNT(finished_at) FROM runs").fetchone() == (1, 1)
+
+
+@pytest.mark.parametrize(
+    ("where", "message"),
+    [("NOWHERE", "cannot reach the Ray cluster at NOWHERE"), ("ray://head:port", "bad Ray address 'ray://head:port'")],
+)
+def test_a_training_whose_ray_cluster_cannot_be_reached_stops_before_its_run_folder(where, message, tmp_path):
+    pytest.importorskip("ray")
+    out = tmp_path / "run"
+    env = {**os.environ, "XDG_STATE_HOME": str(tmp_path / "state")}
+    env.pop("RAY_ADDRESS", None)
+    with socket_listening_nowhere() as address:
+        where, message = where.replace("NOWHERE", address), message.replace("NOWHERE", address)
+        argv = [*CLI, "train", "hylear", "--executor", "ray", "--address", where, "--out", str(out), "--no-progress"]
+        done = subprocess.run(argv, capture_output=True, text=True, timeout=120, env=env)
+    lines = done.stderr.strip().splitlines()
+    assert done.returncode == 2 and len(lines) == 1, done.stderr
+    assert lines[0].startswith("hylear-sumo: error: ") and message in lines[0] and "Traceback" not in done.stderr
+    assert not out.exists()  # refused before the run folder was made
+
+
+def test_collectors_on_ray_without_ray_say_what_to_install(monkeypatch, capsys, tmp_path):
+    from hylear_sumo.parallel import ExecutorError, RayPool
+
+    monkeypatch.setitem(sys.modules, "ray", None)  # import ray fails as where it is not installed
+    monkeypatch.setenv("XDG_STATE_HOME", str(tmp_path / "state"))
+    out = tmp_path / "run"
+    assert main(["train", "a2c-cadrl-p", "--executor", "ray", "--out", str(out), "--no-progress"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["hylear-sumo: error: --executor ray needs Ray: pip install 'hylear-sumo[ray]'"]
+    assert not out.exists()
+    with pytest.raises(ExecutorError, match=r"needs Ray: pip install 'hylear-sumo\[ray\]'"):
+        RayPool(1, dict)
+
+
+@pytest.mark.parametrize(
+    ("method", "module", "function", "failure", "line"),
+    [
+        (
+            "hylear",
+            "train_hylear",
+            "train_hylear",
+            "a HyLEAR collector failed: WorkerDied: the Ray actor died during the job (x) (see the SUMO log)",
+            "train hylear: a HyLEAR collector failed: WorkerDied: the Ray actor died during the job (x)",
+        ),
+        (
+            "hyleap",
+            "train_hyleap",
+            "train_hyleap",
+            "Timeout: no\nresult",
+            "train hyleap: a collector failed: Timeout: no result",
+        ),
+    ],
+)
+def test_a_failed_collector_ends_a_training_with_one_line(
+    method, module, function, failure, line, monkeypatch, capsys, tmp_path
+):
+    import importlib
+
+    from hylear_sumo.parallel import WorkerFailed
+
+    def fail(*args, **kwargs):
+        assert kwargs["executor"] == "local" and kwargs["address"] is None
+        raise WorkerFailed(failure)
+
+    monkeypatch.setattr(importlib.import_module(f"hylear_sumo.training.{module}"), function, fail)
+    monkeypatch.setenv("XDG_STATE_HOME", str(tmp_path / "state"))
+    assert main(["train", method, "--out", str(tmp_path / "run"), "--no-progress"]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"hylear-sumo: error: {line}"), err
+    assert err[0].endswith("; no checkpoint was written yet")
 
 
 class socket_listening_nowhere:

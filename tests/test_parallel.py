@@ -119,3 +119,14 @@ def test_no_worker_outlives_a_killed_parent():
             os.killpg(proc.pid, signal.SIGKILL)
         except ProcessLookupError:
             pass
+
+
+def test_a_trainer_chooses_its_pool_by_executor_name():
+    from hylear_sumo.parallel import make_pool
+
+    with make_pool("local", 1, jobs.Counter, ("t",)) as p:
+        assert isinstance(p, ProcessPool) and p.submit(jobs.echo, 3).result()["job"] == 3
+    with pytest.raises(ValueError, match="unknown executor 'slurm': choose local or ray"):
+        make_pool("slurm", 1, jobs.Counter, ("t",))
+    with pytest.raises(ValueError, match="goes with the ray executor"):
+        make_pool("local", 1, jobs.Counter, ("t",), address="auto")

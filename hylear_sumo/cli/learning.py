@@ -30,6 +30,10 @@ ALGORITHM = {"navsac-p": "navsac", "hylear": "navsac", "a2c-cadrl-p": "a2c", "hy
 CONFIG_NAME = {"navsac": "NavSACConfig", "a2c": "A2CConfig", "hyleap": "HyLEAPConfig"}
 MAX_COUNT = 10**12
 MAX_COLLECTORS = 64
+#: the trained methods whose episodes collectors drive (they can run on a Ray cluster: --executor ray)
+COLLECTED = ("hylear", "a2c-cadrl-p", "hyleap")
+#: Exit code of a run that stopped because a collector failed (bad input is 2, a signal 128 + its number).
+EXIT_COLLECTOR_FAILED = 1
 
 
 def register_train(tr_sub, parser_class) -> None:
@@ -83,6 +87,15 @@ def register_train(tr_sub, parser_class) -> None:
             )
             t.add_argument("--brake-fraction", type=unit_number, help="least share of brake labels per batch")
             t.add_argument("--collectors", type=integer(1, MAX_COLLECTORS), default=1, help="collector processes")
+        if method in COLLECTED:
+            t.add_argument(
+                "--executor",
+                choices=("local", "ray"),
+                default="local",
+                help="where the collectors run: local processes (default) or Ray actors, one CPU each, on a Ray "
+                "cluster (docs/cluster.md)",
+            )
+            t.add_argument("--address", help="Ray cluster address (default: $RAY_ADDRESS, else a local Ray)")
         add_log_options(t)
         t.set_defaults(func=cmd_train_learner, method=method)
 
@@ -214,6 +227,9 @@ def cmd_train_learner(args) -> int:
     from hylear_sumo.training.run import RunConfig
 
     cls = config_class(args.method)
+    executor, address = getattr(args, "executor", "local"), getattr(args, "address", None)
+    if address is not None and executor != "ray":
+        raise UsageError("--address names a Ray cluster: it goes with --executor ray")
     out = args.out or Path("runs") / f"{args.method}-s{args.seed}"
     if out.exists() and not out.is_dir():
         raise UsageError(f"--out {out}: exists and is not a folder")
@@ -249,9 +265,12 @@ def cmd_train_learner(args) -> int:
         seed = args.seed
         if (out / "last.pt").exists():
             raise UsageError(f"{out} already holds a run: pass --resume, or choose another --out")
+    owns_ray = _join_ray(args) if executor == "ray" else False  # before the run folder: a bad address leaves none
+    if not args.resume:
         try:
             out.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
+            _leave_ray(owns_ray)
             raise UsageError(f"--out {out}: cannot create it ({exc.strerror})") from None
     run = RunConfig(
         method=args.method,
@@ -265,27 +284,39 @@ def cmd_train_learner(args) -> int:
     )
     best = out / "best.pt"
     best_before = best.stat().st_mtime_ns if best.exists() else None
+    from hylear_sumo.parallel import WorkerFailed
+
+    pools = {"executor": executor, "address": address}  # the collectors' pool (the trainers that have them)
     stop = _Stop()
     try:
         with sumo_messages(args):
             if args.method == "hylear":
                 from hylear_sumo.training.train_hylear import train_hylear
 
-                result = train_hylear(out, run, cfg, h, resume=args.resume, progress=not args.no_progress)
+                result = train_hylear(out, run, cfg, h, resume=args.resume, progress=not args.no_progress, **pools)
             elif args.method == "a2c-cadrl-p":
                 from hylear_sumo.training.train_a2c import train_a2c
 
-                result = train_a2c(out, run, cfg, resume=args.resume, progress=not args.no_progress)
+                result = train_a2c(out, run, cfg, resume=args.resume, progress=not args.no_progress, **pools)
             elif args.method == "hyleap":
                 from hylear_sumo.training.train_hyleap import train_hyleap
 
-                result = train_hyleap(out, run, cfg, resume=args.resume, progress=not args.no_progress)
+                result = train_hyleap(out, run, cfg, resume=args.resume, progress=not args.no_progress, **pools)
             else:
                 from hylear_sumo.training.train_navsac import train_navsac
 
                 result = train_navsac(out, run, cfg, resume=args.resume, progress=not args.no_progress)
+    except WorkerFailed as exc:  # one line, as a worker's failure always is: the run stops at its last checkpoint
+        text = " ".join(str(exc).split())
+        if "collector failed" not in text:
+            text = f"a collector failed: {text}"
+        last = out / "last.pt"
+        then = f"; --resume goes on from {last}" if last.exists() else "; no checkpoint was written yet"
+        print(f"hylear-sumo: error: train {args.method}: {text}{then}", file=sys.stderr)
+        return EXIT_COLLECTOR_FAILED
     finally:
         stop.restore()
+        _leave_ray(owns_ray)
     v = result["validation"] or {}
     r = result
     print(
@@ -307,6 +338,23 @@ def cmd_train_learner(args) -> int:
     if stop.signum is not None:
         print(f"hylear-sumo: {'terminated' if stop.signum == signal.SIGTERM else 'interrupted'}", file=sys.stderr)
     return stop.exit_code
+
+
+def _join_ray(args) -> bool:
+    """Join the Ray cluster of ``--address`` before the run starts (:class:`ExecutorError`, one line, if it
+    cannot be reached or Ray is missing); whether this process started Ray (then it leaves at the end)."""
+    from hylear_sumo.cli.common import log_file
+    from hylear_sumo.parallel.ray_pool import connect_ray, import_ray
+
+    import_ray("--executor ray")  # "needs Ray: pip install ..." naming the option
+    return connect_ray(args.address, log_file=None if args.verbose else str(log_file(args)))
+
+
+def _leave_ray(joined: bool) -> None:
+    if joined:
+        from hylear_sumo.parallel.ray_pool import disconnect_ray
+
+        disconnect_ray()
 
 
 def cmd_perf_decision(args) -> int:

@@ -126,7 +126,8 @@ def prepare_worker(settings: WorkerSettings) -> None:
         torch.set_num_threads(settings.torch_threads)
 
 
-def _error_text(exc: BaseException) -> str:
+def error_text(exc: BaseException) -> str:
+    """An exception as one line: its type, its message and where it was raised (file:line)."""
     frames = traceback.extract_tb(exc.__traceback__)
     where = f" (at {os.path.basename(frames[-1].filename)}:{frames[-1].lineno})" if frames else ""
     return f"{type(exc).__name__}: {exc}{where}"
@@ -138,7 +139,7 @@ def _worker_main(conn, settings: WorkerSettings, setup: Callable, args: tuple, l
     try:
         state = setup(*args)
     except Exception as exc:  # noqa: BLE001 - every job is then answered with the reason
-        broken = f"the worker could not start: {_error_text(exc)}"
+        broken = f"the worker could not start: {error_text(exc)}"
     while True:
         try:
             message = conn.recv()
@@ -160,7 +161,7 @@ def _worker_main(conn, settings: WorkerSettings, setup: Callable, args: tuple, l
             try:
                 answer = ("ok", fn(state, job))
             except Exception as exc:  # noqa: BLE001 - the parent decides what a failed job means
-                answer = ("error", _error_text(exc))
+                answer = ("error", error_text(exc))
             conn.send(answer)
         except (BrokenPipeError, OSError):
             return
@@ -168,9 +169,9 @@ def _worker_main(conn, settings: WorkerSettings, setup: Callable, args: tuple, l
 
 # --- the parent's side -----------------------------------------------------------------------------------
 class Job:
-    """One job of a :class:`ProcessPool`: done with an answer or a failure (one line)."""
+    """One job of a pool (:class:`ProcessPool`, :class:`JobPool`): done with an answer or a failure (one line)."""
 
-    def __init__(self, pool: ProcessPool, fn: Callable, payload, worker: int | None) -> None:
+    def __init__(self, pool: JobPool, fn: Callable, payload, worker: int | None) -> None:
         self.pool, self.fn, self.payload, self.worker = pool, fn, payload, worker
         self.slot: int | None = None
         self.started = 0.0
@@ -254,7 +255,83 @@ def _death_text(exitcode: int | None, job_name: str) -> str:
     return f"WorkerDied: the worker process exited with code {exitcode} during the {job_name}"
 
 
-class ProcessPool:
+class JobPool:
+    """What every pool shares: the queue of jobs, the published weights, giving a job to a free worker (or
+    to the one it is for) and waiting for answers. A pool keeps ``slots`` (each with the ``job`` it runs,
+    None when idle) and implements ``_give(i, job)`` (send ``job`` to worker ``i``), ``_pump(timeout)``
+    (read the answers that arrive within ``timeout`` s; the jobs that finished) and ``close()``:
+    :class:`ProcessPool` here, :class:`~hylear_sumo.parallel.ray_pool.RayPool` on a Ray cluster."""
+
+    queue: deque
+    slots: list
+    weights: Weights | None
+
+    # --- giving out work ---------------------------------------------------------------------------------
+    def publish(self, weights: Weights) -> None:
+        """The weights every worker acts with from its next job on."""
+        self.weights = weights
+
+    def submit(self, fn: Callable, job, worker: int | None = None) -> Job:
+        """Queue ``fn(state, job)`` for the next free worker (``worker``: for that one only)."""
+        if worker is not None and not 0 <= worker < len(self.slots):
+            raise ValueError(f"no worker {worker} in a pool of {len(self.slots)}")
+        j = Job(self, fn, job, worker)
+        self.queue.append(j)
+        self._dispatch()
+        return j
+
+    def map(self, fn: Callable, jobs: Iterable) -> list:
+        """Every job's answer, in the jobs' order (:class:`WorkerFailed` for the first that got none)."""
+        return [j.result() for j in [self.submit(fn, job) for job in jobs]]
+
+    def _dispatch(self) -> None:
+        for i, slot in enumerate(self.slots):
+            if slot.job is None:
+                job = next((j for j in self.queue if j.worker in (None, i)), None)
+                if job is not None:
+                    self.queue.remove(job)
+                    self._give(i, job)
+
+    # --- taking answers ----------------------------------------------------------------------------------
+    def wait(self, jobs: Iterable[Job] | None = None, timeout: float | None = None) -> list[Job]:
+        """Wait until one of ``jobs`` (default: every job given out or queued) is done or ``timeout``
+        seconds pass; the done ones, in the order they finished (jobs done earlier first)."""
+        jobs = list(jobs) if jobs is not None else [s.job for s in self.slots if s.job is not None] + list(self.queue)
+        deadline = None if timeout is None else time.monotonic() + timeout
+        while jobs and not any(j.done for j in jobs):
+            left = None if deadline is None else deadline - time.monotonic()
+            if left is not None and left <= 0:
+                break
+            self._pump(left)
+        return [j for j in jobs if j.done]
+
+    def as_completed(self, jobs: Iterable[Job]) -> Iterator[Job]:
+        """``jobs`` as they finish (each worker gets its next job before its last one is handed back)."""
+        pending = list(jobs)
+        while pending:
+            done = [j for j in pending if j.done] or self._pump(None)
+            for j in done:
+                if j in pending:
+                    pending.remove(j)
+                    yield j
+
+    def _give(self, i: int, job: Job) -> None:
+        raise NotImplementedError
+
+    def _pump(self, timeout: float | None) -> list[Job]:
+        raise NotImplementedError
+
+    def close(self) -> None:
+        raise NotImplementedError
+
+    def __enter__(self) -> JobPool:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+class ProcessPool(JobPool):
     """``workers`` worker processes; ``setup(*setup_args)`` builds each one's state (``setup_args`` may be a
     function of the worker's index), ``fn(state, job)`` answers a job, ``load_weights(state, weights)``
     takes the published :class:`Weights`. ``fn``, ``setup`` and ``load_weights`` are module-level
@@ -288,32 +365,6 @@ class ProcessPool:
             self.close()
             raise
 
-    # --- giving out work ---------------------------------------------------------------------------------
-    def publish(self, weights: Weights) -> None:
-        """The weights every worker acts with from its next job on."""
-        self.weights = weights
-
-    def submit(self, fn: Callable, job, worker: int | None = None) -> Job:
-        """Queue ``fn(state, job)`` for the next free worker (``worker``: for that one only)."""
-        if worker is not None and not 0 <= worker < len(self.slots):
-            raise ValueError(f"no worker {worker} in a pool of {len(self.slots)}")
-        j = Job(self, fn, job, worker)
-        self.queue.append(j)
-        self._dispatch()
-        return j
-
-    def map(self, fn: Callable, jobs: Iterable) -> list:
-        """Every job's answer, in the jobs' order (:class:`WorkerFailed` for the first that got none)."""
-        return [j.result() for j in [self.submit(fn, job) for job in jobs]]
-
-    def _dispatch(self) -> None:
-        for i, slot in enumerate(self.slots):
-            if slot.job is None:
-                job = next((j for j in self.queue if j.worker in (None, i)), None)
-                if job is not None:
-                    self.queue.remove(job)
-                    self._give(i, job)
-
     def _give(self, i: int, job: Job) -> None:
         """Send ``job`` (and the newest weights, if the worker lacks them) to worker ``i``; a worker that
         died while idle is replaced first."""
@@ -335,28 +386,6 @@ class ProcessPool:
             return
 
     # --- taking answers ----------------------------------------------------------------------------------
-    def wait(self, jobs: Iterable[Job] | None = None, timeout: float | None = None) -> list[Job]:
-        """Wait until one of ``jobs`` (default: every job given out or queued) is done or ``timeout``
-        seconds pass; the done ones, in the order they finished (jobs done earlier first)."""
-        jobs = list(jobs) if jobs is not None else [s.job for s in self.slots if s.job is not None] + list(self.queue)
-        deadline = None if timeout is None else time.monotonic() + timeout
-        while jobs and not any(j.done for j in jobs):
-            left = None if deadline is None else deadline - time.monotonic()
-            if left is not None and left <= 0:
-                break
-            self._pump(left)
-        return [j for j in jobs if j.done]
-
-    def as_completed(self, jobs: Iterable[Job]) -> Iterator[Job]:
-        """``jobs`` as they finish (each worker gets its next job before its last one is handed back)."""
-        pending = list(jobs)
-        while pending:
-            done = [j for j in pending if j.done] or self._pump(None)
-            for j in done:
-                if j in pending:
-                    pending.remove(j)
-                    yield j
-
     def _pump(self, timeout: float | None) -> list[Job]:
         """Read what the workers sent within ``timeout`` s; the jobs that finished, in the slots' order."""
         busy = [s for s in self.slots if s.job is not None]
@@ -419,9 +448,3 @@ class ProcessPool:
                 slot.job.done, slot.job.failure = True, "cancelled: the pool was closed"
                 slot.kill()
         self.slots = []
-
-    def __enter__(self) -> ProcessPool:
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()

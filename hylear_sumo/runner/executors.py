@@ -12,9 +12,6 @@ becomes an ``error`` result, and a fresh worker takes its place; the batch goes 
 
 from __future__ import annotations
 
-import contextlib
-import os
-import signal
 import socket
 import time
 from collections import deque
@@ -22,11 +19,9 @@ from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 
 from hylear_sumo import config
-from hylear_sumo.errors import UserError
+from hylear_sumo.parallel.ray_pool import ExecutorError, connect_ray, disconnect_ray, import_ray
 
-
-class ExecutorError(UserError, RuntimeError):
-    """The executor cannot start: Ray missing, or its cluster unreachable (one line, before any run)."""
+__all__ = ["ExecutorError", "LocalExecutor", "RayExecutor", "WorkerInit"]
 
 
 @dataclass(frozen=True)
@@ -135,11 +130,7 @@ class RayExecutor:
         num_cpus: int | None = None,
         connect_timeout_s: float = config.RAY_CONNECT_TIMEOUT_S,
     ) -> None:
-        try:
-            import ray
-        except ImportError:
-            raise ExecutorError("the Ray executor needs Ray: pip install 'hylear-sumo[ray]'") from None
-        self.ray = ray
+        self.ray = import_ray("the Ray executor")
         self.address = address
         self.num_cpus = num_cpus
         self.init = init
@@ -151,32 +142,11 @@ class RayExecutor:
 
     def start(self) -> None:
         """Connect to the cluster (before the batch records a run): an address that cannot be reached is
-        an :class:`ExecutorError` within about twice ``connect_timeout_s``, Ray's own messages in the log."""
-        ray = self.ray
-        if ray.is_initialized():
-            return
-        env = {"env_vars": {k: v for k, v in os.environ.items() if k.startswith("HYLEAR_SUMO")}}
-        address = self.address or os.environ.get("RAY_ADDRESS") or None
-        if address not in (None, "auto", "local"):
-            _reachable(address, self.connect_timeout_s)
-        kwargs = {"address": address, "runtime_env": env, "include_dashboard": False, "log_to_driver": False}
-        if address is None and self.num_cpus:
-            kwargs["num_cpus"] = self.num_cpus
-        remote = address not in (None, "local")
-        where = f"the Ray cluster at {address}" if remote else "a local Ray instance"
-        # a local start may take a while on a busy machine; only joining a cluster has a deadline
-        deadline = _deadline(self.connect_timeout_s, where) if remote else contextlib.nullcontext()
-        try:
-            with _quiet(None if self.init.verbose else self.init.log_file), deadline:
-                ray.init(**kwargs)
-        except ExecutorError:
-            _shutdown_quietly(ray)
-            raise
-        except Exception as exc:  # noqa: BLE001 - Ray raises many types for one meaning: no cluster
-            _shutdown_quietly(ray)
-            first = (str(exc).strip().splitlines() or [type(exc).__name__])[0]
-            raise ExecutorError(f"cannot connect to {where}: {first[:200]}") from None
-        self._owns_ray = True
+        an :class:`ExecutorError` within about twice ``connect_timeout_s``, Ray's own messages in the log
+        (:func:`~hylear_sumo.parallel.ray_pool.connect_ray`)."""
+        log = None if self.init.verbose else self.init.log_file
+        if connect_ray(self.address, num_cpus=self.num_cpus, log_file=log, connect_timeout_s=self.connect_timeout_s):
+            self._owns_ray = True
 
     def run(self, tasks: Iterable[dict]) -> Iterator[tuple[dict, dict]]:
         ray = self.ray
@@ -185,7 +155,8 @@ class RayExecutor:
             return
         self.start()
         n = self.workers or max(1, int(ray.cluster_resources().get("CPU", 1)))
-        actor_cls = ray.remote(num_cpus=1, max_restarts=0, max_task_retries=0)(_EpisodeActor)
+        options = {"num_cpus": config.RAY_WORKER_CPUS, "max_restarts": 0, "max_task_retries": 0}
+        actor_cls = ray.remote(**options)(_EpisodeActor)
         actors = [actor_cls.remote(self.init) for _ in range(min(n, len(pending)))]
         inflight: dict = {}  # ObjectRef -> (actor index, task, started)
 
@@ -231,14 +202,14 @@ class RayExecutor:
                 except Exception:  # noqa: BLE001 - already gone
                     pass
             if self._owns_ray:
-                ray.shutdown()
+                disconnect_ray()
                 self._owns_ray = False
 
     def close(self) -> None:
         """Leave the cluster if this executor joined it (``run`` does so at its end; this is for a batch
         that stopped before running)."""
         if self._owns_ray:
-            self.ray.shutdown()
+            disconnect_ray()
             self._owns_ray = False
 
     def _replace(self, actor, actor_cls):
@@ -248,69 +219,3 @@ class RayExecutor:
             pass
         self.replaced += 1
         return actor_cls.remote(self.init)
-
-
-def _reachable(address: str, timeout_s: float) -> None:
-    """``ExecutorError`` unless a TCP connection to ``address`` (``host:port`` or ``ray://host:port``)
-    opens within ``timeout_s``: Ray itself would retry an unreachable address for minutes."""
-    text = address.removeprefix("ray://")
-    host, sep, port_text = text.rpartition(":")
-    if not sep:
-        host, port_text = text, "10001" if address.startswith("ray://") else "6379"
-    host = host.strip("[]")
-    try:
-        port = int(port_text)
-        if not 0 < port < 65536:
-            raise ValueError
-    except ValueError:
-        raise ExecutorError(f"bad Ray address {address!r}: write host:port, ray://host:port or auto") from None
-    try:
-        with socket.create_connection((host, port), timeout=timeout_s):
-            pass
-    except OSError as exc:
-        reason = "timed out" if isinstance(exc, TimeoutError) else (exc.strerror or type(exc).__name__)
-        raise ExecutorError(
-            f"cannot reach the Ray cluster at {address} ({reason}, waited up to {timeout_s:g} s)"
-        ) from None
-
-
-@contextlib.contextmanager
-def _deadline(seconds: float, where: str):
-    """Raise ``ExecutorError`` in the main thread if the block runs longer than ``seconds`` (SIGALRM; a
-    no-op elsewhere)."""
-
-    def expired(signum, frame):
-        raise ExecutorError(f"cannot connect to {where}: no answer within {seconds:g} s")
-
-    try:
-        previous = signal.signal(signal.SIGALRM, expired)
-    except (ValueError, AttributeError):  # not the main thread, or no SIGALRM
-        yield
-        return
-    signal.setitimer(signal.ITIMER_REAL, seconds)
-    try:
-        yield
-    finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
-        signal.signal(signal.SIGALRM, previous)
-
-
-@contextlib.contextmanager
-def _quiet(log_file: str | None):
-    """Ray's C++ client logs its retries to file descriptor 2: into the SUMO log file instead."""
-    if not log_file:
-        yield
-        return
-    from pathlib import Path
-
-    from hylear_sumo.sim.logs import native_stderr_to
-
-    with native_stderr_to(Path(log_file)):
-        yield
-
-
-def _shutdown_quietly(ray) -> None:
-    try:
-        ray.shutdown()
-    except Exception:  # noqa: BLE001 - it never started
-        pass

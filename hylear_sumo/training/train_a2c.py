@@ -140,11 +140,21 @@ def worker_episode(worker: dict, job: dict) -> dict:
 
 
 def train_a2c(
-    out: str | Path, run, cfg: A2CConfig | None = None, *, resume: bool = False, progress: bool = True, eval_scenes=None
+    out: str | Path,
+    run,
+    cfg: A2CConfig | None = None,
+    *,
+    resume: bool = False,
+    progress: bool = True,
+    eval_scenes=None,
+    executor: str = "local",
+    address: str | None = None,
 ) -> dict:
-    """Train (or resume) A2C-CADRL-p in folder ``out``; returns the final counters and validation."""
+    """Train (or resume) A2C-CADRL-p in folder ``out``; returns the final counters and validation.
+    ``executor``: where the collectors run, ``local`` processes or ``ray`` actors on the Ray cluster at
+    ``address`` (:func:`~hylear_sumo.parallel.make_pool`)."""
     cfg = cfg if cfg is not None else A2CConfig()
-    from hylear_sumo.parallel import ProcessPool, Weights, WorkerSettings
+    from hylear_sumo.parallel import Weights, WorkerSettings, make_pool
     from hylear_sumo.scenarios.scenes import split_scenes
     from hylear_sumo.sim.logs import default_log_file
     from hylear_sumo.training.run import TrainingRun, summarise, validation_scenes
@@ -166,10 +176,12 @@ def train_a2c(
     if eval_scenes is None:
         eval_scenes = validation_scenes(run.eval_per_scenario)
     settings = WorkerSettings(log_file=str(default_log_file()), torch_threads=1)
-    pool = ProcessPool(
+    pool = make_pool(
+        executor,
         cfg.collectors,
         worker_setup,
         (cfg.to_dict(), run.path),
+        address=address,
         settings=settings,
         load_weights=load_weights,
         name="a2c-collector",

@@ -179,10 +179,14 @@ def train_hyleap(
     resume: bool = False,
     progress: bool = True,
     eval_scenes=None,
+    executor: str = "local",
+    address: str | None = None,
 ) -> dict:
-    """Train (or resume) HyLEAP in folder ``out`` in rounds of collect -> train; see the module docstring."""
+    """Train (or resume) HyLEAP in folder ``out`` in rounds of collect -> train; see the module docstring.
+    ``executor``: where the collectors run, ``local`` processes or ``ray`` actors on the Ray cluster at
+    ``address`` (:func:`~hylear_sumo.parallel.make_pool`)."""
     cfg = cfg if cfg is not None else HyLEAPConfig()
-    from hylear_sumo.parallel import ProcessPool, Weights, WorkerSettings
+    from hylear_sumo.parallel import Weights, WorkerSettings, make_pool
     from hylear_sumo.scenarios.scenes import split_scenes
     from hylear_sumo.sim.logs import default_log_file
     from hylear_sumo.training.run import TrainingRun, summarise, validation_scenes
@@ -224,10 +228,12 @@ def train_hyleap(
         eval_scenes = validation_scenes(run.eval_per_scenario)
     round_s = tr.budget_s / cfg.rounds
     settings = WorkerSettings(log_file=str(default_log_file()), torch_threads=1)
-    pool = ProcessPool(
+    pool = make_pool(
+        executor,
         cfg.collectors,
         worker_setup,
         (cfg.to_dict(), run.path),
+        address=address,
         settings=settings,
         load_weights=load_weights,
         name="hyleap-collector",

@@ -21,7 +21,9 @@ collected in ``collectors`` worker processes (:class:`~hylear_sumo.parallel.Proc
 own libsumo, one episode a job, the next asked for as soon as the learner takes one) and sent whole to
 the learner process, which trains, validates, checkpoints, and publishes its policy weights every
 ``sync_every_updates`` updates (a collector takes the newest before its next episode). A collector
-dies with the learner (a kill -9 of the learner leaves no collector behind).
+dies with the learner (a kill -9 of the learner leaves no collector behind). With ``executor="ray"``
+the collectors are Ray actors on a cluster instead (:class:`~hylear_sumo.parallel.RayPool`, the same
+setup and jobs; docs/cluster.md).
 """
 
 from __future__ import annotations
@@ -248,18 +250,24 @@ def train_hylear(
     resume: bool = False,
     progress: bool = True,
     eval_scenes=None,
+    executor: str = "local",
+    address: str | None = None,
 ) -> dict:
-    """Train (or resume) HyLEAR in folder ``out``: collectors in their own processes, the learner here."""
-    from hylear_sumo.parallel import ProcessPool, Weights, WorkerFailed, WorkerSettings
+    """Train (or resume) HyLEAR in folder ``out``: collectors in their own processes, the learner here.
+    ``executor``: where the collectors run, ``local`` processes or ``ray`` actors on the Ray cluster at
+    ``address`` (:func:`~hylear_sumo.parallel.make_pool`; docs/cluster.md)."""
+    from hylear_sumo.parallel import Weights, WorkerFailed, WorkerSettings, make_pool
     from hylear_sumo.sim.logs import default_log_file
 
     tr = navsac_run(out, run, cfg, resume=resume, progress=progress, extra_config={"hylear": hcfg.to_dict()})
     c, algo, buffer = tr.counters, tr.algo, tr.buffer
     first_seed = run.seed * 1000 + 17 * c["episodes"]
-    pool = ProcessPool(
+    pool = make_pool(
+        executor,
         hcfg.collectors,
         CollectorWorker,
         lambda w: (first_seed + w, run.split, cfg.to_dict(), hcfg.to_dict()),
+        address=address,
         settings=WorkerSettings(log_file=str(default_log_file()), torch_threads=1),
         load_weights=collector_weights,
         name="hylear-collector",
@@ -293,7 +301,7 @@ def train_hylear(
                     try:
                         ep = job.result()
                     except WorkerFailed as exc:
-                        raise RuntimeError(f"a HyLEAR collector failed: {exc} (see the SUMO log)") from None
+                        raise WorkerFailed(f"a HyLEAR collector failed: {exc} (see the SUMO log)") from None
                     collecting[collecting.index(job)] = pool.submit(collect_episode, None, worker=job.worker)
             if ep is not None:
                 _add_episode(buffer, ep)
