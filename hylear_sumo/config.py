@@ -25,6 +25,9 @@ def data_root() -> Path:
 #: The networks under networks/: the CTS layouts and the live town (``networks build`` / ``check`` cover all).
 LAYOUTS = ("straight", "tjunction", "town")
 VTYPES_FILE = "vtypes.add.xml"
+#: The packaged weights of the M2P3 pedestrian predictor (``planning/m2p3.py``); named here so that
+#: ``train predictor`` can refuse to overwrite them before it imports the predictor's libraries.
+M2P3_WEIGHTS = PACKAGE_DIR / "planning" / "weights" / "m2p3.pt"
 
 # --- world (spec section 1) -----------------------------------------------------------------------------
 STEP_LENGTH = 0.05  # s, 20 Hz

@@ -10,16 +10,12 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Protocol
 
-from hylear_sumo.errors import UserError
+from hylear_sumo.agents.options import AgentError
 from hylear_sumo.geometry import Polyline
 from hylear_sumo.sim.context import EpisodeContext
 from hylear_sumo.sim.world import WorldState
 
 __all__ = ["Agent", "AgentError", "Decision", "EpisodeContext"]
-
-
-class AgentError(UserError, ValueError):
-    """An unknown agent or a bad agent option."""
 
 
 @dataclass(frozen=True)

@@ -17,8 +17,9 @@ from __future__ import annotations
 import numpy as np
 import torch
 
-from hylear_sumo.agents.base import AgentError, Decision
+from hylear_sumo.agents.base import Decision
 from hylear_sumo.agents.despot import DespotAgent
+from hylear_sumo.agents.options import check_period
 from hylear_sumo.observation.encoder import ObservationEncoder, ObservationFeed, ObservationSpec
 from hylear_sumo.pomdp.despot import Despot
 from hylear_sumo.pomdp.learned import learned_bounds, node_features
@@ -27,16 +28,6 @@ from hylear_sumo.sim.context import EpisodeContext
 from hylear_sumo.sim.world import WorldState
 
 VERSION = "2"
-
-
-def check_period(cfg, period) -> None:
-    """``AgentError`` unless the decision ``period`` divides the network's context period (the agent feeds
-    the network at context steps, which must be decision steps). Checked where the method's identity is
-    taken (``learned_identity``), so ``bench`` refuses it up front as ``run`` does."""
-    if cfg.context_period % int(period):
-        raise AgentError(
-            f"hyleap: option period: must divide the network's context period ({cfg.context_period}), got {period}"
-        )
 
 
 class HyLEAPAgent(DespotAgent):

@@ -12,15 +12,14 @@ as the env's ``decision_period`` does.
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import torch
 
 from hylear_sumo import config
 from hylear_sumo.actions import BRAKE
 from hylear_sumo.agents.base import Decision, EpisodeContext
+from hylear_sumo.agents.options import AgentError
 from hylear_sumo.agents.reference import conflict_time
-from hylear_sumo.learning.policy import ALGORITHMS, DEFAULT_CHECKPOINTS, LoadedPolicy, load_policy
+from hylear_sumo.learning.policy import ALGORITHMS, LoadedPolicy, check_hash, load_policy, resolve_checkpoint
 from hylear_sumo.observation.encoder import ObservationEncoder, ObservationFeed, ObservationSpec
 from hylear_sumo.planning.paths import make_path_source
 from hylear_sumo.sim.world import WorldState
@@ -133,44 +132,17 @@ class RecurrentPolicyAgent(PolicyAgent):
         return int(logits.argmax())
 
 
-def resolve_checkpoint(method: str, checkpoint: str | Path | None) -> Path:
-    return Path(checkpoint) if checkpoint is not None else DEFAULT_CHECKPOINTS[method]
-
-
-#: learned method -> (path source it steers along, one line)
-LEARNED_METHODS = {
-    "navsac-p": ("astar", "NavSAC's greedy speed on the single hybrid A* path"),
-    "hylear": (
-        "hybrid",
-        "NavSAC trained by interposed learning from IS-DESPOT; greedy speed on the hybrid planner's "
-        "path, no IS-DESPOT at test time",
-    ),
-    "a2c-cadrl-p": (
-        "astar",
-        "A2C with an LSTM on the image and CADRL pedestrian features; greedy speed on the single hybrid A* path",
-    ),
-    "hyleap": (
-        "astar",
-        "IS-DESPOT whose upper bound and rollout policy come from a learned network, on the single hybrid A* path",
-    ),
-}
-
-
-def make_learned(
-    method: str, path: str | None = None, checkpoint: str | None = None, weights: str | None = None, **options
-):
-    """A learned method's agent: its trained policy's greedy speed on its path source.
+def make_learned(method: str, path: str, checkpoint: str | None = None, weights: str | None = None, **options):
+    """A learned method's agent: its trained policy's greedy speed on the path source ``path`` (the
+    registry's factory gives the method's default, ``agents/registry.py``).
 
     ``checkpoint``: a weights file (default: the shipped one); ``weights``: the expected checkpoint hash
     (the benchmark adds it to the method's identity, so that other weights are another method);
     ``options``: HyLEAP's IS-DESPOT options (as for ``is-despot-p``); for the policy methods
     ``shield`` ("none" or "ttc", beyond the paper) and ``shield_horizon`` (s), checked by the schema
     (agents/options.py ``learned_schema``) as every option is."""
-    from hylear_sumo.agents.base import AgentError
-
     policy = load_policy(resolve_checkpoint(method, checkpoint), ALGORITHMS[method])
     check_weights(policy, weights)
-    path = path or LEARNED_METHODS[method][0]
     if method == "hyleap":
         from hylear_sumo.agents.hyleap import HyLEAPAgent
 
@@ -188,23 +160,5 @@ def make_learned(
 
 
 def check_weights(policy: LoadedPolicy, weights: str | None) -> None:
-    from hylear_sumo.checkpoint import CheckpointError
-
-    if weights is not None and str(weights) != policy.checkpoint_hash:
-        raise CheckpointError(f"{policy.path}: its hash is {policy.checkpoint_hash}, not the {weights} asked for")
-
-
-def learned_identity(
-    method: str, path: str | None = None, checkpoint: str | None = None, weights: str | None = None, **options
-) -> dict:
-    """The options that identify the method in the store: the given ones plus the weights' hash. What
-    only the weights can tell (HyLEAP's ``period`` against the network's context period) is checked here,
-    so that every command refuses it before any episode runs."""
-    policy = load_policy(resolve_checkpoint(method, checkpoint), ALGORITHMS[method])
-    check_weights(policy, weights)
-    if method == "hyleap" and "period" in options:
-        from hylear_sumo.agents.hyleap import check_period
-        from hylear_sumo.agents.options import hyleap_schema
-
-        check_period(policy.config, hyleap_schema().check(method, {"period": options["period"]})["period"])
-    return {"weights": policy.checkpoint_hash}
+    """``CheckpointError`` unless the loaded weights have the hash ``weights`` asked for (where asked)."""
+    check_hash(policy.path, policy.checkpoint_hash, weights)

@@ -27,6 +27,11 @@ class OptionError(UserError, ValueError):
     """A bad agent option: unknown, of the wrong type, out of range, not finite."""
 
 
+class AgentError(UserError, ValueError):
+    """An unknown agent or a bad agent option (``hylear_sumo.agents``' error, defined here, below every
+    agent's module and the registry)."""
+
+
 @dataclass(frozen=True)
 class Option:
     """One option: its type (``int``, ``float``, ``bool``, ``str``), default, range and help line.
@@ -194,9 +199,8 @@ DESPOT_DEFAULT_TRIALS = 5
 
 def despot_schema(default_path: str) -> OptionSchema:
     """IS-DESPOT-p (default path ``astar``) and IS-DESPOT (``hybrid``): agents/despot.py. The defaults
-    are the model's and the search's (``ModelParams``, ``DespotParams``), defined once there."""
-    from hylear_sumo.pomdp.despot import DespotParams
-    from hylear_sumo.pomdp.model import ModelParams
+    are the model's and the search's (``ModelParams``, ``DespotParams``: ``pomdp/params.py``), defined once there."""
+    from hylear_sumo.pomdp.params import DespotParams, ModelParams
 
     model, search = ModelParams(), DespotParams()
     return OptionSchema(
@@ -269,3 +273,14 @@ def hyleap_schema() -> OptionSchema:
         {**despot.options, "checkpoint": learned.options["checkpoint"], "weights": learned.options["weights"]},
         aliases=despot.aliases,
     )
+
+
+def check_period(cfg, period) -> None:
+    """``AgentError`` unless HyLEAP's decision ``period`` divides the network's context period (the agent
+    feeds the network at context steps, which must be decision steps); ``cfg``: a HyLEAPConfig. Checked
+    where the method's identity is taken (``agents/registry.py``), so ``bench`` refuses it up front as
+    ``run`` does, and by the agent itself (``agents/hyleap.py``)."""
+    if cfg.context_period % int(period):
+        raise AgentError(
+            f"hyleap: option period: must divide the network's context period ({cfg.context_period}), got {period}"
+        )

@@ -6,7 +6,8 @@ from hylear_sumo import config
 from hylear_sumo.actions import ACCELERATE, BRAKE
 from hylear_sumo.agents.base import AgentError, Decision, EpisodeContext
 from hylear_sumo.agents.options import CONSTANT, TTC, OptionError
-from hylear_sumo.planning.paths import make_path_source, must_hold
+from hylear_sumo.planning.paths import make_path_source
+from hylear_sumo.planning.plan import must_hold
 from hylear_sumo.sim import safety
 from hylear_sumo.sim.world import WorldState
 

@@ -172,12 +172,16 @@ def _add_source(p) -> None:
 
 def _episodes(args):
     """The episodes that ``table`` and ``claims`` read: from ``--results`` or ``--store``."""
-    from hylear_sumo.runner.result_files import results_files
+    from hylear_sumo.runner.result_files import check_parquet, results_files
+    from hylear_sumo.runner.store import check_store
 
     if args.results and args.store:
         raise UsageError("give --store or --results, not both")
+    # a missing file, or one that is no results file at all, is named before pandas is imported
     if args.results:
-        results_files(args.results)  # a missing file is named before pandas is imported
+        check_parquet(results_files(args.results))
+    else:
+        check_store(args.store or DEFAULT_STORE, readonly=True)
     from hylear_sumo.reporting.table import load_episodes
 
     methods = [m.strip() for m in args.methods.split(",") if m.strip()] if args.methods else None
@@ -213,6 +217,7 @@ def select_scenes(
 
 def cmd_bench(args) -> int:
     from hylear_sumo.runner.methods import parse_methods
+    from hylear_sumo.runner.store import check_store
 
     methods = parse_methods(args.methods)
     if args.address is not None and args.executor != "ray":
@@ -220,6 +225,7 @@ def cmd_bench(args) -> int:
     scenes = select_scenes(args.split, args.scenarios, args.max_scenes, args.part)
     if not scenes:
         raise UsageError(f"no scenes in split {args.split} for scenarios {args.scenarios}")
+    check_store(args.store)  # an existing file that is not our store: one line, before pandas
     from hylear_sumo.reporting.table import per_scenario, render  # the batch's libraries once the input is good
     from hylear_sumo.runner.batch import batch_frame, run_batch
 
@@ -276,7 +282,7 @@ def cmd_table(args) -> int:
 
 
 def cmd_export(args) -> int:
-    from hylear_sumo.runner.results import export_results
+    from hylear_sumo.runner.store import check_store
 
     if args.part is not None and args.split is None:
         raise UsageError("--part needs --split")
@@ -287,6 +293,9 @@ def cmd_export(args) -> int:
         keys = [scene.key for scene in select_scenes(args.split, part=args.part)]
         note = {"split": args.split, "part": None if args.part is None else f"{args.part[0]}/{args.part[1]}"}
     methods = [m.strip() for m in args.methods.split(",") if m.strip()] if args.methods else None
+    check_store(args.store, readonly=True)  # before pandas and pyarrow
+    from hylear_sumo.runner.results import export_results
+
     n = export_results(args.store, args.out, keys, methods, note)
     print(f"export: {n} episodes from {args.store} -> {args.out} ({args.out.stat().st_size / 1024:.1f} KiB)")
     return 0
@@ -322,6 +331,9 @@ def cmd_claims(args) -> int:
 
 def cmd_replay(args) -> int:
     from hylear_sumo.cli.common import sumo_messages
+    from hylear_sumo.runner.store import check_store
+
+    check_store(args.store, readonly=True, episode=args.episode)  # before matplotlib, pandas and SUMO
     from hylear_sumo.viz.replay import replay_episode
 
     with sumo_messages(args):
@@ -345,17 +357,19 @@ def run_demo(
     per_scenario: int, workers: int = 2, log_file: Path | None = None, verbose: bool = False, methods: str | None = None
 ) -> int:
     """``hylear-sumo demo``: a few quick-split scenes per scenario for ``methods``, then Table 1."""
+    from hylear_sumo.runner.methods import parse_methods
+
     methods = methods or DEMO_METHODS
+    specs = parse_methods(methods)  # a bad method: one line, before the batch's libraries load
     from hylear_sumo.reporting.table import load_episodes, render
     from hylear_sumo.runner.batch import BatchConfig, run_batch
-    from hylear_sumo.runner.methods import parse_methods
     from hylear_sumo.sim.logs import default_log_file
 
     scenes = select_scenes("quick", max_scenes=per_scenario)
     with tempfile.TemporaryDirectory(prefix="hylear-demo-") as tmp:
         store = Path(tmp) / "demo.sqlite"
         cfg = BatchConfig(
-            methods=parse_methods(methods),
+            methods=specs,
             scenes=scenes,
             store=store,
             workers=workers,

@@ -25,7 +25,6 @@ def register(sub, perf_sub, parser_class) -> None:
 def cmd_perf_despot(args) -> int:
     from hylear_sumo.agents import check_options
     from hylear_sumo.cli.common import UsageError, sumo_messages
-    from hylear_sumo.perf.despot import format_despot, measure_despot, record_states
 
     options = {}
     for text in args.option:
@@ -38,6 +37,8 @@ def cmd_perf_despot(args) -> int:
     if "path" in options:
         raise UsageError("--option path: perf despot times the speed planner on the lane path only")
     check_options("is-despot-p", options)  # AgentError: one line, before any state is recorded
+    from hylear_sumo.perf.despot import format_despot, measure_despot, record_states  # SUMO, the planner
+
     with sumo_messages(args):
         states = record_states(max_per_scene=args.states)
         result = measure_despot(states, **options)

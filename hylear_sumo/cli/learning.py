@@ -21,13 +21,13 @@ TRAINABLE = {
     "hyleap": "HyLEAP: IS-DESPOT's learned upper bound and rollout policy, from the planner's own episodes in rounds "
     "of collect -> train (single hybrid A* path)",
 }
-#: the path source each trained method steers along
-TRAIN_PATH = {"navsac-p": "astar", "hylear": "hybrid", "a2c-cadrl-p": "astar", "hyleap": "astar"}
-#: the algorithm of each trained method's checkpoints
+#: the algorithm of each trained method's checkpoints, for the parser's help: ``learning.policy.ALGORITHMS``,
+#: written out so that building the parser imports nothing more (tests/test_cli_imports.py checks they agree);
+#: each method trains on the path source its agent steers along by default (``agents.default_path``)
 ALGORITHM = {"navsac-p": "navsac", "hylear": "navsac", "a2c-cadrl-p": "a2c", "hyleap": "hyleap"}
-#: Most env steps or updates a run may ask for, and most collector processes.
 #: the config dataclass of each algorithm, by name (the parser names it without importing torch)
 CONFIG_NAME = {"navsac": "NavSACConfig", "a2c": "A2CConfig", "hyleap": "HyLEAPConfig"}
+#: Most env steps or updates a run may ask for, and most collector processes.
 MAX_COUNT = 10**12
 MAX_COLLECTORS = 64
 
@@ -211,7 +211,6 @@ def cmd_train_learner(args) -> int:
     from hylear_sumo.checkpoint import CheckpointError, read_meta
     from hylear_sumo.cli.common import UsageError, sumo_messages
     from hylear_sumo.training.hylear_config import HyLEARConfig
-    from hylear_sumo.training.run import RunConfig
 
     cls = config_class(args.method)
     out = args.out or Path("runs") / f"{args.method}-s{args.seed}"
@@ -253,9 +252,12 @@ def cmd_train_learner(args) -> int:
             out.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             raise UsageError(f"--out {out}: cannot create it ({exc.strerror})") from None
+    from hylear_sumo.agents import default_path
+    from hylear_sumo.training.run import RunConfig  # numpy and the training's modules once the input is good
+
     run = RunConfig(
         method=args.method,
-        path=TRAIN_PATH[args.method],
+        path=default_path(args.method),
         hours=args.hours,
         max_env_steps=args.max_steps,
         seed=seed,
@@ -311,6 +313,9 @@ def cmd_train_learner(args) -> int:
 
 def cmd_perf_decision(args) -> int:
     from hylear_sumo.cli.common import sumo_messages
+    from hylear_sumo.runner.methods import parse_methods
+
+    parse_methods(args.methods)  # a bad method: one line, before SUMO, the planners and torch load
     from hylear_sumo.perf.decision import format_decisions, measure_decisions
 
     with sumo_messages(args):
@@ -320,11 +325,14 @@ def cmd_perf_decision(args) -> int:
 
 
 def cmd_perf_hyleap(args) -> int:
+    from hylear_sumo.checkpoint import read_meta
     from hylear_sumo.cli.common import sumo_messages
     from hylear_sumo.learning.policy import load_policy
+
+    read_meta(args.checkpoint, "hyleap")  # CheckpointError (one line) at once: no torch for the metadata
+    load_policy(args.checkpoint, "hyleap")  # and weights that do not load, before any episode runs
     from hylear_sumo.perf.hyleap import format_hyleap, measure_hyleap
 
-    load_policy(args.checkpoint, "hyleap")  # CheckpointError (one line) before any episode runs
     with sumo_messages(args):
         result = measure_hyleap(str(args.checkpoint))
     print(json.dumps(result) if args.json else format_hyleap(result))
@@ -332,6 +340,10 @@ def cmd_perf_hyleap(args) -> int:
 
 
 def cmd_perf_learner(args) -> int:
+    from hylear_sumo.checkpoint import read_meta
+
+    if args.checkpoint is not None:
+        read_meta(args.checkpoint, "navsac")  # CheckpointError (one line) before torch loads
     from hylear_sumo.perf.learner import format_learner, measure_learner
 
     result = measure_learner(repeats=args.repeats, checkpoint=args.checkpoint)

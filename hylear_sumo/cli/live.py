@@ -120,13 +120,17 @@ def _check_live_args(args) -> None:
 
 
 def cmd_run_live(args) -> int:
-    from hylear_sumo.runner.live import run_live_episode
     from hylear_sumo.runner.methods import parse_agent
-    from hylear_sumo.sim.live import LiveScene, LiveSession
+    from hylear_sumo.sim.live_config import LiveScene, check_scene
 
     _check_live_args(args)
-    agent = parse_agent(args.agent, path=args.path).make()  # checked as bench checks a method
+    spec = parse_agent(args.agent, path=args.path)  # checked as bench checks a method
     scene = LiveScene(str(args.sumocfg), args.ego, args.ego_type, args.seed)
+    check_scene(scene)  # an ego the demand lacks: one line, before SUMO and the agent's libraries load
+    from hylear_sumo.runner.live import run_live_episode
+    from hylear_sumo.sim.live import LiveSession
+
+    agent = spec.make()
     with sumo_messages(args):
         with LiveSession(fcd_file=args.fcd, gui=args.gui) as session:
             result = run_live_episode(scene, agent, session)
@@ -229,12 +233,9 @@ def cts_gui(enabled: bool, binary: str | None = None):
 
 # --- bench --suite live -----------------------------------------------------------------------------------
 def cmd_bench_live(args) -> int:
-    from hylear_sumo.reporting.table import per_scenario, render
-    from hylear_sumo.runner.batch import batch_frame, run_batch
-    from hylear_sumo.runner.live import LIVE_SPLIT, live_scenes
     from hylear_sumo.runner.methods import MethodError, parse_methods
-    from hylear_sumo.runner.store import StoreError
-    from hylear_sumo.sim.live import LiveSession, read_sumocfg, town_config
+    from hylear_sumo.runner.store import StoreError, check_store
+    from hylear_sumo.sim.live_config import LiveScene, check_scene, read_sumocfg, town_config
 
     if args.address is not None and args.executor != "ray":
         raise UsageError("--address names a Ray cluster: it goes with --executor ray")
@@ -258,8 +259,20 @@ def cmd_bench_live(args) -> int:
         if args.sumocfg is not None:
             raise UsageError("--suite live with --sumocfg needs --ego ID or --ego-type TYPE")
         ego = config.LIVE_TOWN_EGO
-    scenes = live_scenes(str(Path(sumocfg).resolve()), ego, ego_type, args.episodes, args.seed)
-    LiveSession()._check(scenes[0])  # a bad configuration or ego: one line before any worker starts
+    resolved = str(Path(sumocfg).resolve())
+    check_scene(LiveScene(resolved, ego, ego_type, args.seed))  # an ego the demand lacks: one line, at once
+    try:
+        check_store(args.store)
+    except StoreError as exc:
+        raise usage_error(exc) from None
+    # the batch's libraries and SUMO's once the input is known good
+    from hylear_sumo.reporting.table import per_scenario, render
+    from hylear_sumo.runner.batch import batch_frame, run_batch
+    from hylear_sumo.runner.live import LIVE_SPLIT, live_scenes
+    from hylear_sumo.sim.live import LiveSession
+
+    scenes = live_scenes(resolved, ego, ego_type, args.episodes, args.seed)
+    LiveSession()._check(scenes[0])  # routes the net lacks: one line before any worker starts
     cfg = batch_config(args, methods, scenes, LIVE_SPLIT)
     try:
         summary = run_batch(cfg, progress=not args.no_progress)
@@ -281,11 +294,11 @@ def cmd_bench_live(args) -> int:
 
 # --- perf live ------------------------------------------------------------------------------------------
 def cmd_perf_live(args) -> int:
-    from hylear_sumo.perf.live import format_live, measure_live
-
     options = tuple(args.sumo_options.split())
     if len(options) % 2 or any(not o.startswith("--") for o in options[::2]):
         raise UsageError(f"--sumo-options takes '--name value' pairs, got {args.sumo_options!r}")
+    from hylear_sumo.perf.live import format_live, measure_live
+
     with sumo_messages(args):
         result = measure_live(args.actors, steps=args.steps, sumo_options=options, repeats=args.repeats)
     print(json.dumps(result) if args.json else format_live(result))

@@ -53,17 +53,20 @@ def register(sub, perf_sub, parser_class) -> None:
 
 
 def cmd_train_predictor(args) -> int:
+    from hylear_sumo import config
     from hylear_sumo.cli.common import UsageError
-    from hylear_sumo.planning import m2p3
 
-    out = args.out or m2p3.DEFAULT_WEIGHTS
-    if out.resolve() == m2p3.DEFAULT_WEIGHTS.resolve() and not args.force:
+    packaged = config.M2P3_WEIGHTS
+    out = args.out or packaged
+    if out.resolve() == packaged.resolve() and not args.force:
         raise UsageError(
-            f"train predictor would replace the packaged weights {m2p3.DEFAULT_WEIGHTS}: write elsewhere "
+            f"train predictor would replace the packaged weights {packaged}: write elsewhere "
             "with --out PATH, or pass --force to replace them"
         )
     if args.report is not None and args.report.resolve() == out.resolve():
         raise UsageError("--report and --out name the same file")
+    from hylear_sumo.planning import m2p3  # numpy, scipy and torch once the input is known good
+
     m2p3.check_resume(out)  # a .ckpt beside --out that is not ours: one line before the dataset is built
     res = m2p3.train(
         out,

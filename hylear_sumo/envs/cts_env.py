@@ -72,7 +72,8 @@ from hylear_sumo.observation.image import (
     constant_velocity_prediction,
 )
 from hylear_sumo.observation.reward import REWARD, TERMS, RewardConfig, reward_after_step
-from hylear_sumo.planning.paths import PathPlan, make_path_source
+from hylear_sumo.planning.paths import make_path_source
+from hylear_sumo.planning.plan import PathPlan
 from hylear_sumo.scenarios.catalogue import ScenarioError
 from hylear_sumo.scenarios.scenes import Scene, split_scenes
 from hylear_sumo.sim import session as session_module

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from hylear_sumo import config
 from hylear_sumo.actions import N_ACTIONS
 from hylear_sumo.learning.hyperparameters import Hyperparameters, Range
-from hylear_sumo.observation.image import LEARNER_IMAGE, ImageSpec
+from hylear_sumo.observation.image_spec import LEARNER_IMAGE, ImageSpec
 
 IMAGE_RANGES = {
     "image_height": Range(36, config.MAX_IMAGE_PX),  # 36: the least the CNN's three convolutions take

@@ -21,6 +21,27 @@ DEFAULT_CHECKPOINTS = {
 ALGORITHMS = {"navsac-p": "navsac", "hylear": "navsac", "a2c-cadrl-p": "a2c", "hyleap": "hyleap"}
 
 
+def resolve_checkpoint(method: str, checkpoint: str | Path | None) -> Path:
+    """The weights file of learned ``method``: ``checkpoint``, else the shipped one."""
+    return Path(checkpoint) if checkpoint is not None else DEFAULT_CHECKPOINTS[method]
+
+
+def check_hash(path: Path, checkpoint_hash: str, weights: str | None) -> None:
+    """``CheckpointError`` when the hash ``weights`` was asked for and the weights ``path`` have another."""
+    if weights is not None and str(weights) != checkpoint_hash:
+        raise CheckpointError(f"{path}: its hash is {checkpoint_hash}, not the {weights} asked for")
+
+
+def checkpoint_meta(method: str, checkpoint: str | Path | None = None, weights: str | None = None) -> dict:
+    """The metadata of learned ``method``'s weights file (``checkpoint``, else the shipped one), checked
+    without torch: it exists, has our format and ``method``'s algorithm, matches the weights' hash
+    (``read_meta``) and, given ``weights``, has that hash (``CheckpointError``, one line)."""
+    path = resolve_checkpoint(method, checkpoint)
+    meta = read_meta(path, ALGORITHMS[method])
+    check_hash(path, meta["checkpoint_hash"], weights)
+    return meta
+
+
 @dataclass(frozen=True)
 class LoadedPolicy:
     path: Path

@@ -18,12 +18,17 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
 
 import numpy as np
 
 from hylear_sumo import config
 from hylear_sumo.geometry import Polyline
+from hylear_sumo.observation.image_spec import (  # noqa: F401 - defined numpy-free there, imported from here too
+    LEARNER_IMAGE,
+    OBSERVATION_IMAGE,
+    RENDER_IMAGE,
+    ImageSpec,
+)
 from hylear_sumo.sim.network import OFFROAD, ROAD, SIDEWALK, RoadMap
 from hylear_sumo.sim.world import Actors
 
@@ -45,42 +50,6 @@ GROUND_PALETTE[OFFROAD] = COLOUR_OFFROAD
 GROUND_PALETTE[ROAD] = COLOUR_ROAD
 GROUND_PALETTE[SIDEWALK] = COLOUR_SIDEWALK
 
-
-@dataclass(frozen=True)
-class ImageSpec:
-    """Geometry and drawing constants of a bird's-eye image."""
-
-    height: int = 84  # px
-    width: int = 84  # px
-    resolution: float = 0.5  # m per px
-    #: Row of the ego's footprint centre: 72 puts it 6 m above the bottom edge, 36 m of road ahead.
-    ego_row: int = 72
-    #: Pedestrians are drawn as discs of at least this radius so that a 0.25 m disc shows at 0.5 m/px.
-    ped_draw_radius: float = 0.6  # m
-    #: How far ahead along the planned path is drawn, and for how long pedestrians are predicted.
-    planned_length: float = 45.0  # m
-    prediction_horizon: float = 3.0  # s
-    #: Spacing of the points that draw a path, as a fraction of the resolution (no gaps between pixels).
-    path_spacing: float = 0.5
-
-    @property
-    def ego_col(self) -> int:
-        return self.width // 2
-
-    @property
-    def shape(self) -> tuple[int, int, int]:
-        return (self.height, self.width, 3)
-
-
-#: The observation image of section 7: 84 x 84 px at 0.5 m/px (42 m square, 36 m ahead, 6 m behind).
-OBSERVATION_IMAGE = ImageSpec()
-#: The learners' image (NavSAC and the methods built on it): 48 x 48 px at 0.8 m/px, the ego's centre at
-#: row 42 (33.6 m ahead: more than the 19.3 m braking distance at the limit plus 2 s of a walker), and
-#: pedestrians drawn at least 0.8 m in radius so that each covers whole pixels. The small image keeps a
-#: CNN update near 50 ms on one core (shared/spec/cpu-learning.md).
-LEARNER_IMAGE = ImageSpec(height=48, width=48, resolution=0.8, ego_row=42, ped_draw_radius=0.8)
-#: The ``render()`` frame for people: 320 x 320 px at 0.15 m/px (48 m square), the same layout.
-RENDER_IMAGE = ImageSpec(height=320, width=320, resolution=0.15, ego_row=280, ped_draw_radius=0.3)
 
 #: A predictor maps the visible pedestrians (an Actors subset) to one (k, 2) future path each.
 Predictor = Callable[[Actors, float], list[np.ndarray]]

@@ -14,7 +14,7 @@ from dataclasses import replace
 import numpy as np
 
 from hylear_sumo.agents import make_agent
-from hylear_sumo.planning.paths import LanePath
+from hylear_sumo.planning.plan import LanePath
 from hylear_sumo.planning.planner import HybridPlanner
 from hylear_sumo.planning.settings import DEFAULT
 from hylear_sumo.scenarios.scenes import Scene

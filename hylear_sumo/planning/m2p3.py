@@ -31,8 +31,8 @@ FUTURE = 20
 PAST_DT = config.STEP_LENGTH  # 0.05 s
 FUTURE_DT = 0.1
 FUTURE_STRIDE = int(round(FUTURE_DT / PAST_DT))
-WEIGHTS_DIR = Path(__file__).resolve().parent / "weights"
-DEFAULT_WEIGHTS = WEIGHTS_DIR / "m2p3.pt"
+DEFAULT_WEIGHTS = config.M2P3_WEIGHTS
+WEIGHTS_DIR = DEFAULT_WEIGHTS.parent
 
 
 # --- tracks ------------------------------------------------------------------------------------------------

@@ -1,6 +1,7 @@
-"""What a path source gives every step (:class:`PathPlan`), the path-source interface, and the hold check
-that agents apply to a blocked plan. The sources themselves: :mod:`hylear_sumo.planning.paths`
-(``lane`` and the registry) and :mod:`hylear_sumo.planning.sources` (``astar``, ``hybrid``).
+"""What a path source gives every step (:class:`PathPlan`), the path-source interface, the hold check
+that agents apply to a blocked plan, and the ``lane`` source (:class:`LanePath`). The registry of the
+sources by name is :mod:`hylear_sumo.planning.paths`; ``astar`` and ``hybrid`` are in
+:mod:`hylear_sumo.planning.sources`.
 """
 
 from __future__ import annotations
@@ -43,3 +44,15 @@ class PathSource(Protocol):
     def reset(self, context: EpisodeContext) -> None: ...
 
     def plan(self, observation: WorldState) -> PathPlan: ...
+
+
+class LanePath:
+    """The ego's lane centre line, every step (the ``lane`` path source)."""
+
+    name = "lane"
+
+    def reset(self, context: EpisodeContext) -> None:
+        self._plan = PathPlan(context.route)
+
+    def plan(self, observation: WorldState) -> PathPlan:
+        return self._plan

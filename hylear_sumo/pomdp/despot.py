@@ -28,7 +28,8 @@ import numpy as np
 from hylear_sumo import config
 from hylear_sumo.actions import ACCELERATE, BRAKE, MAINTAIN, N_ACTIONS
 from hylear_sumo.lazy import lazy_import
-from hylear_sumo.pomdp.model import ModelParams, Rows, SpeedModel, unique_pairs
+from hylear_sumo.pomdp.model import Rows, SpeedModel, unique_pairs
+from hylear_sumo.pomdp.params import DespotParams, ModelParams  # noqa: F401 - numpy-free there, imported from here too
 
 kernels = lazy_import("hylear_sumo.pomdp.kernels")  # numba (and scipy) load when a search first runs
 
@@ -175,18 +176,6 @@ def sample_scenarios(
 
 
 # --- the search -------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class DespotParams:
-    scenarios: int = 100  # K
-    depth: int = ModelParams.depth  # D (model steps), at most the model's own
-    lam: float = 0.001  # λ, the regularisation per action node
-    xi: float = 0.95  # ξ, target gap fraction for the excess uncertainty
-    budget_ms: float = 15.0  # anytime budget per decision
-    max_trials: int | None = None  # trial cap (deterministic decisions in tests)
-    importance: bool = True
-    alpha: float = 0.5  # proposal mass on the critical hypotheses
 
 
 class Node:

@@ -35,6 +35,7 @@ from hylear_sumo.actions import ACCELERATE, BRAKE, MAINTAIN, N_ACTIONS  # noqa: 
 from hylear_sumo.geometry import Polyline
 from hylear_sumo.lazy import lazy_import
 from hylear_sumo.observation.reward import REWARD
+from hylear_sumo.pomdp.params import ModelParams  # noqa: F401 - defined numpy-free there, imported from here too
 from hylear_sumo.sim.ego import braking_distance
 
 kernels = lazy_import("hylear_sumo.pomdp.kernels")  # numba (and scipy) load when a search first runs
@@ -61,27 +62,6 @@ def unique_pairs(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def crash_reward(speed):
     """−(v/13.89 + 0.1): the environment's terminal crash reward."""
     return -(np.asarray(speed) / REWARD.crash_speed_scale + REWARD.crash_offset)
-
-
-@dataclass(frozen=True)
-class ModelParams:
-    dt: float = 0.25  # s, one model step = 5 environment steps
-    depth: int = 20  # model steps in the horizon (5 s); the search's depth too (DespotParams, the D option)
-    discount: float = 0.98  # per model step (the discount option)
-    action_failure: float = 0.05  # probability that an action has no effect (the speed is held)
-    heading_noise: float = 0.19  # rad, σ of the pedestrians' walking direction per step
-    obs_resolution: float = 1.0  # m, pedestrian positions in the observation
-    ped_margin: float = 0.5  # m added to the ego's footprint's sides (and back) and the pedestrian's disc
-    ped_margin_front: float = 1.0  # m added to the ego's front (the near-miss box grows 1.5 m there)
-    veh_margin: float = 0.2  # m added between the ego's footprint and a vehicle's
-    max_peds: int = 3  # nearest visible pedestrians in the model
-    lat_acc: float = 3.0  # m/s², the lateral acceleration a careful driver allows in a turn
-    curve_decel: float = 2.5  # m/s², the deceleration planned toward a turn's speed
-    curve_tolerance: float = 0.3  # m/s above the curve speed at which the governor brakes
-
-    @property
-    def env_steps(self) -> int:
-        return max(1, round(self.dt / config.STEP_LENGTH))
 
 
 @dataclass

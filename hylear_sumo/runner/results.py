@@ -23,7 +23,7 @@ import pandas as pd
 from hylear_sumo import config
 from hylear_sumo.errors import OutputError
 from hylear_sumo.outputs import atomic_output
-from hylear_sumo.runner.result_files import ResultsError, results_files
+from hylear_sumo.runner.result_files import ResultsError, check_parquet, results_files
 from hylear_sumo.runner.store import METRIC_COLUMNS, Store
 
 #: Version of the results-file layout (kept in the file's Parquet metadata under ``hylear_results``).
@@ -303,7 +303,9 @@ def read_results(paths: Iterable[str | os.PathLike]) -> pd.DataFrame:
     import pyarrow.parquet as pq
 
     frames, sources = [], []
-    for f in results_files(paths):
+    files = results_files(paths)
+    check_parquet(files)  # a file that is no Parquet at all: the same line as the command line's first check
+    for f in files:
         try:
             meta = pq.read_schema(f).metadata or {}
         except (OSError, ValueError) as exc:

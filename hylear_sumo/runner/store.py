@@ -27,6 +27,7 @@ import os
 import re
 import socket
 import sqlite3
+import sys
 import time
 import urllib.parse
 from collections.abc import Iterable, Iterator
@@ -34,11 +35,13 @@ from contextlib import contextmanager
 from contextlib import suppress as contextlib_suppress
 from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
-
-import pandas as pd
+from typing import TYPE_CHECKING
 
 from hylear_sumo import config
 from hylear_sumo.errors import UserError
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 SCHEMA_VERSION = 1
 BUSY_TIMEOUT_MS = round(config.STORE_BUSY_TIMEOUT_S * 1000)
@@ -182,8 +185,13 @@ def _errors(path: Path) -> Iterator[None]:
     """Every SQLite error (direct or through pandas) as a :class:`StoreError` naming the store."""
     try:
         yield
-    except (sqlite3.Error, pd.errors.DatabaseError) as exc:
+    except sqlite3.Error as exc:
         raise StoreError(_sql_problem(path, exc.__cause__ or exc)) from None
+    except Exception as exc:
+        pandas = sys.modules.get("pandas")  # only a pandas reader raises pandas' error: no import for it here
+        if pandas is not None and isinstance(exc, pandas.errors.DatabaseError):
+            raise StoreError(_sql_problem(path, exc.__cause__ or exc)) from None
+        raise
 
 
 def _check_sqlite_file(path: Path) -> None:
@@ -422,6 +430,8 @@ class Store:
         """All episode rows (optionally filtered by an SQL ``where`` clause) as a DataFrame; with ``typed``
         the booleans as booleans (:func:`with_booleans`), else as SQLite holds them (what
         ``runner.results.check_layout`` checks)."""
+        import pandas as pd  # here: opening and checking a store needs no pandas (tests/test_cli_imports.py)
+
         sql = "SELECT * FROM episodes" + (f" WHERE {where}" if where else "") + " ORDER BY id"
         with _errors(self.path):
             df = pd.read_sql_query(sql, self.conn, params=params)
@@ -525,8 +535,23 @@ class Store:
         return self.path.parent / Path(*parts.parts)
 
     def runs(self) -> pd.DataFrame:
+        import pandas as pd
+
         with _errors(self.path):
             return pd.read_sql_query("SELECT * FROM runs ORDER BY id", self.conn)
+
+
+def check_store(path: str | os.PathLike, readonly: bool = False, episode: int | None = None) -> None:
+    """What opening ``path`` as a store (``Store(path, readonly)``) would refuse, and with ``episode``
+    a missing episode, as one :class:`StoreError`, without pandas: the command line calls it before it
+    imports the readers (tests/test_cli_imports.py). A store that does not exist yet (or is empty) is
+    not opened unless ``readonly``: the batch creates it."""
+    p = Path(path)
+    if not readonly and not p.is_dir() and not (p.exists() and p.stat().st_size > 0):
+        return
+    with Store(p, readonly=readonly) as store:
+        if episode is not None:
+            store.episode(episode)
 
 
 def with_booleans(df: pd.DataFrame) -> pd.DataFrame:

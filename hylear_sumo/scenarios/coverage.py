@@ -11,8 +11,6 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-import numpy as np
-
 from hylear_sumo.errors import UserError
 
 #: The largest n that :func:`coverage` tries when it looks for parts i/n.
@@ -110,6 +108,8 @@ def _coverage(split: str, keys: set[str], pos: dict[str, tuple[str, int]]) -> Co
     per = {s: (present.get(s, 0), t) for s, t in sorted(totals.items())}
     parts = None
     if 0 < len(keys) < len(pos):
+        import numpy as np  # here: a command line that only parses --part needs none (tests/test_cli_imports.py)
+
         have = np.array([pos[k][1] for k in keys if k in pos])
         every = np.array([j for _, j in pos.values()])
         for n in range(2, MAX_PARTS + 1):

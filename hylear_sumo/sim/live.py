@@ -44,6 +44,7 @@ from hylear_sumo.sim.live_config import (  # noqa: F401 - re-exported
     LiveRouteError,
     LiveScene,
     LiveSumoError,
+    check_scene,
     gui_binary,
     read_demand,
     read_sumocfg,
@@ -229,13 +230,8 @@ class LiveSession(SessionBase):
 
     # --- life cycle --------------------------------------------------------------------------------------
     def _check(self, scene: LiveScene) -> LiveConfig:
-        cfg = read_sumocfg(scene.sumocfg)
-        demand = read_demand(cfg)
+        cfg, demand = check_scene(scene)
         if demand is not None:
-            if scene.ego is not None and not demand.has_vehicle(scene.ego):
-                raise LiveError(f"--ego {scene.ego}: no vehicle, trip or flow of {cfg.path.name} has that id")
-            if scene.ego_type is not None and scene.ego_type not in demand.types:
-                raise LiveError(f"--ego-type {scene.ego_type}: no vType of that id in {cfg.path.name}'s files")
             check_routes(cfg, demand)
         return cfg
 

@@ -178,6 +178,21 @@ class LiveScene:
         return {"scenario": self.scenario, **asdict(self)}
 
 
+def check_scene(scene: LiveScene) -> tuple[LiveConfig, Demand | None]:
+    """``scene``'s configuration and demand; :class:`LiveError` (one line) for a configuration that is
+    missing or broken, or an ego (``--ego``, ``--ego-type``) its demand does not define: what the files
+    tell without sumolib or SUMO, so that the command line refuses it at once. The routes against the
+    net are :func:`hylear_sumo.sim.live.check_routes`'s (``LiveSession`` checks both)."""
+    cfg = read_sumocfg(scene.sumocfg)
+    demand = read_demand(cfg)
+    if demand is not None:
+        if scene.ego is not None and not demand.has_vehicle(scene.ego):
+            raise LiveError(f"--ego {scene.ego}: no vehicle, trip or flow of {cfg.path.name} has that id")
+        if scene.ego_type is not None and scene.ego_type not in demand.types:
+            raise LiveError(f"--ego-type {scene.ego_type}: no vType of that id in {cfg.path.name}'s files")
+    return cfg, demand
+
+
 def live_scope(scene_keys) -> str | None:
     """The head line of a table whose rows are all live episodes (their scene keys start with ``live:``),
     or None when some are not: a live store is the live split, whatever ``--split`` says."""

@@ -1,15 +1,18 @@
-"""HyLEAR's own settings (the mix of planner and policy actions, the IS-DESPOT teacher), without torch:
-the command line checks them before a training starts; the loop is ``train_hylear.py``."""
+"""HyLEAR's own settings (the mix of planner and policy actions, the IS-DESPOT teacher), without torch or
+numpy: the command line checks them before a training starts, and refuses a bad one at once
+(tests/test_cli_imports.py); the loop is ``train_hylear.py``."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from hylear_sumo import config
 from hylear_sumo.actions import N_ACTIONS
 from hylear_sumo.learning.hyperparameters import HyperparameterError, Hyperparameters, Range
+
+if TYPE_CHECKING:
+    import numpy as np
 
 
 @dataclass(frozen=True)
@@ -39,11 +42,15 @@ class MixSchedule(Hyperparameters):
         return self.start + (self.floor - self.start) * f
 
     def planner_policy(self, a_p: int) -> np.ndarray:
+        import numpy as np  # here, not at the top: the command line checks these settings without numpy
+
         p = np.full(N_ACTIONS, (1.0 - self.planner_confidence) / (N_ACTIONS - 1))
         p[a_p] = self.planner_confidence
         return p
 
     def probabilities(self, a_p: int, pi: np.ndarray, env_steps: int) -> np.ndarray:
+        import numpy as np
+
         b = self.beta(env_steps)
         p = b * self.planner_policy(a_p) + (1.0 - b) * np.asarray(pi, dtype=float)
         return p / p.sum()
