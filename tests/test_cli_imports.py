@@ -184,13 +184,17 @@ def test_the_light_registry_and_the_built_agents_agree():
     network's γ instead)."""
     from hylear_sumo.agents import AGENTS, default_path, make_agent, option_schema
 
-    for name in AGENTS:
+    declared = [name for name in AGENTS if option_schema(name) is not None]  # not the tests' plugins
+    assert {"constant", "ttc", "is-despot-p", "is-despot", "navsac-p", "hylear", "a2c-cadrl-p", "hyleap"} <= set(
+        declared
+    )
+    for name in declared:
         agent = make_agent(name)
         schema = option_schema(name)
         assert agent.name == name
         assert agent.paths.name == default_path(name), name
-        declared = getattr(type(agent), "option_schema", None)
-        assert declared is None or declared is schema, name
+        own = getattr(type(agent), "option_schema", None)
+        assert own is None or own is schema, name
         reported = agent.describe().get("options", {}) if hasattr(agent, "describe") else {}
         assert set(reported) <= set(schema.options), name
         defaults = schema.defaults()
