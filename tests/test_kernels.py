@@ -164,3 +164,55 @@ def test_compiled_box_cells_match_numpy(session):
         y = y0 + rng.uniform(-5.0, ny * layer.resolution + 5.0)
         args = (layer, x, y, rng.uniform(-4.0, 4.0), rng.uniform(0.2, 4.0), rng.uniform(0.2, 2.0))
         np.testing.assert_array_equal(box_cells(*args), box_cells_reference(*args))
+
+
+class _LinearHead:
+    """A node head in numpy (a fixed random linear map of the features): value and three logits."""
+
+    def __init__(self, seed: int) -> None:
+        from hylear_sumo.pomdp.learned import N_FEATURES
+
+        rng = np.random.default_rng(seed)
+        self.w = rng.normal(0.0, 0.3, (N_FEATURES, 4))
+        self.calls = 0
+
+    def evaluate(self, features):
+        self.calls += 1
+        out = features.astype(float) @ self.w
+        return 0.5 + out[:, 0], out[:, 1:]
+
+
+def _both_trees(params, model, rows, w, bounds=None):
+    from hylear_sumo.pomdp.despot import Despot
+
+    kw = {} if bounds is None else dict(zip(("lower", "upper"), bounds()))
+    fast = Despot(params, **kw).search(model, rows, w)
+    kw2 = {} if bounds is None else dict(zip(("lower", "upper"), bounds()))
+    slow = Despot(params, compiled_tree=False, **kw2).search(model, rows, w)
+    assert (fast.action, fast.trials, fast.nodes) == (slow.action, slow.trials, slow.nodes)
+    for a, b in ((fast.action_lower, slow.action_lower), (fast.action_upper, slow.action_upper)):
+        assert [type(x) for x in a] == [type(x) for x in b]  # np.float64: the traces round them alike
+        np.testing.assert_array_equal(np.array(a).view(np.uint64), np.array(b).view(np.uint64))
+    assert (fast.root_lower, fast.root_upper) == (slow.root_lower, slow.root_upper)
+    return fast, kw, kw2
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_compiled_tree_matches_python_tree(seed):
+    """The compiled tree and trial loop (``search_kernel``) against the Python tree (``Node``), both with
+    the compiled expansion: the same trials, nodes and values to the bit, with the default bounds (all
+    compiled) and with pluggable bounds (a head in numpy, asked from Python for each expanded node)."""
+    from hylear_sumo.pomdp.despot import DespotParams
+    from hylear_sumo.pomdp.learned import learned_bounds
+    from hylear_sumo.pomdp.model import rows_for
+
+    model = _model(seed, peds=seed % 4, vehicles=seed % 3, governed=seed % 2 == 0)
+    w = np.random.default_rng(seed).uniform(0.5, 1.5, model.n_scenarios)
+    rows = rows_for(model.n_scenarios, model.s0, (0.0, 4.0, 9.0, 13.0)[seed % 4], seed % 3)
+    depth = (20, 6, 20, 12)[seed % 4]
+    params = DespotParams(scenarios=model.n_scenarios, depth=depth, max_trials=(5, 12, 30)[seed % 3])
+    fast, _, _ = _both_trees(params, model, rows, w)
+    assert fast.nodes > (10 if seed % 4 else 1)  # with pedestrians, a tree of many observations
+    fast, kw, kw2 = _both_trees(params, model, rows, w, lambda: learned_bounds(_LinearHead(seed), 3))
+    assert kw["upper"].evaluator.head.calls == kw2["upper"].evaluator.head.calls > 0
+    assert kw["upper"].clipped == kw2["upper"].clipped

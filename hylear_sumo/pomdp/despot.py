@@ -31,6 +31,7 @@ from hylear_sumo.lazy import lazy_import
 from hylear_sumo.pomdp.model import ModelParams, Rows, SpeedModel, unique_pairs
 
 kernels = lazy_import("hylear_sumo.pomdp.kernels")  # numba (and scipy) load when a search first runs
+search_kernel = lazy_import("hylear_sumo.pomdp.search_kernel")
 
 # --- pluggable parts -----------------------------------------------------------------------------------
 
@@ -230,9 +231,13 @@ class Despot:
         lower: LowerBound | None = None,
         upper: UpperBound | None = None,
         compiled: bool = True,
+        compiled_tree: bool = True,
     ) -> None:
-        """``compiled`` False: the numpy expansion (:meth:`_expand_reference`), to check the compiled one."""
+        """``compiled`` False: the numpy expansion (:meth:`_expand_reference`) on the Python tree, to
+        check the compiled one; ``compiled_tree`` False: the compiled expansion on the Python tree
+        (:class:`Node`), to check the compiled tree and trial loop (``search_kernel``)."""
         self.params = params or DespotParams()
+        self.compiled_tree = compiled and compiled_tree
         if not compiled:
             self._expand = self._expand_reference
         self.lower_bound = lower or OpenLoopLowerBound()
@@ -338,7 +343,10 @@ class Despot:
         t0 = deadline_clock()
         K = p.scenarios
         lo, up = self._bounds(model, rows, 0)
-        root = Node(0, rows, w, float((w @ lo).max() / K), float((w * up).sum() / K), float(w.sum() / K))
+        l0, u0, weight = float((w @ lo).max() / K), float((w * up).sum() / K), float(w.sum() / K)
+        if self.compiled_tree:
+            return self._search_compiled(model, rows, w, (l0, u0, weight), t0, deadline_clock)
+        root = Node(0, rows, w, l0, u0, weight)
         nodes = 1
         trials = 0
         budget = p.budget_ms / 1e3
@@ -375,3 +383,128 @@ class Despot:
         au = [root.action_upper(a) for a in range(N_ACTIONS)]
         best = int(np.argmax(al))
         return SearchResult(best, trials, nodes, (deadline_clock() - t0) * 1e3, root.lower, root.upper, al, au)
+
+    def _search_compiled(self, model: SpeedModel, rows: Rows, w: np.ndarray, root, t0, deadline_clock) -> SearchResult:
+        """:meth:`search` from the root's values on, on the compiled tree (``search_kernel``): the same
+        trials, nodes and values as the Python tree. The default bounds run compiled too (one kernel
+        call per search); other bounds (HyLEAP's) are asked here for each node the trials expand."""
+        sk = search_kernel
+        p = self.params
+        K = p.scenarios
+        depth_limit = min(p.depth, model.p.depth)
+        tree, st, stf, path = sk.new_tree(
+            rows.idx, rows.prev, rows.s, rows.v, w, root[0], root[1], root[2], depth_limit
+        )
+        disc = np.array([model.gamma**d for d in range(depth_limit + 2)])
+        compiled_bounds = (
+            type(self.lower_bound) is OpenLoopLowerBound and type(self.upper_bound) is OptimisticUpperBound
+        )
+        brake_steps = np.asarray(
+            self.lower_bound.brake_steps if compiled_bounds else OpenLoopLowerBound().brake_steps, dtype=np.intp
+        )
+        anytime = p.max_trials is None
+        budget = p.budget_ms / 1e3
+        m = model.kernel_model
+        nodes = 1
+        while True:
+            status, node, made, tree = sk.advance(
+                m,
+                tree,
+                st,
+                stf,
+                path,
+                disc,
+                float(K),
+                float(p.lam),
+                float(p.xi),
+                int(depth_limit),
+                int(model.p.depth),
+                -1 if anytime else int(p.max_trials),
+                float(model.p.obs_resolution),
+                brake_steps,
+                compiled_bounds,
+                anytime,
+            )
+            nodes += made
+            if status == sk.EXPAND:
+                tree, made = self._expand_into(model, tree, st, node, disc)
+                nodes += made
+            elif status == sk.TRIAL:
+                if deadline_clock() - t0 >= budget:
+                    break
+            else:
+                break
+        al = list(sk.action_values(tree, 0, sk.LOWER))
+        au = list(sk.action_values(tree, 0, sk.UPPER))
+        best = int(np.argmax(al))
+        nf = tree[0]
+        return SearchResult(
+            best, int(st[sk.S_TRIALS]), nodes, (deadline_clock() - t0) * 1e3, nf[0, sk.LOWER], nf[0, sk.UPPER], al, au
+        )
+
+    def _expand_into(self, model: SpeedModel, tree, st, node: int, disc: np.ndarray):
+        """:meth:`_expand` of the compiled tree's ``node`` with this search's (pluggable) bounds:
+        (the tree, the children made)."""
+        sk = search_kernel
+        K = self.params.scenarios
+        nf, ni, ridx, rprev, rs, rv, rw = tree
+        a, b = ni[node, sk.ROW_LO], ni[node, sk.ROW_HI]
+        depth = int(ni[node, sk.DEPTH])
+        idx, s, v, actions, cw, rho, order, starts, group_action = kernels.expand_step(
+            model.kernel_model,
+            ridx[a:b],
+            rs[a:b],
+            rv[a:b],
+            rprev[a:b],
+            rw[a:b],
+            depth,
+            N_ACTIONS,
+            model.p.obs_resolution,
+        )
+        empty = np.zeros(0)
+        if not len(s):
+            tree = sk.insert_children(
+                tree,
+                st,
+                node,
+                disc,
+                float(K),
+                float(self.params.lam),
+                idx,
+                s,
+                v,
+                actions,
+                cw,
+                rho,
+                order,
+                starts,
+                group_action[:0],
+                empty,
+                empty,
+                empty,
+            )
+            return tree, 0
+        child_rows = Rows(idx, s, v, actions)
+        lo, up = self._bounds(model, child_rows, depth + 1)
+        best, upper, weight = kernels.group_sums(order, starts, cw, np.ascontiguousarray(lo), up)
+        tree = sk.insert_children(
+            tree,
+            st,
+            node,
+            disc,
+            float(K),
+            float(self.params.lam),
+            idx,
+            s,
+            v,
+            actions,
+            cw,
+            rho,
+            order,
+            starts,
+            group_action,
+            best,
+            upper,
+            weight,
+        )
+        return tree, len(group_action)
