@@ -13,6 +13,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from hylear_sumo import config
+from hylear_sumo.lazy import lazy_import
+
+geometry_kernel = lazy_import("hylear_sumo.geometry_kernel")  # numba loads on the first projection
 
 
 @dataclass(frozen=True)
@@ -77,8 +80,24 @@ class Polyline:
     def project(self, x: float, y: float) -> tuple[float, float]:
         """Arc length and lateral offset (positive right) of the nearest point on the path.
 
-        Beyond either end the arc length is extrapolated along the end segment.
+        Beyond either end the arc length is extrapolated along the end segment. Compiled
+        (``geometry_kernel.project``) for Python and numpy float64 coordinates, with the values and the
+        types (np.float64 where the Python loop gives one) of :meth:`project_reference`.
         """
+        tx, ty = type(x), type(y)
+        if (tx is float or tx is np.float64) and (ty is float or ty is np.float64):
+            if not hasattr(self, "_kp"):
+                object.__setattr__(self, "_kp", np.array(self._p_list))
+                object.__setattr__(self, "_ku", np.array(self._u_list))
+                object.__setattr__(self, "_klen", np.array(self._len_list))
+            s, lat, free = geometry_kernel.project(self._kp, self._ku, self._klen, self._s, x, y)
+            if tx is np.float64 or ty is np.float64:
+                return (np.float64(s) if free else s), np.float64(lat)
+            return s, lat
+        return self.project_reference(x, y)
+
+    def project_reference(self, x: float, y: float) -> tuple[float, float]:
+        """:meth:`project` in Python (any coordinates)."""
         best = (math.inf, 0.0, 0.0)
         last = len(self._u_list) - 1
         for i, ((px, py), (ux, uy), seg_len) in enumerate(zip(self._p_list, self._u_list, self._len_list)):

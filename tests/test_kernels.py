@@ -216,3 +216,60 @@ def test_compiled_tree_matches_python_tree(seed):
     fast, kw, kw2 = _both_trees(params, model, rows, w, lambda: learned_bounds(_LinearHead(seed), 3))
     assert kw["upper"].evaluator.head.calls == kw2["upper"].evaluator.head.calls > 0
     assert kw["upper"].clipped == kw2["upper"].clipped
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_fused_learned_rollout_matches_generic_rollout(seed):
+    """HyLEAP's lower bound with the fused rollout step (``kernels.rollout_step``) against the generic
+    ``RolloutLowerBound``: the same values to the bit and the same head calls, both leaves."""
+    from hylear_sumo.pomdp.learned import LearnedLowerBound, LearnedUpperBound, NodeEvaluator
+
+    rng = np.random.default_rng(300 + seed)
+    model = _model(seed, peds=seed % 4, vehicles=seed % 3, governed=seed % 2 == 1)
+    for leaf in ("profiles", "value"):
+        for depth, steps in ((0, 3), (5, 6), (18, 4), (20, 2)):
+            rows = _rows(model, rng, 90)
+            got = []
+            for fused in (True, False):
+                head = _LinearHead(seed)
+                upper = LearnedUpperBound(NodeEvaluator(head))
+                upper.value(model, rows, depth)  # as the search asks: the upper bound first
+                lower = LearnedLowerBound(upper, steps, profiles=seed % 2 == 0, leaf=leaf, fused=fused)
+                got.append((lower.value(model, rows, depth), head.calls, upper.clipped))
+            (a, calls_a, clip_a), (b, calls_b, clip_b) = got
+            assert a.shape == b.shape and (calls_a, clip_a) == (calls_b, clip_b)
+            np.testing.assert_array_equal(a.view(np.uint64), b.view(np.uint64))
+
+
+def test_unique_sv_is_unique_pairs():
+    from hylear_sumo.pomdp.kernels import unique_sv
+    from hylear_sumo.pomdp.model import unique_pairs
+
+    rng = np.random.default_rng(5)
+    for n in (0, 1, 7, 300):
+        s = rng.choice([1.0, 2.5, 2.5 + 1e-12, 7.0], n)
+        v = rng.choice([0.0, 3.0, 13.89], n)
+        us, uv, inv = unique_sv(s, v)
+        sv, inv2 = unique_pairs(s, v)
+        np.testing.assert_array_equal(np.column_stack([us, uv]).reshape(-1, 2), sv.reshape(-1, 2))
+        np.testing.assert_array_equal(inv, inv2)
+
+
+def test_compiled_projection_is_the_python_loop():
+    """``Polyline.project`` (compiled) against ``project_reference`` (the Python loop): the same arc and
+    lateral to the bit, and the same types (float, or np.float64 where the loop gives one)."""
+    rng = np.random.default_rng(11)
+    for trial in range(30):
+        n = int(rng.integers(2, 40))
+        pts = np.cumsum(rng.normal(0.0, 3.0, (n, 2)), axis=0)
+        if trial % 3 == 0:
+            pts[:, 1] = np.round(pts[:, 1])  # axis-parallel pieces: ties between segments
+        line = Polyline(pts)
+        for x, y in rng.uniform(pts.min() - 10.0, pts.max() + 10.0, (60, 2)):
+            for qx, qy in ((float(x), float(y)), (np.float64(x), float(y)), (float(x), np.float64(y))):
+                got, want = line.project(qx, qy), line.project_reference(qx, qy)
+                assert [type(g) for g in got] == [type(w) for w in want]
+                np.testing.assert_array_equal(np.array(got).view(np.uint64), np.array(want).view(np.uint64))
+        for q in line.points[:: max(1, n // 5)]:  # on the vertices: the clamped branches
+            got, want = line.project(q[0], q[1]), line.project_reference(q[0], q[1])
+            assert [type(g) for g in got] == [type(w) for w in want] and got == want

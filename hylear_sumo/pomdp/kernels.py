@@ -214,6 +214,9 @@ def profile_values(m, us, uv, inv, idx, depth, brake_steps, steps):
     dist = np.empty(n_t)
     has_veh = m.vx.shape[1] > 0
     j0 = 2 * depth + 2
+    gk = np.empty(n_t + 1)  # γ^k, each the same power as computed in place
+    for k in range(n_t + 1):
+        gk[k] = m.gamma ** float(k)
     for u in range(n_u):
         v0, su = uv[u], us[u]
         vmin = min(v0, m.v_lo)
@@ -267,10 +270,10 @@ def profile_values(m, us, uv, inv, idx, depth, brake_steps, steps):
                 useless = (act == m.brake and v_start <= 1e-6) or (
                     act == m.accelerate and v_start >= m.speed_limit - 1e-6
                 )
-                cost = (cost - m.pointless_coef * (1.0 if useless else 0.0)) * m.gamma ** float(k)
+                cost = (cost - m.pointless_coef * (1.0 if useless else 0.0)) * gk[k]
                 total = cost if k == 0 else total + cost
                 cum[u, i, k] = total
-            leaf[u, i] = _optimistic(m, su + dist[n_t - 1], vel[u, i, n_t - 1]) * m.gamma ** float(n_t)
+            leaf[u, i] = _optimistic(m, su + dist[n_t - 1], vel[u, i, n_t - 1]) * gk[n_t]
     n = len(inv)
     out = np.empty((n, n_p))
     has_peds = m.px.shape[2] > 0
@@ -298,7 +301,7 @@ def profile_values(m, us, uv, inv, idx, depth, brake_steps, steps):
                     q, ended = k, True
                     break
             total = cum[u, i, q]
-            disc = m.gamma ** float(q)
+            disc = gk[q]
             if ended and hit:
                 total += -(vel[u, i, q] / m.crash_scale + m.crash_offset) * disc
             elif ended:
@@ -307,6 +310,36 @@ def profile_values(m, us, uv, inv, idx, depth, brake_steps, steps):
                 total += leaf[u, i]
             out[r, i] = total
     return out
+
+
+@njit(**_JIT)
+def unique_sv(s, v):
+    """Distinct (s, v) pairs (the first row of each, in a stable sort by s then v) and each row's pair,
+    as ``model.unique_pairs`` groups them (the profile kernel's values depend only on the pair)."""
+    n = len(s)
+    order = np.argsort(s, kind="mergesort")
+    inv = np.empty(n, dtype=np.intp)
+    us = np.empty(n)
+    uv = np.empty(n)
+    n_u = 0
+    lo = 0
+    while lo < n:
+        hi = lo
+        while hi < n and s[order[hi]] == s[order[lo]]:
+            hi += 1
+        sub = order[lo:hi]
+        sv = np.empty(hi - lo)
+        for t in range(hi - lo):
+            sv[t] = v[sub[t]]
+        o2 = np.argsort(sv, kind="mergesort")
+        for t in range(hi - lo):
+            r = sub[o2[t]]
+            if t == 0 or v[r] != v[sub[o2[t - 1]]]:
+                us[n_u], uv[n_u] = s[r], v[r]
+                n_u += 1
+            inv[r] = n_u - 1
+        lo = hi
+    return us[:n_u].copy(), uv[:n_u].copy(), inv
 
 
 @njit(**_INLINE)
@@ -488,3 +521,41 @@ def group_sums(order, starts, cw, lo, up):
                 best[g] = total
         upper[g], weight[g] = u, wsum
     return best, upper, weight
+
+
+@njit(**_JIT)
+def rollout_step(m, idx, s, v, prev, logits, depth, alive, total, disc):
+    """One step of ``RolloutLowerBound.value`` with the learned policy (``LearnedPolicy``): each row's
+    greedy action (``logits.argmax(axis=1)``: the first largest, the first NaN if any), the model step,
+    ``total[alive] += disc * reward`` and the rows that go on (not terminal): (idx, s, v, action, alive)
+    of those; ``total`` is updated in place."""
+    n = len(s)
+    actions = np.empty(n, dtype=np.intp)
+    for r in range(n):
+        best = 0
+        x = logits[r, 0]
+        if not np.isnan(x):
+            for c in range(1, logits.shape[1]):
+                y = logits[r, c]
+                if np.isnan(y):
+                    best = c
+                    break
+                if y > x:
+                    best, x = c, y
+        actions[r] = best
+    s2, v2, reward, terminal, _ = model_step(m, idx, s, v, prev, actions, depth)
+    n_keep = 0
+    for r in range(n):
+        total[alive[r]] += disc * reward[r]
+        if not terminal[r]:
+            n_keep += 1
+    k_idx = np.empty(n_keep, dtype=idx.dtype)
+    k_s, k_v = np.empty(n_keep), np.empty(n_keep)
+    k_a = np.empty(n_keep, dtype=np.intp)
+    k_alive = np.empty(n_keep, dtype=alive.dtype)
+    q = 0
+    for r in range(n):
+        if not terminal[r]:
+            k_idx[q], k_s[q], k_v[q], k_a[q], k_alive[q] = idx[r], s2[r], v2[r], actions[r], alive[r]
+            q += 1
+    return k_idx, k_s, k_v, k_a, k_alive

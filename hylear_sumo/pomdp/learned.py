@@ -205,16 +205,57 @@ class LearnedLowerBound:
     column, as the search does for any set of alternative policies."""
 
     def __init__(
-        self, upper: LearnedUpperBound, rollout_steps: int, profiles: bool = True, leaf: str = "profiles"
+        self,
+        upper: LearnedUpperBound,
+        rollout_steps: int,
+        profiles: bool = True,
+        leaf: str = "profiles",
+        fused: bool = True,
     ) -> None:
+        """``fused`` False: the rollout by :class:`RolloutLowerBound` (the generic one, the reference of
+        the fused :meth:`_rollout`)."""
         if leaf not in ROLLOUT_LEAVES:
             raise ValueError(f"rollout leaf must be one of {ROLLOUT_LEAVES}, not {leaf!r}")
         tail = OpenLoopLowerBound() if leaf == "profiles" else upper
         self.rollout = RolloutLowerBound(LearnedPolicy(upper.evaluator), leaf=tail, max_steps=rollout_steps)
         self.profiles = OpenLoopLowerBound() if profiles else None
+        self.fused = fused
+
+    def _rollout(self, model: SpeedModel, rows: Rows, depth: int) -> np.ndarray:
+        """``self.rollout.value``, each step's greedy action, model step, sums and survivors in one
+        kernel (``kernels.rollout_step``) and the head on the survivors' features: the same head calls
+        on the same features, the same values to the bit (tests/test_kernels.py)."""
+        ro = self.rollout
+        evaluator = ro.policy.evaluator
+        n = len(rows)
+        total = np.zeros(n)
+        alive = np.arange(n)
+        disc = 1.0
+        steps = model.p.depth - depth
+        if ro.max_steps is not None:
+            steps = min(steps, ro.max_steps)
+        cur = rows
+        km = model.kernel_model
+        for j in range(steps):  # over time steps, not scenarios
+            if not len(alive):
+                return total
+            _, logits = evaluator(model, cur, depth + j)
+            idx, s, v, a, alive = kernels.rollout_step(
+                km, cur.idx, cur.s, cur.v, cur.prev, np.asarray(logits), int(depth + j), alive, total, disc
+            )
+            cur = Rows(idx, s, v, a)
+            disc *= model.gamma
+        if len(alive):
+            tail = ro.leaf.value(model, cur, depth + steps)
+            if tail.ndim == 2:
+                out = np.repeat(total[:, None], tail.shape[1], axis=1)
+                out[alive] += disc * tail
+                return out
+            total[alive] += disc * tail
+        return total
 
     def value(self, model: SpeedModel, rows: Rows, depth: int) -> np.ndarray:
-        learned = self.rollout.value(model, rows, depth)
+        learned = self._rollout(model, rows, depth) if self.fused else self.rollout.value(model, rows, depth)
         learned = learned[:, None] if learned.ndim == 1 else learned
         if self.profiles is None:
             return learned

@@ -474,11 +474,11 @@ class SpeedModel:
         m = self.p.depth - depth
         if m <= 0:
             return np.repeat(self.optimistic_value(rows.s, rows.v)[:, None], len(brake_steps) + 1, axis=1)
-        sv, inv = unique_pairs(rows.s, rows.v)
+        us, uv, inv = kernels.unique_sv(rows.s, rows.v)  # unique_pairs' groups (the values are per pair)
         return kernels.profile_values(
             self.kernel_model,
-            np.ascontiguousarray(sv[:, 0]),
-            np.ascontiguousarray(sv[:, 1]),
+            us,
+            uv,
             inv,
             rows.idx,
             int(depth),

@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from hylear_sumo.pomdp.kernels import expand_step, group_sums, optimistic_values, profile_values
+from hylear_sumo.pomdp.kernels import expand_step, group_sums, optimistic_values, profile_values, unique_sv
 
 _JIT = {"cache": True, "nogil": True}
 
@@ -130,43 +130,13 @@ def insert_children(
 
 
 @njit(**_JIT)
-def _unique_sv(s, v):
-    """Distinct (s, v) pairs (the first row of each, in a stable sort by s then v) and each row's pair,
-    as ``model.unique_pairs`` groups them (the profile kernel's values depend only on the pair)."""
-    n = len(s)
-    order = np.argsort(s, kind="mergesort")
-    inv = np.empty(n, dtype=np.intp)
-    us = np.empty(n)
-    uv = np.empty(n)
-    n_u = 0
-    lo = 0
-    while lo < n:
-        hi = lo
-        while hi < n and s[order[hi]] == s[order[lo]]:
-            hi += 1
-        sub = order[lo:hi]
-        sv = np.empty(hi - lo)
-        for t in range(hi - lo):
-            sv[t] = v[sub[t]]
-        o2 = np.argsort(sv, kind="mergesort")
-        for t in range(hi - lo):
-            r = sub[o2[t]]
-            if t == 0 or v[r] != v[sub[o2[t - 1]]]:
-                us[n_u], uv[n_u] = s[r], v[r]
-                n_u += 1
-            inv[r] = n_u - 1
-        lo = hi
-    return us[:n_u].copy(), uv[:n_u].copy(), inv
-
-
-@njit(**_JIT)
 def default_bounds(m, idx, s, v, depth, model_depth, brake_steps):
     """``Despot._bounds`` with the default bounds (``OpenLoopLowerBound``, ``OptimisticUpperBound``):
     the per-row lower bounds (n, profiles) and upper bounds (n,)."""
     up = optimistic_values(m, s, v)
     if depth >= model_depth:
         return up.reshape((len(up), 1)).copy(), up
-    us, uv, inv = _unique_sv(s, v)
+    us, uv, inv = unique_sv(s, v)
     lo = profile_values(m, us, uv, inv, idx, depth, brake_steps, model_depth - depth)
     for r in range(len(up)):
         best = lo[r, 0]
