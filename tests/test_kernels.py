@@ -273,3 +273,33 @@ def test_compiled_projection_is_the_python_loop():
         for q in line.points[:: max(1, n // 5)]:  # on the vertices: the clamped branches
             got, want = line.project(q[0], q[1]), line.project_reference(q[0], q[1])
             assert [type(g) for g in got] == [type(w) for w in want] and got == want
+
+
+def test_compiled_rejoin_curve_matches_numpy():
+    """``LaneRejoin.curve`` (the lengths tried by ``astar_kernel.rejoin_curve``) against
+    ``curve_reference``: the same length chosen (or none), the same samples to the bit."""
+    from hylear_sumo.planning.rejoin import LaneRejoin
+    from hylear_sumo.planning.settings import PlannerConfig
+
+    rng = np.random.default_rng(12)
+    route = Polyline(np.column_stack([np.linspace(0.0, 300.0, 61), np.zeros(61)]))
+    rejoin = LaneRejoin(route, None, PlannerConfig(), 250.0)
+    found = none = 0
+    for _ in range(400):
+        s0 = float(rng.uniform(0.0, 200.0))
+        d0 = float(rng.choice([0.0, 0.03, rng.uniform(-4.0, 4.0)]))
+        slope = float(rng.choice([0.0, rng.uniform(-1.5, 1.5)]))
+        rejoin.end = None if rng.random() < 0.5 else s0 + float(rng.uniform(0.0, 30.0))
+        if rng.random() < 0.3:
+            s0, d0 = np.float64(s0), np.float64(d0)  # as the projection may give them
+        for strict in (True, False):
+            got, want = rejoin.curve(s0, d0, slope, strict), rejoin.curve_reference(s0, d0, slope, strict)
+            if want is None:
+                assert got is None
+                none += 1
+                continue
+            found += 1
+            for g, w in zip(got, want):
+                assert g.dtype == w.dtype and g.shape == w.shape
+                np.testing.assert_array_equal(g.view(np.uint64), w.view(np.uint64))
+    assert found > 100 and none > 10

@@ -270,3 +270,42 @@ def box_cells(ox, oy, res, nx, c0, c1, r0, r1, x, y, c, s, hl, hw):
                 out[n] = row * nx + col
                 n += 1
     return out[:n]
+
+
+@njit(cache=True, nogil=True)
+def rejoin_curve(d0, slope, lengths, nums, sq_lengths, curvature, overshoot, strict):
+    """``LaneRejoin.curve_reference``'s search over the lengths: (the first length that fits, or the
+    last when not ``strict``; -1 when none), its ``t`` (numpy's ``linspace(0, 1, num)``: i·(1/(num−1)),
+    the end exactly 1) and its lateral ``d``, with the reference's arithmetic, element by element."""
+    n_len = len(lengths)
+    for n in range(n_len):
+        length, num = lengths[n], nums[n]
+        step = 1.0 / (num - 1)
+        t = np.empty(num)
+        d = np.empty(num)
+        for i in range(num):
+            t[i] = float(i) * step + 0.0
+        t[num - 1] = 1.0
+        m0 = slope * length
+        abs_max, dd_max, neg_max = 0.0, 0.0, 0.0
+        c = math.copysign(1.0, d0)
+        for i in range(num):
+            ti = t[i]
+            t2 = ti * ti
+            t3 = ti * ti * ti
+            di = d0 * (1.0 - 3.0 * t2 + 2.0 * t3) + m0 * (ti - 2.0 * t2 + t3)
+            ddi = (d0 * (-6.0 + 12.0 * ti) + m0 * (-4.0 + 6.0 * ti)) / sq_lengths[n]
+            d[i] = di
+            a, b, e = abs(di), abs(ddi), -di * c
+            if i == 0 or a > abs_max:
+                abs_max = a
+            if i == 0 or b > dd_max:
+                dd_max = b
+            if i == 0 or e > neg_max:
+                neg_max = e
+        over1 = abs_max - abs(d0)
+        over2 = neg_max if abs(d0) > 0.05 else 0.0
+        over = over2 if over2 > over1 else over1
+        if (dd_max <= curvature and over <= overshoot) or (n == n_len - 1 and not strict):
+            return n, t, d
+    return -1, np.empty(0), np.empty(0)

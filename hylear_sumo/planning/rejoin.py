@@ -14,8 +14,11 @@ import math
 import numpy as np
 
 from hylear_sumo.geometry import Polyline
+from hylear_sumo.lazy import lazy_import
 from hylear_sumo.planning.hybrid_astar import BODY_OFFSET, path_closed
 from hylear_sumo.planning.settings import PlannerConfig
+
+astar_kernel = lazy_import("hylear_sumo.planning.astar_kernel")  # numba loads when a search first runs
 
 
 class LaneRejoin:
@@ -37,11 +40,37 @@ class LaneRejoin:
         A cubic (lateral and slope continuous): the rest of a cubic from a point on it is the same cubic,
         so a re-plan from the pose the ego has reached on it, to the same end, gives the same curve
         (a quintic with zero curvature at its start would start flat again at every re-plan and the ego
-        would creep along beside the lane)."""
+        would creep along beside the lane).
+
+        The lengths are tried by a kernel (``astar_kernel.rejoin_curve``; :meth:`curve_reference` is the
+        same in numpy)."""
         cfg = self.cfg
-        lengths = cfg.rejoin_lengths
+        lengths = self._lengths(s0)
+        nums = np.array([max(int(round(length / cfg.sample_spacing)), 2) + 1 for length in lengths], dtype=np.intp)
+        n, t, d = astar_kernel.rejoin_curve(
+            float(d0),
+            float(slope),
+            np.array(lengths, dtype=float),
+            nums,
+            np.array([length**2 for length in lengths], dtype=float),
+            float(cfg.rejoin_curvature),
+            float(cfg.rejoin_overshoot),
+            bool(strict),
+        )
+        if n < 0:
+            return None
+        return s0 + t * lengths[n], d
+
+    def _lengths(self, s0: float) -> tuple:
+        lengths = self.cfg.rejoin_lengths
         if self.end is not None and self.end - s0 >= lengths[0]:
             lengths = (self.end - s0, *lengths)  # the last plan's curve first: it stays the same cubic
+        return lengths
+
+    def curve_reference(self, s0: float, d0: float, slope: float, strict: bool = True) -> tuple | None:
+        """:meth:`curve` in numpy."""
+        cfg = self.cfg
+        lengths = self._lengths(s0)
         for n, length in enumerate(lengths):
             t = np.linspace(0.0, 1.0, max(int(round(length / cfg.sample_spacing)), 2) + 1)
             t2, t3 = t * t, t * t * t
