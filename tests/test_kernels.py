@@ -164,3 +164,142 @@ def test_compiled_box_cells_match_numpy(session):
         y = y0 + rng.uniform(-5.0, ny * layer.resolution + 5.0)
         args = (layer, x, y, rng.uniform(-4.0, 4.0), rng.uniform(0.2, 4.0), rng.uniform(0.2, 2.0))
         np.testing.assert_array_equal(box_cells(*args), box_cells_reference(*args))
+
+
+class _LinearHead:
+    """A node head in numpy (a fixed random linear map of the features): value and three logits."""
+
+    def __init__(self, seed: int) -> None:
+        from hylear_sumo.pomdp.learned import N_FEATURES
+
+        rng = np.random.default_rng(seed)
+        self.w = rng.normal(0.0, 0.3, (N_FEATURES, 4))
+        self.calls = 0
+
+    def evaluate(self, features):
+        self.calls += 1
+        out = features.astype(float) @ self.w
+        return 0.5 + out[:, 0], out[:, 1:]
+
+
+def _both_trees(params, model, rows, w, bounds=None):
+    from hylear_sumo.pomdp.despot import Despot
+
+    kw = {} if bounds is None else dict(zip(("lower", "upper"), bounds()))
+    fast = Despot(params, **kw).search(model, rows, w)
+    kw2 = {} if bounds is None else dict(zip(("lower", "upper"), bounds()))
+    slow = Despot(params, compiled_tree=False, **kw2).search(model, rows, w)
+    assert (fast.action, fast.trials, fast.nodes) == (slow.action, slow.trials, slow.nodes)
+    for a, b in ((fast.action_lower, slow.action_lower), (fast.action_upper, slow.action_upper)):
+        assert [type(x) for x in a] == [type(x) for x in b]  # np.float64: the traces round them alike
+        np.testing.assert_array_equal(np.array(a).view(np.uint64), np.array(b).view(np.uint64))
+    assert (fast.root_lower, fast.root_upper) == (slow.root_lower, slow.root_upper)
+    return fast, kw, kw2
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_compiled_tree_matches_python_tree(seed):
+    """The compiled tree and trial loop (``search_kernel``) against the Python tree (``Node``), both with
+    the compiled expansion: the same trials, nodes and values to the bit, with the default bounds (all
+    compiled) and with pluggable bounds (a head in numpy, asked from Python for each expanded node)."""
+    from hylear_sumo.pomdp.despot import DespotParams
+    from hylear_sumo.pomdp.learned import learned_bounds
+    from hylear_sumo.pomdp.model import rows_for
+
+    model = _model(seed, peds=seed % 4, vehicles=seed % 3, governed=seed % 2 == 0)
+    w = np.random.default_rng(seed).uniform(0.5, 1.5, model.n_scenarios)
+    rows = rows_for(model.n_scenarios, model.s0, (0.0, 4.0, 9.0, 13.0)[seed % 4], seed % 3)
+    depth = (20, 6, 20, 12)[seed % 4]
+    params = DespotParams(scenarios=model.n_scenarios, depth=depth, max_trials=(5, 12, 30)[seed % 3])
+    fast, _, _ = _both_trees(params, model, rows, w)
+    assert fast.nodes > (10 if seed % 4 else 1)  # with pedestrians, a tree of many observations
+    fast, kw, kw2 = _both_trees(params, model, rows, w, lambda: learned_bounds(_LinearHead(seed), 3))
+    assert kw["upper"].evaluator.head.calls == kw2["upper"].evaluator.head.calls > 0
+    assert kw["upper"].clipped == kw2["upper"].clipped
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_fused_learned_rollout_matches_generic_rollout(seed):
+    """HyLEAP's lower bound with the fused rollout step (``kernels.rollout_step``) against the generic
+    ``RolloutLowerBound``: the same values to the bit and the same head calls, both leaves."""
+    from hylear_sumo.pomdp.learned import LearnedLowerBound, LearnedUpperBound, NodeEvaluator
+
+    rng = np.random.default_rng(300 + seed)
+    model = _model(seed, peds=seed % 4, vehicles=seed % 3, governed=seed % 2 == 1)
+    for leaf in ("profiles", "value"):
+        for depth, steps in ((0, 3), (5, 6), (18, 4), (20, 2)):
+            rows = _rows(model, rng, 90)
+            got = []
+            for fused in (True, False):
+                head = _LinearHead(seed)
+                upper = LearnedUpperBound(NodeEvaluator(head))
+                upper.value(model, rows, depth)  # as the search asks: the upper bound first
+                lower = LearnedLowerBound(upper, steps, profiles=seed % 2 == 0, leaf=leaf, fused=fused)
+                got.append((lower.value(model, rows, depth), head.calls, upper.clipped))
+            (a, calls_a, clip_a), (b, calls_b, clip_b) = got
+            assert a.shape == b.shape and (calls_a, clip_a) == (calls_b, clip_b)
+            np.testing.assert_array_equal(a.view(np.uint64), b.view(np.uint64))
+
+
+def test_unique_sv_is_unique_pairs():
+    from hylear_sumo.pomdp.kernels import unique_sv
+    from hylear_sumo.pomdp.model import unique_pairs
+
+    rng = np.random.default_rng(5)
+    for n in (0, 1, 7, 300):
+        s = rng.choice([1.0, 2.5, 2.5 + 1e-12, 7.0], n)
+        v = rng.choice([0.0, 3.0, 13.89], n)
+        us, uv, inv = unique_sv(s, v)
+        sv, inv2 = unique_pairs(s, v)
+        np.testing.assert_array_equal(np.column_stack([us, uv]).reshape(-1, 2), sv.reshape(-1, 2))
+        np.testing.assert_array_equal(inv, inv2)
+
+
+def test_compiled_projection_is_the_python_loop():
+    """``Polyline.project`` (compiled) against ``project_reference`` (the Python loop): the same arc and
+    lateral to the bit, and the same types (float, or np.float64 where the loop gives one)."""
+    rng = np.random.default_rng(11)
+    for trial in range(30):
+        n = int(rng.integers(2, 40))
+        pts = np.cumsum(rng.normal(0.0, 3.0, (n, 2)), axis=0)
+        if trial % 3 == 0:
+            pts[:, 1] = np.round(pts[:, 1])  # axis-parallel pieces: ties between segments
+        line = Polyline(pts)
+        for x, y in rng.uniform(pts.min() - 10.0, pts.max() + 10.0, (60, 2)):
+            for qx, qy in ((float(x), float(y)), (np.float64(x), float(y)), (float(x), np.float64(y))):
+                got, want = line.project(qx, qy), line.project_reference(qx, qy)
+                assert [type(g) for g in got] == [type(w) for w in want]
+                np.testing.assert_array_equal(np.array(got).view(np.uint64), np.array(want).view(np.uint64))
+        for q in line.points[:: max(1, n // 5)]:  # on the vertices: the clamped branches
+            got, want = line.project(q[0], q[1]), line.project_reference(q[0], q[1])
+            assert [type(g) for g in got] == [type(w) for w in want] and got == want
+
+
+def test_compiled_rejoin_curve_matches_numpy():
+    """``LaneRejoin.curve`` (the lengths tried by ``astar_kernel.rejoin_curve``) against
+    ``curve_reference``: the same length chosen (or none), the same samples to the bit."""
+    from hylear_sumo.planning.rejoin import LaneRejoin
+    from hylear_sumo.planning.settings import PlannerConfig
+
+    rng = np.random.default_rng(12)
+    route = Polyline(np.column_stack([np.linspace(0.0, 300.0, 61), np.zeros(61)]))
+    rejoin = LaneRejoin(route, None, PlannerConfig(), 250.0)
+    found = none = 0
+    for _ in range(400):
+        s0 = float(rng.uniform(0.0, 200.0))
+        d0 = float(rng.choice([0.0, 0.03, rng.uniform(-4.0, 4.0)]))
+        slope = float(rng.choice([0.0, rng.uniform(-1.5, 1.5)]))
+        rejoin.end = None if rng.random() < 0.5 else s0 + float(rng.uniform(0.0, 30.0))
+        if rng.random() < 0.3:
+            s0, d0 = np.float64(s0), np.float64(d0)  # as the projection may give them
+        for strict in (True, False):
+            got, want = rejoin.curve(s0, d0, slope, strict), rejoin.curve_reference(s0, d0, slope, strict)
+            if want is None:
+                assert got is None
+                none += 1
+                continue
+            found += 1
+            for g, w in zip(got, want):
+                assert g.dtype == w.dtype and g.shape == w.shape
+                np.testing.assert_array_equal(g.view(np.uint64), w.view(np.uint64))
+    assert found > 100 and none > 10
