@@ -64,13 +64,49 @@ class Polyline:
         return px + d * ux, py + d * uy, math.atan2(uy, ux)
 
     def poses(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Vectorised :meth:`pose` for an array of arc lengths."""
+        """Vectorised :meth:`pose` for an array of arc lengths.
+
+        Compiled (``geometry_kernel.poses``) for a 1-D float64 array, with the values of
+        :meth:`poses_reference` to the bit: the same points, and each segment's heading from numpy's
+        ``arctan2`` on the unit vectors once per polyline (an element's ``arctan2`` does not depend on
+        the array around it; ``tests/test_kernels.py`` checks both)."""
+        if type(s) is np.ndarray and s.ndim == 1 and s.dtype == np.float64:
+            p, u, _, heading = self.kernel_arrays()
+            return geometry_kernel.poses(p, u, self._s, heading, s)
+        return self.poses_reference(s)
+
+    def poses_reference(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`poses` in numpy."""
         if not hasattr(self, "_unit"):
             object.__setattr__(self, "_unit", np.array(self._u_list))
         i = np.clip(np.searchsorted(self._s, s, side="right") - 1, 0, len(self._u_list) - 1)
         u = self._unit[i]
         p = self.points[i] + (s - self._s[i])[:, None] * u
         return p[:, 0], p[:, 1], np.arctan2(u[:, 1], u[:, 0])
+
+    def offset_points(self, s: np.ndarray, d: np.ndarray) -> np.ndarray:
+        """Points (n, 2) ``d`` metres right of the path at arcs ``s`` (1-D float64 arrays of one length):
+        compiled (``geometry_kernel.offset_points``), the values of :meth:`offset_points_reference`."""
+        if not hasattr(self, "_ksin"):
+            heading = self.kernel_arrays()[3]
+            object.__setattr__(self, "_ksin", np.sin(heading))
+            object.__setattr__(self, "_kcos", np.cos(heading))
+        return geometry_kernel.offset_points(self._kp, self._ku, self._s, self._ksin, self._kcos, s, d)
+
+    def offset_points_reference(self, s: np.ndarray, d: np.ndarray) -> np.ndarray:
+        """:meth:`offset_points` in numpy."""
+        x, y, h = self.poses_reference(s)
+        return np.column_stack([x + d * np.sin(h), y - d * np.cos(h)])
+
+    def kernel_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(points, unit vectors, segment lengths, segment headings) as contiguous arrays, made once."""
+        if not hasattr(self, "_kp"):
+            unit = np.array(self._u_list)
+            object.__setattr__(self, "_kp", np.ascontiguousarray(self.points))
+            object.__setattr__(self, "_ku", unit)
+            object.__setattr__(self, "_klen", np.array(self._len_list))
+            object.__setattr__(self, "_kh", np.arctan2(unit[:, 1], unit[:, 0]))
+        return self._kp, self._ku, self._klen, self._kh
 
     def to_world(self, s: float, lateral: float) -> tuple[float, float, float]:
         """World point ``lateral`` metres right of the path at arc ``s``, with the path's heading."""
@@ -86,11 +122,8 @@ class Polyline:
         """
         tx, ty = type(x), type(y)
         if (tx is float or tx is np.float64) and (ty is float or ty is np.float64):
-            if not hasattr(self, "_kp"):
-                object.__setattr__(self, "_kp", np.array(self._p_list))
-                object.__setattr__(self, "_ku", np.array(self._u_list))
-                object.__setattr__(self, "_klen", np.array(self._len_list))
-            s, lat, free = geometry_kernel.project(self._kp, self._ku, self._klen, self._s, x, y)
+            p, u, seg_len, _ = self.kernel_arrays()
+            s, lat, free = geometry_kernel.project(p, u, seg_len, self._s, x, y)
             if tx is np.float64 or ty is np.float64:
                 return (np.float64(s) if free else s), np.float64(lat)
             return s, lat

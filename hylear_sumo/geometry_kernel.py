@@ -33,3 +33,49 @@ def project(p, u, seg_len, cum, x, y):
         if d2 < best_d2 - 1e-12:
             best_d2, best_s, best_lat, best_free = d2, cum[i] + t, uy * rx - ux * ry, free
     return best_s, best_lat, best_free
+
+
+@njit(cache=True, nogil=True)
+def segment_index(cum, s):
+    """``np.searchsorted(cum, s, side="right") - 1`` clipped to the segments (NaN sorts last)."""
+    last = len(cum) - 2
+    if s != s:
+        return last
+    lo, hi = 0, len(cum)
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if cum[mid] <= s:
+            lo = mid + 1
+        else:
+            hi = mid
+    return min(max(lo - 1, 0), last)
+
+
+@njit(cache=True, nogil=True)
+def poses(p, u, cum, heading, s):
+    """:meth:`Polyline.poses <hylear_sumo.geometry.Polyline.poses>`: each arc's segment by bisection, the
+    point ``p[i] + (s - cum[i]) * u[i]`` and the segment's heading (``heading``, numpy's ``arctan2`` of the
+    unit vectors, computed once per polyline)."""
+    n = len(s)
+    x, y, h = np.empty(n), np.empty(n), np.empty(n)
+    for k in range(n):
+        i = segment_index(cum, s[k])
+        d = s[k] - cum[i]
+        x[k] = p[i, 0] + d * u[i, 0]
+        y[k] = p[i, 1] + d * u[i, 1]
+        h[k] = heading[i]
+    return x, y, h
+
+
+@njit(cache=True, nogil=True)
+def offset_points(p, u, cum, sin_h, cos_h, s, d):
+    """Points ``d[k]`` metres right of the path at arcs ``s[k]``: ``x + d sin(h)``, ``y - d cos(h)`` with
+    each segment's sine and cosine (numpy's, once per polyline), as an (n, 2) array."""
+    n = len(s)
+    out = np.empty((n, 2))
+    for k in range(n):
+        i = segment_index(cum, s[k])
+        q = s[k] - cum[i]
+        out[k, 0] = (p[i, 0] + q * u[i, 0]) + d[k] * sin_h[i]
+        out[k, 1] = (p[i, 1] + q * u[i, 1]) - d[k] * cos_h[i]
+    return out

@@ -303,3 +303,99 @@ def test_compiled_rejoin_curve_matches_numpy():
                 assert g.dtype == w.dtype and g.shape == w.shape
                 np.testing.assert_array_equal(g.view(np.uint64), w.view(np.uint64))
     assert found > 100 and none > 10
+
+
+def test_compiled_poses_are_numpys():
+    """``Polyline.poses`` (compiled, the segment headings computed once) against ``poses_reference``
+    (numpy's searchsorted and arctan2 on the gathered unit vectors), and ``offset_points`` (the segments'
+    sine and cosine computed once) against numpy's on the gathered headings: the same points and
+    headings to the bit, inside, beyond both ends and on the vertices."""
+    rng = np.random.default_rng(13)
+    for trial in range(200):
+        n = int(rng.integers(2, 60))
+        pts = np.cumsum(rng.normal(0.0, 3.0, (n, 2)), axis=0)
+        if trial % 4 == 0:
+            pts[:, 1] = np.round(pts[:, 1])  # axis-parallel pieces: headings 0, ±pi/2, pi
+        line = Polyline(pts)
+        m = int(rng.integers(0, 300))
+        s = np.concatenate([rng.uniform(-20.0, line.length + 20.0, m), line.cumulative, [-0.0, line.length]])
+        rng.shuffle(s)
+        got, want = line.poses(s), line.poses_reference(s)
+        for g, w in zip(got, want):
+            assert g.shape == w.shape and g.dtype == w.dtype
+            np.testing.assert_array_equal(g.view(np.uint64), w.view(np.uint64))
+        d = rng.choice([0.0, -0.0, rng.uniform(-4.0, 4.0)], len(s))  # the rejoin's lateral offsets
+        got, want = line.offset_points(s, d), line.offset_points_reference(s, d)
+        assert got.shape == want.shape
+        np.testing.assert_array_equal(got.view(np.uint64), want.view(np.uint64))
+    line = Polyline(np.array([[0.0, 0.0], [1.0, 1.0], [3.0, 0.0]]))
+    for s in (np.array([]), np.array([np.nan, 0.5]), np.arange(0.0, 4.0, 0.5)):
+        for g, w in zip(line.poses(s), line.poses_reference(s)):
+            np.testing.assert_array_equal(g, w)
+
+
+def test_compiled_risk_field_is_numpys():
+    """``risk.raw_risk`` (the samples, their curvature and the objects' nearest samples compiled) against
+    ``raw_risk_reference`` on random paths (sharp turns: the headings' unwrapping), speeds and objects:
+    the same value to the bit."""
+    from hylear_sumo.planning import risk
+    from hylear_sumo.planning.settings import PlannerConfig
+
+    rng = np.random.default_rng(14)
+    cfgs = (PlannerConfig(), PlannerConfig(drf_k_in=0.1, risk_sample_spacing=0.7))
+    nonzero = 0
+    for trial in range(300):
+        n = int(rng.integers(2, 30))
+        step = rng.normal(0.0, 3.0, (n, 2)) if trial % 2 else np.column_stack([np.full(n, 4.0), rng.normal(0, 1, n)])
+        pts = np.cumsum(step, axis=0)
+        line = Polyline(pts)
+        k = int(rng.integers(0, 80))
+        objects = np.column_stack(
+            [
+                rng.uniform(pts[:, 0].min() - 10, pts[:, 0].max() + 10, k),
+                rng.uniform(pts[:, 1].min() - 10, pts[:, 1].max() + 10, k),
+                rng.choice([0.2, 1.0, 3.0], k),
+            ]
+        )
+        if trial % 5 == 0 and k:
+            objects[: k // 2, :2] = line.points[rng.integers(0, len(line.points), k // 2)]  # on the samples
+        s0 = float(rng.uniform(-5.0, line.length))
+        speed = float(rng.choice([0.0, 1e-5, rng.uniform(0.0, 14.0)]))
+        for cfg in cfgs:
+            got, want = risk.raw_risk(line, s0, speed, objects, cfg), risk.raw_risk_reference(line, s0, speed, objects, cfg)
+            assert type(got) is type(want) and np.float64(got).view(np.uint64) == np.float64(want).view(np.uint64)
+            nonzero += want > 0.0
+    assert nonzero > 120
+
+
+def test_compiled_risk_objects_are_numpys(session, monkeypatch):
+    """The planner's risk objects (the static ones near the ego by a kernel, the vehicles' samples
+    broadcast) against the numpy reference, and every risk of the path source, on every call of two
+    hybrid-path episodes (a crossing with a parked car, a car scene)."""
+    from hylear_sumo.agents import make_agent
+    from hylear_sumo.planning import planner, risk
+    from hylear_sumo.runner.episode import run_episode
+    from hylear_sumo.scenarios.scenes import Scene
+
+    seen = {"objects": 0, "vehicles": 0, "risk": 0}
+    objects, raw = planner.HybridPlanner.risk_objects, risk.raw_risk
+
+    def both_objects(self, observation, preds):
+        got, want = objects(self, observation, preds), self.risk_objects_reference(observation, preds)
+        assert got.shape == want.shape
+        np.testing.assert_array_equal(got.view(np.uint64), want.view(np.uint64))
+        seen["objects"] += 1
+        seen["vehicles"] += bool(observation.actors.vehicles.any())
+        return got
+
+    def both_risk(path, s0, speed, objs, cfg=risk.DEFAULT):
+        got, want = raw(path, s0, speed, objs, cfg), risk.raw_risk_reference(path, s0, speed, objs, cfg)
+        assert np.float64(got).view(np.uint64) == np.float64(want).view(np.uint64)
+        seen["risk"] += 1
+        return got
+
+    monkeypatch.setattr(planner.HybridPlanner, "risk_objects", both_objects)
+    monkeypatch.setattr(risk, "raw_risk", both_risk)
+    for scene in (Scene("07", ped_speed=1.5, trigger=25.0), Scene("11", car_speed_kmh=16.0)):
+        run_episode(scene, make_agent("ttc", path="hybrid"), session)
+    assert seen["objects"] > 100 and seen["vehicles"] > 50 and seen["risk"] > 100

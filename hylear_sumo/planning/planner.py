@@ -264,11 +264,20 @@ class HybridPlanner:
         return [v for v in self.variants if not (v == "predicted" and maps.same_as_normal.get(v))]
 
     def risk_objects(self, observation: WorldState, preds: dict) -> np.ndarray:
+        """The risk field's objects (x, y, cost): the static ones near the ego (``risk_kernel.near_rows``),
+        then the dynamic ones; the same rows in the same order as :meth:`risk_objects_reference`."""
+        e = observation.ego
+        r = self.cfg.t_la * 13.89 + 10.0
+        near = riskmod.risk_kernel.near_rows(self.layer.risk_points, float(e.x), float(e.y), r)
+        return np.vstack([near, riskmod.dynamic_objects(observation.actors, preds, self.cfg)])
+
+    def risk_objects_reference(self, observation: WorldState, preds: dict) -> np.ndarray:
+        """:meth:`risk_objects` in numpy."""
         e = observation.ego
         pts = self.layer.risk_points
         r = self.cfg.t_la * 13.89 + 10.0
         near = (np.abs(pts[:, 0] - e.x) <= r) & (np.abs(pts[:, 1] - e.y) <= r)
-        return np.vstack([pts[near], riskmod.dynamic_objects(observation.actors, preds, self.cfg)])
+        return np.vstack([pts[near], riskmod.dynamic_objects_reference(observation.actors, preds, self.cfg)])
 
     def local_goal(self, s_ego: float, cost: np.ndarray) -> float:
         cfg = self.cfg

@@ -88,8 +88,7 @@ class LaneRejoin:
         return None
 
     def _curve_points(self, s: np.ndarray, d: np.ndarray) -> np.ndarray:
-        x, y, h = self.route.poses(s)
-        return np.column_stack([x + d * np.sin(h), y - d * np.cos(h)])
+        return self.route.offset_points(s, d)
 
     def _from(self, pts: np.ndarray, i: int, strict: bool = True) -> tuple | None:
         """The rejoin curve from the search sample ``i`` (its heading from the next sample)."""

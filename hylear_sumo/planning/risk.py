@@ -21,8 +21,11 @@ import numpy as np
 
 from hylear_sumo import config
 from hylear_sumo.geometry import Polyline
+from hylear_sumo.lazy import lazy_import
 from hylear_sumo.planning.settings import DEFAULT, PlannerConfig
 from hylear_sumo.sim.world import Actors
+
+risk_kernel = lazy_import("hylear_sumo.planning.risk_kernel")  # numba loads on the first risk
 
 #: Reference situation of the calibration: ego speed (m/s), pedestrian ahead and beside (m).
 CALIBRATION_SPEED = 50.0 / 3.6
@@ -32,13 +35,41 @@ CALIBRATION_LATERAL = 2.0
 RISK_SCALE = 0.87112
 
 
-def _vehicle_points(actors: Actors, cost: float) -> np.ndarray:
-    m = np.flatnonzero(actors.vehicles)
-    if m.size == 0:
-        return np.zeros((0, 3))
+def _footprint_grid() -> tuple[np.ndarray, np.ndarray]:
     fl = np.arange(-config.CAR_LENGTH / 2 + 0.25, config.CAR_LENGTH / 2, 0.5)
     fw = np.arange(-config.CAR_WIDTH / 2 + 0.25, config.CAR_WIDTH / 2, 0.5)
     gl, gw = (a.ravel() for a in np.meshgrid(fl, fw))
+    return gl, gw
+
+
+#: a car's footprint samples (0.5 m apart, along and across), scaled to each vehicle's size
+_GRID_L, _GRID_W = _footprint_grid()
+
+
+def _vehicle_points(actors: Actors, cost: float) -> np.ndarray:
+    """The footprint samples of every vehicle, vehicle after vehicle (the arithmetic of
+    :func:`_vehicle_points_reference`, broadcast over the vehicles)."""
+    m = np.flatnonzero(actors.vehicles)
+    if m.size == 0:
+        return np.zeros((0, 3))
+    h = actors.heading[m].tolist()
+    c = np.array([math.cos(v) for v in h])[:, None]  # the C library's, as the reference
+    s = np.array([math.sin(v) for v in h])[:, None]
+    gl = _GRID_L[None, :] * (actors.length[m] / config.CAR_LENGTH)[:, None]
+    gw = _GRID_W[None, :] * (actors.width[m] / config.CAR_WIDTH)[:, None]
+    out = np.empty((m.size * _GRID_L.size, 3))
+    out[:, 0] = (actors.xy[m, 0][:, None] + gl * c - gw * s).ravel()
+    out[:, 1] = (actors.xy[m, 1][:, None] + gl * s + gw * c).ravel()
+    out[:, 2] = cost
+    return out
+
+
+def _vehicle_points_reference(actors: Actors, cost: float) -> np.ndarray:
+    """:func:`_vehicle_points` vehicle by vehicle."""
+    m = np.flatnonzero(actors.vehicles)
+    if m.size == 0:
+        return np.zeros((0, 3))
+    gl, gw = _footprint_grid()
     out = []
     for i in m:
         c, s = math.cos(actors.heading[i]), math.sin(actors.heading[i])
@@ -52,7 +83,16 @@ def _vehicle_points(actors: Actors, cost: float) -> np.ndarray:
 
 def dynamic_objects(actors: Actors, predictions: dict | None, cfg: PlannerConfig = DEFAULT) -> np.ndarray:
     """(n, 3) x, y, cost of the observed vehicles, visible pedestrians and predicted positions."""
-    parts = [_vehicle_points(actors, cfg.risk_cost_vehicle)]
+    return _dynamic_objects(actors, predictions, cfg, _vehicle_points)
+
+
+def dynamic_objects_reference(actors: Actors, predictions: dict | None, cfg: PlannerConfig = DEFAULT) -> np.ndarray:
+    """:func:`dynamic_objects` with the vehicles' samples vehicle by vehicle."""
+    return _dynamic_objects(actors, predictions, cfg, _vehicle_points_reference)
+
+
+def _dynamic_objects(actors: Actors, predictions: dict | None, cfg: PlannerConfig, vehicle_points) -> np.ndarray:
+    parts = [vehicle_points(actors, cfg.risk_cost_vehicle)]
     peds = np.flatnonzero(actors.pedestrians & actors.visible)
     if peds.size:
         parts.append(np.column_stack([actors.xy[peds], np.full(peds.size, cfg.risk_cost_pedestrian)]))
@@ -64,13 +104,48 @@ def dynamic_objects(actors: Actors, predictions: dict | None, cfg: PlannerConfig
 
 
 def raw_risk(path: Polyline, s0: float, speed: float, objects: np.ndarray, cfg: PlannerConfig = DEFAULT) -> float:
-    """Unnormalised field risk of driving ``path`` from arc ``s0`` at ``speed`` among ``objects`` (x, y, cost)."""
+    """Unnormalised field risk of driving ``path`` from arc ``s0`` at ``speed`` among ``objects`` (x, y, cost).
+
+    Compiled (``risk_kernel``: the samples and their curvature, the objects' nearest samples); numpy's
+    ``arctan``, ``cos``, ``sin``, ``exp`` and the sum stay numpy calls. The same value to the bit as
+    :func:`raw_risk_reference` (tests/test_kernels.py)."""
+    d_la = cfg.t_la * speed
+    if d_la < 1e-3 or len(objects) == 0:
+        return 0.0
+    n = max(int(math.ceil(d_la / cfg.risk_sample_spacing)), 2)
+    p, u, _, heading = path.kernel_arrays()
+    s, px, py, ph, wk = risk_kernel.samples(p, u, path.cumulative, heading, float(s0), float(d_la), n, config.WHEELBASE)
+    delta = np.arctan(wk)
+    a, arg, cost = risk_kernel.field_terms(
+        s,
+        px,
+        py,
+        np.cos(ph),
+        np.sin(ph),
+        delta,
+        np.ascontiguousarray(objects, dtype=float),
+        float(d_la),
+        cfg.drf_c,
+        cfg.drf_m,
+        cfg.drf_k_out,
+        cfg.drf_k_in,
+        cfg.drf_p,
+    )
+    if len(a) == 0:
+        return 0.0
+    return float(np.sum(a * np.exp(arg) * cost))
+
+
+def raw_risk_reference(
+    path: Polyline, s0: float, speed: float, objects: np.ndarray, cfg: PlannerConfig = DEFAULT
+) -> float:
+    """:func:`raw_risk` in numpy."""
     d_la = cfg.t_la * speed
     if d_la < 1e-3 or len(objects) == 0:
         return 0.0
     n = max(int(math.ceil(d_la / cfg.risk_sample_spacing)), 2)
     s = np.linspace(0.0, d_la, n + 1)[:-1]  # a(d_la) = 0: the last sample adds nothing
-    px, py, ph = path.poses(s0 + s)
+    px, py, ph = path.poses_reference(s0 + s)
     # steering angle from the path's curvature (heading change per metre)
     dh = np.diff(np.unwrap(ph))
     ds = np.maximum(np.diff(s), 1e-9)
