@@ -362,7 +362,10 @@ def test_compiled_risk_field_is_numpys():
         s0 = float(rng.uniform(-5.0, line.length))
         speed = float(rng.choice([0.0, 1e-5, rng.uniform(0.0, 14.0)]))
         for cfg in cfgs:
-            got, want = risk.raw_risk(line, s0, speed, objects, cfg), risk.raw_risk_reference(line, s0, speed, objects, cfg)
+            got, want = (
+                risk.raw_risk(line, s0, speed, objects, cfg),
+                risk.raw_risk_reference(line, s0, speed, objects, cfg),
+            )
             assert type(got) is type(want) and np.float64(got).view(np.uint64) == np.float64(want).view(np.uint64)
             nonzero += want > 0.0
     assert nonzero > 120
