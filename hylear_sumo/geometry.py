@@ -87,11 +87,17 @@ class Polyline:
     def offset_points(self, s: np.ndarray, d: np.ndarray) -> np.ndarray:
         """Points (n, 2) ``d`` metres right of the path at arcs ``s`` (1-D float64 arrays of one length):
         compiled (``geometry_kernel.offset_points``), the values of :meth:`offset_points_reference`."""
+        p, u, _, _ = self.kernel_arrays()
+        sin_h, cos_h = self.segment_sin_cos()
+        return geometry_kernel.offset_points(p, u, self._s, sin_h, cos_h, s, d)
+
+    def segment_sin_cos(self) -> tuple[np.ndarray, np.ndarray]:
+        """numpy's sine and cosine of each segment's heading (made once)."""
         if not hasattr(self, "_ksin"):
             heading = self.kernel_arrays()[3]
             object.__setattr__(self, "_ksin", np.sin(heading))
             object.__setattr__(self, "_kcos", np.cos(heading))
-        return geometry_kernel.offset_points(self._kp, self._ku, self._s, self._ksin, self._kcos, s, d)
+        return self._ksin, self._kcos
 
     def offset_points_reference(self, s: np.ndarray, d: np.ndarray) -> np.ndarray:
         """:meth:`offset_points` in numpy."""

@@ -79,3 +79,13 @@ def offset_points(p, u, cum, sin_h, cos_h, s, d):
         out[k, 0] = (p[i, 0] + q * u[i, 0]) + d[k] * sin_h[i]
         out[k, 1] = (p[i, 1] + q * u[i, 1]) - d[k] * cos_h[i]
     return out
+
+
+@njit(cache=True, nogil=True)
+def project_rows(p, u, seg_len, cum, xy, rows):
+    """:func:`project` of the points ``xy[rows]``: (arcs, laterals)."""
+    n = len(rows)
+    s, lat = np.empty(n), np.empty(n)
+    for k in range(n):
+        s[k], lat[k], _ = project(p, u, seg_len, cum, xy[rows[k], 0], xy[rows[k], 1])
+    return s, lat

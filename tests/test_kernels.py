@@ -402,3 +402,38 @@ def test_compiled_risk_objects_are_numpys(session, monkeypatch):
     for scene in (Scene("07", ped_speed=1.5, trigger=25.0), Scene("11", car_speed_kmh=16.0)):
         run_episode(scene, make_agent("ttc", path="hybrid"), session)
     assert seen["objects"] > 100 and seen["vehicles"] > 50 and seen["risk"] > 100
+
+
+def test_compiled_rejoin_scan_is_the_numpy_join(session, monkeypatch):
+    """``LaneRejoin.join`` (the scan over the search samples compiled: heading, curve, points, cells)
+    against ``join_reference`` on every rejoin of hybrid-path episodes (crossings, a parked car, moving
+    cars): the same path to the bit and the same remembered curve end, from the same start state."""
+    from hylear_sumo.agents import make_agent
+    from hylear_sumo.planning.rejoin import LaneRejoin
+    from hylear_sumo.runner.episode import run_episode
+    from hylear_sumo.scenarios.scenes import Scene
+
+    seen = {"joins": 0, "free": 0, "again": 0}
+    join = LaneRejoin.join
+
+    def both(self, pts, cost, occupancy, speed, goal_s):
+        end = self.end
+        want = self.join_reference(pts, cost, occupancy, speed, goal_s)
+        end_want, self.end = self.end, end
+        got = join(self, pts, cost, occupancy, speed, goal_s)
+        assert self.end == end_want and got.points.shape == want.points.shape
+        np.testing.assert_array_equal(got.points.view(np.uint64), want.points.view(np.uint64))
+        seen["joins"] += 1
+        seen["free"] += self.end is not None
+        seen["again"] += end is not None
+        return got
+
+    monkeypatch.setattr(LaneRejoin, "join", both)
+    scenes = (
+        Scene("07", ped_speed=1.5, trigger=25.0),
+        Scene("11", car_speed_kmh=16.0),
+        Scene("09", ped_speed=1.2, trigger=30.0),
+    )
+    for scene in scenes:
+        run_episode(scene, make_agent("ttc", path="hybrid"), session)
+    assert seen["joins"] > 30 and seen["free"] > 10 and seen["again"] > 5, seen

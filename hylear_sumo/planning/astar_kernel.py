@@ -16,6 +16,8 @@ import math
 import numpy as np
 from numba import njit
 
+from hylear_sumo.geometry_kernel import offset_points, segment_index
+
 _JIT = {"cache": True, "nogil": True}
 #: offset and width of each bin index in the closed set's integer key
 _KEY_OFFSET = 1 << 20
@@ -309,3 +311,115 @@ def rejoin_curve(d0, slope, lengths, nums, sq_lengths, curvature, overshoot, str
         if (dd_max <= curvature and over <= overshoot) or (n == n_len - 1 and not strict):
             return n, t, d
     return -1, np.empty(0), np.empty(0)
+
+
+@njit(**_JIT)
+def _arange(start, stop, step):
+    """numpy's float ``arange(start, stop, step)``: ceil((stop - start) / step) values, the second
+    ``start + step`` and the others ``start + i * (second - start)`` (numpy's fill)."""
+    q = math.ceil((stop - start) / step)
+    n = int(q) if q > 0 else 0
+    out = np.empty(n)
+    if n > 0:
+        out[0] = start
+    if n > 1:
+        out[1] = start + step
+        delta = out[1] - start
+        for i in range(2, n):
+            out[i] = start + i * delta
+    return out
+
+
+@njit(**_JIT)
+def _flat_cells(xy, ox, oy, res, nx, ny):
+    """``StaticLayer.flat_index`` of points (n, 2); -1 outside the grid."""
+    n = len(xy)
+    out = np.empty(n, dtype=np.int64)
+    for k in range(n):
+        col = np.int64(math.floor((xy[k, 0] - ox) / res))
+        row = np.int64(math.floor((xy[k, 1] - oy) / res))
+        out[k] = row * nx + col if (col >= 0) & (col < nx) & (row >= 0) & (row < ny) else -1
+    return out
+
+
+@njit(**_JIT)
+def rejoin_scan(
+    k0,
+    pts,
+    starts,
+    s_i,
+    d_i,
+    extra,
+    extra_num,
+    extra_sq,
+    route_p,
+    route_u,
+    route_cum,
+    route_sin,
+    route_cos,
+    lengths,
+    nums,
+    sq_lengths,
+    curvature,
+    overshoot,
+    max_turn,
+    s_end,
+    goal_s,
+    sp,
+    ox,
+    oy,
+    res,
+    nx,
+    ny,
+    cost,
+):
+    """``LaneRejoin.join_reference``'s loop over the search samples ``starts[k]`` (k from ``k0``), up to
+    the checks that need numpy (the goal line's ``interp``, the body discs' headings): the first k whose
+    heading is within ``max_turn`` of the lane's, whose curve fits (:func:`rejoin_curve`, the last plan's
+    length ``extra[k]`` first where it is not NaN) and whose curve and lane after it lie on finite cells.
+    Returns (k or -1, the curve's s and d, the new points and their cells' costs)."""
+    empty1 = np.empty(0)
+    for k in range(k0, len(starts)):
+        i = starts[k]
+        j = min(i + 1, len(pts) - 1)
+        ia, ib = (i, j) if j > i else (i - 1, i)
+        seg = segment_index(route_cum, s_i[k])
+        rh = math.atan2(route_u[seg, 1], route_u[seg, 0])
+        dh = _py_mod(math.atan2(pts[ib, 1] - pts[ia, 1], pts[ib, 0] - pts[ia, 0]) - rh + math.pi, 2.0 * math.pi)
+        dh = dh - math.pi
+        if abs(dh) > max_turn:
+            continue
+        if extra[k] == extra[k]:
+            ls = np.concatenate((np.array([extra[k]]), lengths))
+            ns = np.concatenate((np.array([extra_num[k]]), nums))
+            qs = np.concatenate((np.array([extra_sq[k]]), sq_lengths))
+        else:
+            ls, ns, qs = lengths, nums, sq_lengths
+        n, t, d = rejoin_curve(d_i[k], -math.tan(dh), ls, ns, qs, curvature, overshoot, True)
+        if n < 0:
+            continue
+        s_c = s_i[k] + t * ls[n]
+        last = s_c[len(s_c) - 1]
+        s_cmp = max(last, s_end, goal_s)
+        lane_s = _arange(last + sp, s_cmp + 1e-9, sp)
+        curve_xy = offset_points(route_p, route_u, route_cum, route_sin, route_cos, s_c, d)
+        lane_xy = offset_points(route_p, route_u, route_cum, route_sin, route_cos, lane_s, np.zeros(len(lane_s)))
+        new = np.concatenate((curve_xy, lane_xy))
+        cells = _flat_cells(new, ox, oy, res, nx, ny)
+        ok = True
+        for c in cells:
+            if c < 0:
+                ok = False
+                break
+        if not ok:
+            continue
+        cc = np.empty(len(cells))
+        for q in range(len(cells)):
+            cc[q] = cost[cells[q]]
+            if not np.isfinite(cc[q]):
+                ok = False
+                break
+        if not ok:
+            continue
+        return k, s_c, d, new, cc
+    return -1, empty1, empty1, np.empty((0, 2)), empty1
