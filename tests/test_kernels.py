@@ -108,12 +108,12 @@ def test_compiled_hybrid_astar_matches_python_loop(session, monkeypatch):
 def test_compiled_hypot_and_modulo_are_pythons():
     import math
 
-    from hylear_sumo.planning.astar_kernel import _py_mod, py_hypot
+    from hylear_sumo.planning.astar_kernel import py_hypot, py_mod
 
     rng = np.random.default_rng(3)
     for x, y in rng.uniform(-200.0, 200.0, (20000, 2)):
         assert py_hypot(x, y) == math.hypot(x, y)
-        assert _py_mod(x, 2.0 * math.pi) == x % (2.0 * math.pi)
+        assert py_mod(x, 2.0 * math.pi) == x % (2.0 * math.pi)
     assert py_hypot(0.0, 0.0) == 0.0 and py_hypot(-3.0, 4.0) == 5.0
 
 

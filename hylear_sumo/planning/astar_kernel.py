@@ -74,7 +74,7 @@ def py_hypot(x, y):
 
 
 @njit(**_JIT)
-def _py_mod(x, y):
+def py_mod(x, y):
     """Python's float ``x % y`` (the sign of ``y``), as CPython's float_rem."""
     mod = np.fmod(x, y)
     if mod != 0.0:
@@ -227,7 +227,7 @@ def search_loop(
                         cx, cy = x - gx + f * (rx - x + gx), y - gy + f * (ry - y + gy)
                         at_goal = abs(cx * guy - cy * gux) <= lat_tol and abs(rx * guy - ry * gux) <= lat_tol
                 if at_goal:
-                    dh = _py_mod(hb2 * bin_w - goal_heading + math.pi, 2.0 * math.pi) - math.pi
+                    dh = py_mod(hb2 * bin_w - goal_heading + math.pi, 2.0 * math.pi) - math.pi
                     at_goal = abs(dh) <= head_tol
                 key2 = _key(ex, ey, hb2, xyb)
                 if not at_goal:
@@ -385,7 +385,7 @@ def rejoin_scan(
         ia, ib = (i, j) if j > i else (i - 1, i)
         seg = segment_index(route_cum, s_i[k])
         rh = math.atan2(route_u[seg, 1], route_u[seg, 0])
-        dh = _py_mod(math.atan2(pts[ib, 1] - pts[ia, 1], pts[ib, 0] - pts[ia, 0]) - rh + math.pi, 2.0 * math.pi)
+        dh = py_mod(math.atan2(pts[ib, 1] - pts[ia, 1], pts[ib, 0] - pts[ia, 0]) - rh + math.pi, 2.0 * math.pi)
         dh = dh - math.pi
         if abs(dh) > max_turn:
             continue

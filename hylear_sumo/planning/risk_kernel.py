@@ -16,7 +16,7 @@ import numpy as np
 from numba import njit
 
 from hylear_sumo.geometry_kernel import segment_index
-from hylear_sumo.planning.astar_kernel import _py_mod
+from hylear_sumo.planning.astar_kernel import py_mod
 
 _JIT = {"cache": True, "nogil": True}
 
@@ -45,7 +45,7 @@ def samples(p, u, cum, heading, s0, d_la, n, wheelbase):
     prev_up = ph[0]
     for k in range(n - 1):
         dd = ph[k + 1] - ph[k]
-        ddmod = _py_mod(dd - low, period) + low
+        ddmod = py_mod(dd - low, period) + low
         if ddmod == low and dd > 0.0:
             ddmod = high
         corr = ddmod - dd

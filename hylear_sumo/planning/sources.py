@@ -139,6 +139,13 @@ class PlannerPath:
         if self._blocked:
             info["stop_s"] = self._stop_s
         if replanned:
+            drawn: dict[int, list | None] = {}  # candidates that reuse a path share its points
+
+            def points(path: Polyline | None) -> list[list[float]] | None:
+                if id(path) not in drawn:
+                    drawn[id(path)] = points_for_trace(path)
+                return drawn[id(path)]
+
             info["candidates"] = [
                 {
                     "variant": c.variant,
@@ -147,7 +154,7 @@ class PlannerPath:
                     "sidewalk_m": c.info.sidewalk_m,
                     "outside_lane_m": c.info.outside_lane_m,
                     "length": c.info.length,
-                    "points": points_for_trace(c.path),
+                    "points": points(c.path),
                 }
                 for c in r.candidates
             ]
