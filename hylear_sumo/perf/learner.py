@@ -30,6 +30,20 @@ def _stats(ms: list[float]) -> dict:
     }
 
 
+def random_buffer(cfg: NavSACConfig, rng: np.random.Generator) -> ReplayBuffer:
+    """A replay buffer of random transitions for ``cfg``'s observation (an update's cost does not depend
+    on the pixels), four batches or at least 256."""
+    n = max(cfg.batch_size * 4, 256)
+    buf = ReplayBuffer(n, cfg.image.shape, VECTOR_SIZE, seed=0)
+    for _ in range(n):
+        o = {
+            "image": rng.integers(0, 256, cfg.image.shape, dtype=np.uint8),
+            "vector": rng.random(VECTOR_SIZE).astype(np.float32),
+        }
+        buf.add(o, int(rng.integers(3)), float(rng.normal(0, 0.01)), o, bool(rng.random() < 0.02))
+    return buf
+
+
 def measure_learner(repeats: int = 200, checkpoint: Path | None = None, rounds: int = 5) -> dict:
     cfg = NavSACConfig()
     source = "default hyperparameters"
@@ -40,15 +54,7 @@ def measure_learner(repeats: int = 200, checkpoint: Path | None = None, rounds: 
         cfg, source = policy.config, str(policy.path)
     torch.set_num_threads(1)
     algo = NavSAC(cfg, seed=0)
-    rng = np.random.default_rng(0)
-    n = max(cfg.batch_size * 4, 256)
-    buf = ReplayBuffer(n, cfg.image.shape, VECTOR_SIZE, seed=0)
-    for _ in range(n):
-        o = {
-            "image": rng.integers(0, 256, cfg.image.shape, dtype=np.uint8),
-            "vector": rng.random(VECTOR_SIZE).astype(np.float32),
-        }
-        buf.add(o, int(rng.integers(3)), float(rng.normal(0, 0.01)), o, bool(rng.random() < 0.02))
+    buf = random_buffer(cfg, np.random.default_rng(0))
     obs = [{"image": buf.image[i], "vector": buf.vector[i]} for i in range(64)]
     for _ in range(5):  # warm-up
         algo.update(buf.sample(cfg.batch_size))
@@ -108,14 +114,7 @@ def compare_observations(repeats: int = 200, rounds: int = 5, draws: int = 200) 
     for name, over in OBSERVATION_CONFIGS.items():
         cfg = NavSACConfig(**over)
         algo = NavSAC(cfg, seed=0)
-        n = max(cfg.batch_size * 4, 256)
-        buf = ReplayBuffer(n, cfg.image.shape, VECTOR_SIZE, seed=0)
-        for _ in range(n):
-            o = {
-                "image": rng.integers(0, 256, cfg.image.shape, dtype=np.uint8),
-                "vector": rng.random(VECTOR_SIZE).astype(np.float32),
-            }
-            buf.add(o, int(rng.integers(3)), float(rng.normal(0, 0.01)), o, bool(rng.random() < 0.02))
+        buf = random_buffer(cfg, rng)
         env = CTSEnv(scenes=[Scene("03", ped_speed=1.0, trigger=20.0)], image=cfg.image)
         env.reset(seed=0)
         for _ in range(120):  # the parked car and the walker in view
