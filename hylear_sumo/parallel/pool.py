@@ -293,6 +293,31 @@ class JobPool:
                     self._give(i, job)
 
     # --- taking answers ----------------------------------------------------------------------------------
+    def _pump_timeout(self, busy: list, timeout: float | None) -> float | None:
+        """``timeout`` cut short at the first deadline of the jobs in the ``busy`` slots."""
+        deadlines = [d for d in (s.job.deadline(self.timeout_s) for s in busy) if d is not None]
+        if deadlines:
+            first = min(deadlines) - time.monotonic()
+            timeout = max(0.0, first if timeout is None else min(timeout, first))
+        return timeout
+
+    def _overrun(self, job: Job, now: float, starter: str = "the worker", start_hint: str = "") -> str | None:
+        """The failure text of a job past its deadline (``starter``: what failed to start, ``start_hint``:
+        what follows a start-up timeout), None while it has time left."""
+        deadline = job.deadline(self.timeout_s)
+        if deadline is None or now <= deadline:
+            return None
+        if job.running_since is None:
+            return f"Timeout: {starter} did not start within {config.WORKER_START_TIMEOUT_S:g} s{start_hint}"
+        return f"Timeout: no result after {self.timeout_s:g} s; worker killed"
+
+    def _finish(self, i: int, job: Job, finished: list) -> None:
+        """Worker ``i`` is done with ``job``: free its slot and give it the next job."""
+        job.done = True
+        self.slots[i].job = None
+        finished.append(job)
+        self._dispatch()
+
     def wait(self, jobs: Iterable[Job] | None = None, timeout: float | None = None) -> list[Job]:
         """Wait until one of ``jobs`` (default: every job given out or queued) is done or ``timeout``
         seconds pass; the done ones, in the order they finished (jobs done earlier first)."""
@@ -391,10 +416,7 @@ class ProcessPool(JobPool):
         busy = [s for s in self.slots if s.job is not None]
         if not busy:
             return []
-        deadlines = [d for d in (s.job.deadline(self.timeout_s) for s in busy) if d is not None]
-        if deadlines:
-            first = min(deadlines) - time.monotonic()
-            timeout = max(0.0, first if timeout is None else min(timeout, first))
+        timeout = self._pump_timeout(busy, timeout)
         wait_for_ready([s.conn for s in busy] + [s.proc.sentinel for s in busy], timeout)
         finished = []
         for i, slot in enumerate(self.slots):
@@ -417,18 +439,12 @@ class ProcessPool(JobPool):
                 job.failure = _death_text(slot.proc.exitcode, self.job_name)
                 self._replace(i)
                 got = True
-            elif not got and (deadline := job.deadline(self.timeout_s)) is not None and time.monotonic() > deadline:
-                if job.running_since is None:
-                    job.failure = f"Timeout: the worker did not start within {config.WORKER_START_TIMEOUT_S:g} s"
-                else:
-                    job.failure = f"Timeout: no result after {self.timeout_s:g} s; worker killed"
+            elif not got and (overrun := self._overrun(job, time.monotonic())) is not None:
+                job.failure = overrun
                 self._replace(i)
                 got = True
             if got:
-                job.done = True
-                self.slots[i].job = None
-                finished.append(job)
-                self._dispatch()
+                self._finish(i, job, finished)
         return finished
 
     def _replace(self, i: int) -> None:

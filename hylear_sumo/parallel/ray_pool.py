@@ -41,6 +41,10 @@ from hylear_sumo.parallel.pool import Job, JobPool, Weights, WorkerSettings, err
 RAY_MISSING = "needs Ray: pip install 'hylear-sumo[ray]'"
 
 
+#: What follows a Ray actor's start-up timeout: the usual cause.
+RAY_START_HINT = " (does the cluster have a free CPU for each worker?)"
+
+
 class ExecutorError(UserError, RuntimeError):
     """The executor cannot start: Ray missing, or its cluster unreachable (one line, before any run)."""
 
@@ -285,10 +289,7 @@ class RayPool(JobPool):
         busy = [s for s in self.slots if s.job is not None]
         if not busy:
             return []
-        deadlines = [d for d in (s.job.deadline(self.timeout_s) for s in busy) if d is not None]
-        if deadlines:
-            first = min(deadlines) - time.monotonic()
-            timeout = max(0.0, first if timeout is None else min(timeout, first))
+        timeout = self._pump_timeout(busy, timeout)
         refs = [s.ref for s in busy] + [s.ready_ref for s in busy if not s.started_up]
         ray.wait(refs, num_returns=1, timeout=timeout)
         ready, _ = ray.wait(refs, num_returns=len(refs), timeout=0)
@@ -313,21 +314,12 @@ class RayPool(JobPool):
                     self._replace(i)
                 except ray.exceptions.RayError as exc:
                     job.failure = f"RayError: {_first_line(exc)}"
-            elif (deadline := job.deadline(self.timeout_s)) is not None and now > deadline:
-                if job.running_since is None:
-                    job.failure = (
-                        f"Timeout: the Ray actor did not start within {config.WORKER_START_TIMEOUT_S:g} s "
-                        "(does the cluster have a free CPU for each worker?)"
-                    )
-                else:
-                    job.failure = f"Timeout: no result after {self.timeout_s:g} s; worker killed"
+            elif (overrun := self._overrun(job, now, "the Ray actor", RAY_START_HINT)) is not None:
+                job.failure = overrun
                 self._replace(i)
                 got = True
             if got:
-                job.done = True
-                self.slots[i].job = None
-                finished.append(job)
-                self._dispatch()
+                self._finish(i, job, finished)
         return finished
 
     def _kill(self, slot: _ActorSlot) -> None:
