@@ -450,32 +450,13 @@ class Despot:
             N_ACTIONS,
             model.p.obs_resolution,
         )
-        empty = np.zeros(0)
-        if not len(s):
-            tree = sk.insert_children(
-                tree,
-                st,
-                node,
-                disc,
-                float(K),
-                float(self.params.lam),
-                idx,
-                s,
-                v,
-                actions,
-                cw,
-                rho,
-                order,
-                starts,
-                group_action[:0],
-                empty,
-                empty,
-                empty,
-            )
-            return tree, 0
-        child_rows = Rows(idx, s, v, actions)
-        lo, up = self._bounds(model, child_rows, depth + 1)
-        best, upper, weight = kernels.group_sums(order, starts, cw, np.ascontiguousarray(lo), up)
+        if len(s):
+            lo, up = self._bounds(model, Rows(idx, s, v, actions), depth + 1)
+            best, upper, weight = kernels.group_sums(order, starts, cw, np.ascontiguousarray(lo), up)
+            groups = group_action
+        else:  # every row ended: a leaf without children
+            empty = np.zeros(0)
+            groups, best, upper, weight = group_action[:0], empty, empty, empty
         tree = sk.insert_children(
             tree,
             st,
@@ -491,9 +472,9 @@ class Despot:
             rho,
             order,
             starts,
-            group_action,
+            groups,
             best,
             upper,
             weight,
         )
-        return tree, len(group_action)
+        return tree, len(groups)
