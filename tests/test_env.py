@@ -11,6 +11,7 @@ import time
 import gymnasium as gym
 import numpy as np
 import pytest
+from actor_helpers import crafted_actors
 from gymnasium.utils.env_checker import check_env
 
 from hylear_sumo import config
@@ -30,7 +31,7 @@ from hylear_sumo.runner.episode import run_episode
 from hylear_sumo.scenarios.catalogue import ScenarioError
 from hylear_sumo.scenarios.scenes import Scene
 from hylear_sumo.sim.network import Network
-from hylear_sumo.sim.world import PEDESTRIAN, VEHICLE, Actors
+from hylear_sumo.sim.world import PEDESTRIAN, VEHICLE
 
 SCENE_01 = Scene("01", ped_speed=1.5, trigger=20.0)
 
@@ -209,20 +210,6 @@ def test_stable_baselines3_trains_on_it():
 
 
 # --- the image ---------------------------------------------------------------------------------------------
-def _crafted_actors(xy, heading, kinds) -> Actors:
-    n = len(kinds)
-    ped = np.array(kinds) == PEDESTRIAN
-    return Actors(
-        ids=tuple(f"a{i}" for i in range(n)),
-        roles=tuple("pedestrian" if p else "parked" for p in ped),
-        kind=np.array(kinds, dtype=np.int8),
-        xy=np.array(xy, dtype=float),
-        heading=np.array(heading, dtype=float),
-        velocity=np.zeros((n, 2)),
-        length=np.where(ped, 0.5, config.CAR_LENGTH),
-        width=np.where(ped, 0.5, config.CAR_WIDTH),
-        visible=np.ones(n, dtype=bool),
-    )
 
 
 @pytest.mark.parametrize("heading", [0.0, 0.6, math.pi])
@@ -231,7 +218,7 @@ def test_image_shows_the_pedestrian_in_front_of_the_ego(heading):
     renderer = BirdsEyeRenderer(Network("straight").road_map, OBSERVATION_IMAGE)
     ego = (60.0, -2.0, heading)
     ahead = (ego[0] + 10.0 * math.cos(heading), ego[1] + 10.0 * math.sin(heading))
-    img = renderer.draw(ego, actors=_crafted_actors([ahead], [0.0], [PEDESTRIAN]))
+    img = renderer.draw(ego, actors=crafted_actors([PEDESTRIAN], [ahead], [0.0]))
     sp = OBSERVATION_IMAGE
     assert tuple(img[sp.ego_row - 20, sp.ego_col]) == COLOUR_PEDESTRIAN
     assert tuple(img[sp.ego_row, sp.ego_col]) == COLOUR_EGO

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from actor_helpers import crafted_actors
 
 from hylear_sumo import config
 from hylear_sumo.learning.configs import A2CConfig, HyLEAPConfig, ImageConfig, NavSACConfig
@@ -25,25 +26,9 @@ from hylear_sumo.observation.layers import (
 )
 from hylear_sumo.scenarios.scenes import Scene
 from hylear_sumo.sim.network import Network
-from hylear_sumo.sim.world import PEDESTRIAN, VEHICLE, Actors
+from hylear_sumo.sim.world import PEDESTRIAN, VEHICLE
 
 SP = LAYERED_IMAGE
-
-
-def _actors(xy, kinds, velocity=None, heading=None) -> Actors:
-    n = len(kinds)
-    ped = np.array(kinds) == PEDESTRIAN
-    return Actors(
-        ids=tuple(f"a{i}" for i in range(n)),
-        roles=tuple("pedestrian" if p else "parked" for p in ped),
-        kind=np.array(kinds, dtype=np.int8),
-        xy=np.array(xy, dtype=float).reshape(n, 2),
-        heading=np.zeros(n) if heading is None else np.array(heading, dtype=float),
-        velocity=np.zeros((n, 2)) if velocity is None else np.array(velocity, dtype=float).reshape(n, 2),
-        length=np.where(ped, 0.5, config.CAR_LENGTH),
-        width=np.where(ped, 0.5, config.CAR_WIDTH),
-        visible=np.ones(n, dtype=bool),
-    )
 
 
 @pytest.fixture(scope="module")
@@ -65,7 +50,7 @@ def test_the_view_reaches_beyond_the_visibility_range():
 def test_a_pedestrian_45_m_ahead_is_in_the_image(renderer, heading):
     ego = (20.0, -2.0, heading) if heading != math.pi else (120.0, 2.0, heading)
     ped = _ahead(ego, 45.0)
-    img = renderer.draw(ego, actors=_actors([ped], [PEDESTRIAN]))
+    img = renderer.draw(ego, actors=crafted_actors([PEDESTRIAN], [ped]))
     row, col = renderer.pixel_of(ego, ped)
     assert row == SP.ego_row - 45 and col == SP.ego_col
     assert img[row, col, PEDESTRIANS] == config.LAYER_FULL
@@ -78,7 +63,7 @@ def test_a_pedestrian_45_m_ahead_is_in_the_image(renderer, heading):
 def test_a_pedestrians_velocity_is_recoverable_in_the_egos_frame(renderer, heading, velocity):
     ego = (60.0, -2.0, heading)
     ped = _ahead(ego, 20.0, 3.0)
-    img = renderer.draw(ego, actors=_actors([ped], [PEDESTRIAN], velocity=[velocity]))
+    img = renderer.draw(ego, actors=crafted_actors([PEDESTRIAN], [ped], velocity=[velocity]))
     disc = img[..., PEDESTRIANS] > 0
     assert disc.any()
     c, s = math.cos(heading), math.sin(heading)
@@ -100,7 +85,7 @@ def test_velocity_levels_round_trip_and_clip():
 def test_a_cell_behind_a_parked_car_is_marked_unseen(renderer):
     ego = (40.0, -2.0, 0.0)
     car = _ahead(ego, 15.0, -3.5)  # parked on the right, 15 m ahead
-    img = renderer.draw(ego, actors=_actors([car], [VEHICLE]))
+    img = renderer.draw(ego, actors=crafted_actors([VEHICLE], [car]))
     behind = renderer.pixel_of(ego, _ahead(ego, 30.0, -7.0))  # beyond the car on the eye's line to it
     beside = renderer.pixel_of(ego, _ahead(ego, 30.0, 4.0))  # the open road to the left
     assert img[behind + (UNSEEN,)] == config.LAYER_FULL

@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
+from actor_helpers import crafted_actors
 
 from hylear_sumo.agents import make_agent
 from hylear_sumo.cli.main import main
@@ -21,25 +22,9 @@ from hylear_sumo.runner.store import Store
 from hylear_sumo.scenarios.coverage import coverage, part_scenes
 from hylear_sumo.scenarios.scenes import Scene, split_scenes
 from hylear_sumo.sim import safety
-from hylear_sumo.sim.world import PEDESTRIAN, VEHICLE, Actors
+from hylear_sumo.sim.world import PEDESTRIAN, VEHICLE
 
 DT = 0.05
-
-
-def _actors(kinds, xy, heading=None, length=None, width=None, visible=None) -> Actors:
-    n = len(kinds)
-    ped = [k == PEDESTRIAN for k in kinds]
-    return Actors(
-        ids=tuple(f"a{i}" for i in range(n)),
-        roles=tuple("pedestrian" if p else "parked" for p in ped),
-        kind=np.array(kinds, dtype=np.int8),
-        xy=np.array(xy, dtype=float).reshape(n, 2),
-        heading=np.zeros(n) if heading is None else np.array(heading, dtype=float),
-        velocity=np.zeros((n, 2)),
-        length=np.array(length if length is not None else [0.5 if p else 4.18 for p in ped], dtype=float),
-        width=np.array(width if width is not None else [0.5 if p else 1.8 for p in ped], dtype=float),
-        visible=np.ones(n, dtype=bool) if visible is None else np.array(visible, dtype=bool),
-    )
 
 
 # --- 1. the benchmark's perceived risk ---------------------------------------------------------------------
@@ -53,7 +38,7 @@ def test_risk_of_passing_a_standing_pedestrian_matches_the_hand_computed_field()
     """
     n = 40
     xy = np.column_stack([10.0 * DT * np.arange(n), np.zeros(n)])
-    ped = _actors([PEDESTRIAN], [[20.0, -2.0]])
+    ped = crafted_actors([PEDESTRIAN], [[20.0, -2.0]])
     risk = pr.row_risks(xy, np.zeros(n), np.full(n, 10.0), [pr.dynamic_objects(ped)] * n, None)
     raw0 = 5.76 * math.exp(-4.0 / (2 * 0.52**2)) * 10.0
     assert raw0 == pytest.approx(0.0353334, rel=1e-5)
@@ -61,7 +46,7 @@ def test_risk_of_passing_a_standing_pedestrian_matches_the_hand_computed_field()
     assert risk[0] == pytest.approx(0.0397, abs=1e-4)
     raw2 = 0.0064 * 31**2 * math.exp(-4.0 / (2 * 0.519**2)) * 10.0
     assert risk[2] == pytest.approx(1.0 - math.exp(-raw2 / 0.87112), rel=1e-9)
-    hidden = _actors([PEDESTRIAN], [[20.0, -2.0]], visible=[False])  # only visible pedestrians count
+    hidden = crafted_actors([PEDESTRIAN], [[20.0, -2.0]], visible=[False])  # only visible pedestrians count
     assert pr.row_risks(xy, np.zeros(n), np.full(n, 10.0), [pr.dynamic_objects(hidden)] * n, None)[0] == 0.0
     stopped = pr.row_risks(xy[:1].repeat(3, 0), np.zeros(3), np.zeros(3), [pr.dynamic_objects(ped)] * 3, None)
     assert (stopped == 0.0).all()  # no speed, no field
@@ -77,7 +62,9 @@ def test_row_risks_are_the_planners_path_risk_along_the_driven_path():
     step = speed * DT
     xy = np.column_stack([np.cumsum(step * np.cos(heading)), np.cumsum(step * np.sin(heading))])
     static = np.column_stack([rng.uniform(-10, 120, 600), rng.uniform(-30, 60, 600), rng.choice([0.005, 0.1], 600)])
-    actors = _actors([VEHICLE, VEHICLE, PEDESTRIAN], [[30.0, 4.0], [60.0, -3.0], [45.0, 2.5]], heading=[0.3, 3.0, 0.0])
+    actors = crafted_actors(
+        [VEHICLE, VEHICLE, PEDESTRIAN], [[30.0, 4.0], [60.0, -3.0], [45.0, 2.5]], heading=[0.3, 3.0, 0.0]
+    )
     objs = [pr.dynamic_objects(actors)] * n
     got = pr.row_risks(xy, heading, speed, objs, static)
     path, arc = pr.executed_path(xy, heading[-1])
@@ -113,10 +100,15 @@ def test_a_pedestrian_touched_only_between_two_samples_is_a_crash():
         assert not safety.pedestrian_checks(*pose, 0.0, xy, np.zeros((1, 2))).hit[0]
     mid = safety.pedestrian_checks(0.35, 0.0, 0.0, 0.0, (p0 + p1) / 2, np.zeros((1, 2)))
     assert mid.hit[0]
-    assert safety.swept_crash((0.0, 0.0, 0.0), (0.7, 0.0, 0.0), _actors([PEDESTRIAN], p1), p0, np.zeros(1)) == "a0"
+    assert (
+        safety.swept_crash((0.0, 0.0, 0.0), (0.7, 0.0, 0.0), crafted_actors([PEDESTRIAN], p1), p0, np.zeros(1)) == "a0"
+    )
     # the same disc 0.2 m further out never touches
     far0, far1 = p0 + [0.2, 0.2], p1 + [0.2, 0.2]
-    assert safety.swept_crash((0.0, 0.0, 0.0), (0.7, 0.0, 0.0), _actors([PEDESTRIAN], far1), far0, np.zeros(1)) == ""
+    assert (
+        safety.swept_crash((0.0, 0.0, 0.0), (0.7, 0.0, 0.0), crafted_actors([PEDESTRIAN], far1), far0, np.zeros(1))
+        == ""
+    )
 
 
 def test_a_car_touched_only_between_two_samples_is_a_crash():
@@ -124,10 +116,10 @@ def test_a_car_touched_only_between_two_samples_is_a_crash():
     c0, c1 = np.array([[3.1, -2.6]]), np.array([[3.1, -3.3]])
     heading = np.array([-math.pi / 2])
     for pose, c in (((0.0, 0.0, 0.0), c0), ((0.7, 0.0, 0.0), c1)):
-        assert safety.crash_check(*pose, _actors([VEHICLE], c, heading=heading), np.zeros(0)) == ""
-    mid = _actors([VEHICLE], (c0 + c1) / 2, heading=heading)
+        assert safety.crash_check(*pose, crafted_actors([VEHICLE], c, heading=heading), np.zeros(0)) == ""
+    mid = crafted_actors([VEHICLE], (c0 + c1) / 2, heading=heading)
     assert safety.crash_check(0.35, 0.0, 0.0, mid, np.zeros(0)) == "a0"
-    car = _actors([VEHICLE], c1, heading=heading)
+    car = crafted_actors([VEHICLE], c1, heading=heading)
     assert safety.swept_crash((0.0, 0.0, 0.0), (0.7, 0.0, 0.0), car, c0, heading) == "a0"
     assert safety.box_clearance(0.7, 0.0, 0.0, safety.vehicle_boxes(car))[0] > 0.0
 
