@@ -121,12 +121,7 @@ class BirdsEyeRenderer:
         if ego_past is not None and len(ego_past):
             self._draw_path(img, ego, np.asarray(ego_past, dtype=float), COLOUR_EGO_PAST)
         if planned is not None:
-            s0, _ = planned.project(x, y)
-            step = sp.resolution * sp.path_spacing
-            s = np.arange(s0, min(s0 + sp.planned_length, planned.length) + 1e-9, step)
-            if s.size:
-                px, py, _ = planned.poses(s)
-                self._draw_points(img, ego, np.column_stack([px, py]), COLOUR_PLANNED)
+            self._draw_points(img, ego, self._planned_points(ego, planned), COLOUR_PLANNED)
         for path in ped_past:
             self._draw_path(img, ego, path, COLOUR_PED_PAST)
         for path in ped_predicted:
@@ -202,13 +197,30 @@ class BirdsEyeRenderer:
         mask = (np.abs(along) <= length / 2.0) & (np.abs(across) <= width / 2.0)
         img[win][mask] = colour
 
-    def _draw_disc(self, img: np.ndarray, ego, centre, radius: float, colour) -> None:
+    def _planned_points(self, ego, planned: Polyline) -> np.ndarray:
+        """(k, 2) points along ``planned`` from the ego's projection, ``spec.planned_length`` ahead, spaced
+        so that no pixel is skipped."""
+        sp = self.spec
+        s0, _ = planned.project(ego[0], ego[1])
+        s = np.arange(s0, min(s0 + sp.planned_length, planned.length) + 1e-9, sp.resolution * sp.path_spacing)
+        if not s.size:
+            return np.zeros((0, 2))
+        px, py, _ = planned.poses(s)
+        return np.column_stack([px, py])
+
+    def _disc(self, ego, centre, radius: float):
+        """The window and mask of the pixels within ``radius`` of world point ``centre``, or None."""
         f, l_ = self._to_ego(ego, np.asarray(centre, dtype=float))
         win = self._window(float(f), float(l_), radius)
         if win is None:
-            return
-        mask = (self._fwd[win] - f) ** 2 + (self._left[win] - l_) ** 2 <= radius * radius
-        img[win][mask] = colour
+            return None
+        return win, (self._fwd[win] - f) ** 2 + (self._left[win] - l_) ** 2 <= radius * radius
+
+    def _draw_disc(self, img: np.ndarray, ego, centre, radius: float, colour) -> None:
+        hit = self._disc(ego, centre, radius)
+        if hit is not None:
+            win, mask = hit
+            img[win][mask] = colour
 
     def pixel_of(self, ego: tuple[float, float, float], point) -> tuple[int, int] | None:
         """The (row, col) pixel that shows world ``point`` in a frame of pose ``ego``, None if outside."""

@@ -78,13 +78,7 @@ class LayerRenderer(BirdsEyeRenderer):
         img[..., PED_FORWARD] = config.LAYER_ZERO_VELOCITY
         img[..., PED_LEFT] = config.LAYER_ZERO_VELOCITY
         if planned is not None:
-            s0, _ = planned.project(x, y)
-            s = np.arange(s0, min(s0 + sp.planned_length, planned.length) + 1e-9, sp.resolution * sp.path_spacing)
-            if s.size:
-                px, py, _ = planned.poses(s)
-                f, l_ = self._to_ego(ego, np.column_stack([px, py]))
-                row, col = self._pixels(f, l_)
-                img[row, col, ROUTE] = config.LAYER_FULL
+            self._draw_points(img[..., ROUTE], ego, self._planned_points(ego, planned), config.LAYER_FULL)
         vehicles = img[..., VEHICLES]
         if actors is not None and len(actors):
             for i in np.flatnonzero(actors.vehicles):
@@ -95,7 +89,7 @@ class LayerRenderer(BirdsEyeRenderer):
             radius = max(sp.ped_draw_radius, config.PEDESTRIAN_RADIUS)
             for i in np.flatnonzero(actors.pedestrians):
                 hit = self._disc(ego, actors.xy[i], radius)
-                if hit is None:
+                if hit is None or not hit[1].any():
                     continue
                 win, mask = hit
                 vx, vy = actors.velocity[i]
@@ -127,12 +121,3 @@ class LayerRenderer(BirdsEyeRenderer):
         out = np.zeros(hidden.shape, dtype=np.uint8)
         out[hidden] = config.LAYER_FULL
         return out.reshape(self.spec.height, self.spec.width)
-
-    def _disc(self, ego, centre, radius: float):
-        """The window and mask of the pixels within ``radius`` of world point ``centre``, or None."""
-        f, l_ = self._to_ego(ego, np.asarray(centre, dtype=float))
-        win = self._window(float(f), float(l_), radius)
-        if win is None:
-            return None
-        mask = (self._fwd[win] - f) ** 2 + (self._left[win] - l_) ** 2 <= radius * radius
-        return (win, mask) if mask.any() else None
