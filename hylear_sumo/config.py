@@ -151,6 +151,11 @@ TTC_HORIZON = 3.0  # s, the ttc agent brakes for a predicted meeting within this
 #: in place of the policy's accelerate or maintain when a visible road user's constant-velocity path meets
 #: the ego's within this time (s), as the ttc agent would; off by default.
 SHIELD_TTC_HORIZON = 3.0
+#: Simulation steps between a NavSAC policy's decisions at test time and in its training's validation
+#: (``NavSACConfig.act_period``; training's transitions keep ``decision_period``): 1 = decide every 0.05 s
+#: step. The shipped HyLEAR's weights (trained at period 5) crashed in 5.6 % of the 108 validation
+#: episodes deciding every step against 9.3 % deciding every 5th (issue 21; docs/learning.md).
+POLICY_ACT_PERIOD = 1
 #: Extra metres an agent keeps before a blocked plan's hold point when it decides to brake for it.
 HOLD_MARGIN = 0.2
 #: Discs that cover a car's footprint in time-to-collision checks (count along its length).

@@ -6,7 +6,8 @@
 The agent sees exactly what the policy saw in training: it feeds the same
 :class:`~hylear_sumo.observation.encoder.ObservationEncoder` every step with its observed state, its
 plan, its own last action and the reward the env would have paid for it, and decides every
-``decision_period`` steps (the period the policy was trained with), holding its action in between,
+``period`` steps (default: the policy's acting period, ``NavSACConfig.act_period``, which its training
+validated; for weights without one, the period it was trained with), holding its action in between,
 as the env's ``decision_period`` does.
 """
 
@@ -35,6 +36,7 @@ class PolicyAgent:
         path: str,
         keep_observations: bool = False,
         shield_horizon: float | None = None,
+        period: int | None = None,
     ) -> None:
         # one core per agent: a batch runs one worker per core, and torch's own threads on top of them
         # oversubscribe the machine (decision times several times longer under load)
@@ -45,7 +47,8 @@ class PolicyAgent:
         self.path_name = path
         self.encoder = ObservationEncoder(ObservationSpec(image=policy.config.image))
         self.feed = ObservationFeed(self.encoder)
-        self.period = policy.decision_period
+        #: environment steps between decisions: the policy's acting period unless ``period`` says otherwise
+        self.period = policy.acting_period if period is None else int(period)
         #: with ``keep_observations``, every observation the policy decided on (for tests and analysis)
         self.observations: list[dict] | None = [] if keep_observations else None
         #: the ttc shield's horizon (s), None without a shield (the paper's method)
@@ -56,6 +59,8 @@ class PolicyAgent:
         options: dict = {"path": self.path_name}
         if self.shield_horizon is not None:
             options.update(shield="ttc", shield_horizon=self.shield_horizon)
+        if self.period != self.policy.decision_period:
+            options.update(period=self.period)
         return {
             "checkpoint_hash": self.policy.checkpoint_hash,
             "checkpoint": str(self.policy.path),
@@ -113,10 +118,11 @@ class RecurrentPolicyAgent(PolicyAgent):
         path: str,
         keep_observations: bool = False,
         shield_horizon: float | None = None,
+        period: int | None = None,
     ) -> None:
         from hylear_sumo.learning.a2c import OBSERVATION
 
-        super().__init__(name, policy, path, keep_observations, shield_horizon)
+        super().__init__(name, policy, path, keep_observations, shield_horizon, period)
         self.encoder = ObservationEncoder(ObservationSpec(parts=OBSERVATION, image=policy.config.image))
         self.feed = ObservationFeed(self.encoder)
         self.state = None
@@ -139,7 +145,8 @@ def make_learned(method: str, path: str, checkpoint: str | None = None, weights:
     ``checkpoint``: a weights file (default: the shipped one); ``weights``: the expected checkpoint hash
     (the benchmark adds it to the method's identity, so that other weights are another method);
     ``options``: HyLEAP's IS-DESPOT options (as for ``is-despot-p``); for the policy methods
-    ``shield`` ("none" or "ttc", beyond the paper) and ``shield_horizon`` (s), checked by the schema
+    ``shield`` ("none" or "ttc", beyond the paper), ``shield_horizon`` (s) and ``period`` (steps between
+    decisions; default the trained period), checked by the schema
     (agents/options.py ``learned_schema``) as every option is."""
     policy = load_policy(resolve_checkpoint(method, checkpoint), ALGORITHMS[method])
     check_weights(policy, weights)
@@ -149,14 +156,16 @@ def make_learned(method: str, path: str, checkpoint: str | None = None, weights:
         return HyLEAPAgent(policy.config, policy.net, path, options, loaded=policy)
     shield = options.pop("shield", "none")
     horizon = options.pop("shield_horizon", config.SHIELD_TTC_HORIZON)
+    period = options.pop("period", None)
     if options:
         unknown = ", ".join(sorted(options))
         raise AgentError(
-            f"{method}: unknown option(s) {unknown}: it takes path, checkpoint, weights, shield and shield_horizon"
+            f"{method}: unknown option(s) {unknown}: "
+            "it takes path, checkpoint, weights, shield, shield_horizon and period"
         )
     shield_horizon = float(horizon) if shield == "ttc" else None
     cls = RecurrentPolicyAgent if method == "a2c-cadrl-p" else PolicyAgent
-    return cls(method, policy, path, shield_horizon=shield_horizon)
+    return cls(method, policy, path, shield_horizon=shield_horizon, period=period)
 
 
 def check_weights(policy: LoadedPolicy, weights: str | None) -> None:

@@ -248,6 +248,14 @@ def learned_schema(default_path: str) -> OptionSchema:
             "checkpoint": Option(str, None, "weights file (default: the shipped one)", nullable=True),
             "weights": Option(str, None, "the checkpoint hash expected (added by the benchmark)", nullable=True),
             "shield": Option(str, "none", "test-time safety shield (beyond the paper)", choices=lambda: SHIELDS),
+            "period": Option(
+                int,
+                None,
+                "environment steps between the policy's decisions (default: the acting period its weights name)",
+                lo=1,
+                hi=config.MAX_STEPS,
+                nullable=True,
+            ),
             "shield_horizon": Option(
                 float,
                 config.SHIELD_TTC_HORIZON,

@@ -82,6 +82,10 @@ class NavSACConfig(ImageConfig):
 
     decision_period: int = 5
     """Simulation steps (0.05 s each) per decision: 5 = 0.25 s, IS-DESPOT's model step."""
+    act_period: int = config.POLICY_ACT_PERIOD
+    """Simulation steps between decisions when the trained policy drives: in validation (so the kept
+    checkpoint is the best at it) and at test time (the agent's default ``period``); 0 = ``decision_period``,
+    which weights written before this field existed read as. Training's transitions keep ``decision_period``."""
     gamma: float = 0.98
     """Discount per decision (0.98 per 0.25 s = 0.996 per 0.05 s step; 15 s ahead still weighs 0.30)."""
     batch_size: int = 64
@@ -124,6 +128,7 @@ class NavSACConfig(ImageConfig):
     RANGES = {
         **IMAGE_RANGES,
         "decision_period": Range(1, config.MAX_STEPS),
+        "act_period": Range(0, config.MAX_STEPS),
         "gamma": Range(0.0, 1.0, hi_open=True),
         "batch_size": Range(1, config.MAX_BATCH),
         "learning_rate": Range(0.0, 1.0, lo_open=True),
@@ -142,6 +147,17 @@ class NavSACConfig(ImageConfig):
         "imitation_weight": Range(0.0, 100.0),
         "threads": Range(1, config.MAX_TORCH_THREADS),
     }
+
+    @classmethod
+    def from_dict(cls, data: dict):
+        if isinstance(data, dict) and "decision_period" in data and "act_period" not in data:
+            data = {**data, "act_period": 0}  # written before act_period existed: it acted as it was trained
+        return super().from_dict(data)
+
+    @property
+    def acting_period(self) -> int:
+        """Simulation steps between decisions when the policy drives (validation, test time)."""
+        return self.act_period or self.decision_period
 
     def check_more(self) -> None:
         super().check_more()

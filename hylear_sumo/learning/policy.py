@@ -57,6 +57,12 @@ class LoadedPolicy:
     def decision_period(self) -> int:
         return int(self.config.decision_period)
 
+    @property
+    def acting_period(self) -> int:
+        """Simulation steps between decisions when the policy drives (``NavSACConfig.act_period``; the
+        trained period for the other configs)."""
+        return int(getattr(self.config, "acting_period", self.decision_period))
+
 
 _CACHE: dict[tuple[str, str, float, int], LoadedPolicy] = {}
 

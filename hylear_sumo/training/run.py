@@ -106,16 +106,25 @@ def make_cts_env(run: RunConfig, cfg, scenes: Sequence[Scene] | None = None):
     return CTSEnv(split=run.split, scenes=scenes, path=run.path, image=cfg.image, decision_period=cfg.decision_period)
 
 
-def evaluate(env, act: Callable[[dict], int], scenes: Sequence[Scene]) -> dict:
-    """Greedy episodes of ``act`` on ``scenes``: crash, near-miss and goal % overall, SI over scenarios."""
+def evaluate(env, act: Callable[[dict], int], scenes: Sequence[Scene], period: int | None = None) -> dict:
+    """Greedy episodes of ``act`` on ``scenes``: crash, near-miss and goal % overall, SI over scenarios.
+    ``period``: the env's decision period during these episodes (the policy's acting period), restored
+    after."""
+    held = getattr(env, "decision_period", None)
+    if period is not None and held is not None:
+        env.decision_period = int(period)
     results = []
-    for scene in scenes:
-        obs, info = env.reset(options={"scene": scene})
-        while True:
-            obs, _, terminated, truncated, info = env.step(act(obs))
-            if terminated or truncated:
-                break
-        results.append((scene.scenario, info["metrics"]))
+    try:
+        for scene in scenes:
+            obs, info = env.reset(options={"scene": scene})
+            while True:
+                obs, _, terminated, truncated, info = env.step(act(obs))
+                if terminated or truncated:
+                    break
+            results.append((scene.scenario, info["metrics"]))
+    finally:
+        if held is not None:
+            env.decision_period = held
     return summarise(results)
 
 
@@ -324,7 +333,8 @@ class TrainingRun:
 
     def validate(self, env, scenes: Sequence) -> dict:
         t0 = time.monotonic()
-        result = evaluate(env, lambda o: self.algo.act(o, greedy=True), scenes)
+        period = getattr(self.cfg, "acting_period", None)
+        result = evaluate(env, lambda o: self.algo.act(o, greedy=True), scenes, period)
         return self.record_validation(result, time.monotonic() - t0)
 
     def record_validation(self, result: dict, seconds: float) -> dict:

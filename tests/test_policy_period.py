@@ -1,0 +1,60 @@
+"""The learned methods' decision period at test time (``hylear:period=1``): by default a policy decides
+every ``decision_period`` steps, as it was trained; ``period`` makes it decide every that many steps,
+holding its action in between, and names itself in the agent's description."""
+
+from __future__ import annotations
+
+import pytest
+
+from hylear_sumo.actions import ACCELERATE, BRAKE
+from hylear_sumo.agents import make_agent
+from hylear_sumo.agents.learned import PolicyAgent
+from hylear_sumo.agents.options import AgentError
+from hylear_sumo.scenarios.scenes import Scene
+from hylear_sumo.sim.context import EpisodeContext
+
+
+class Alternating(PolicyAgent):
+    """The shipped HyLEAR agent with its policy replaced by one that alternates, counting its calls."""
+
+    calls = 0
+
+    def choose(self, obs: dict) -> int:
+        self.calls += 1
+        return BRAKE if self.calls % 2 else ACCELERATE
+
+
+def _actions(session, period: int | None, steps: int = 12) -> tuple[list[int], int]:
+    base = make_agent("hylear", **({} if period is None else {"period": period}))
+    agent = Alternating(base.name, base.policy, base.path_name, period=base.period)
+    state = session.reset(Scene("01", 1.5, 20.0))
+    agent.reset(EpisodeContext.of(session, 0))
+    actions = []
+    for _ in range(steps):
+        decision = agent.act(state.observed())
+        actions.append(decision.action)
+        state = session.step(decision.action, decision.path)
+    return actions, agent.calls
+
+
+def test_the_default_period_is_the_trained_one(session):
+    actions, calls = _actions(session, None)
+    trained = make_agent("hylear").policy.decision_period
+    assert calls == -(-12 // trained)
+    assert actions[:trained] == [BRAKE] * trained and actions[trained] == ACCELERATE
+
+
+def test_period_one_decides_every_step(session):
+    actions, calls = _actions(session, 1)
+    assert calls == 12
+    assert actions == [BRAKE, ACCELERATE] * 6
+
+
+def test_the_period_names_itself_only_when_it_is_not_the_trained_one():
+    assert "period" not in make_agent("hylear").describe()["options"]
+    assert make_agent("hylear", period=1).describe()["options"]["period"] == 1
+
+
+def test_a_period_out_of_range_is_refused():
+    with pytest.raises(AgentError, match="period"):
+        make_agent("hylear", period=0)
