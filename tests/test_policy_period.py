@@ -58,3 +58,32 @@ def test_the_period_names_itself_only_when_it_is_not_the_trained_one():
 def test_a_period_out_of_range_is_refused():
     with pytest.raises(AgentError, match="period"):
         make_agent("hylear", period=0)
+
+
+def _weights_acting_every_step(tmp_path):
+    """A copy of the shipped HyLEAR weights whose metadata names an acting period of 1 (as a run trained
+    with ``act_period=1`` writes it)."""
+    import json
+    import shutil
+
+    from hylear_sumo.learning.policy import resolve_checkpoint
+
+    shipped = resolve_checkpoint("hylear", None)
+    pt = tmp_path / "acting1.pt"
+    shutil.copy(shipped, pt)
+    meta = json.loads(shipped.with_suffix(".json").read_text())
+    meta["config"]["act_period"] = 1
+    pt.with_suffix(".json").write_text(json.dumps(meta))
+    return pt
+
+
+def test_weights_that_act_at_another_period_decide_at_it_and_name_it_in_their_identity(tmp_path):
+    from hylear_sumo.agents.registry import AGENTS
+
+    pt = _weights_acting_every_step(tmp_path)
+    agent = make_agent("hylear", checkpoint=str(pt))
+    assert agent.period == 1 and agent.describe()["options"]["period"] == 1
+    identity = AGENTS["hylear"][0].identity_options
+    assert identity(checkpoint=str(pt))["period"] == 1
+    assert "period" not in identity()  # the shipped weights act as trained: the label is unchanged
+    assert make_agent("hylear", checkpoint=str(pt), period=5).period == 5

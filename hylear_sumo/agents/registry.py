@@ -84,7 +84,20 @@ def _learned_identity(method: str, checkpoint=None, weights=None, options: dict 
         if cfg is not None:
             check_period(cfg, period)
     load_policy(resolve_checkpoint(method, checkpoint), ALGORITHMS[method])
-    return {"weights": meta["checkpoint_hash"]}
+    identity = {"weights": meta["checkpoint_hash"]}
+    acting = _acting_period(meta.get("config"))
+    if method != "hyleap" and "period" not in (options or {}) and acting is not None:
+        identity["period"] = acting  # weights that act at another period than they were trained at say so
+    return identity
+
+
+def _acting_period(cfg) -> int | None:
+    """The period a policy's metadata config has it decide at (``act_period``) where that is not its
+    trained ``decision_period``; None where it acts as trained (and for configs without the field)."""
+    if not isinstance(cfg, dict):
+        return None
+    act, trained = cfg.get("act_period") or 0, cfg.get("decision_period")
+    return int(act) if act and act != trained else None
 
 
 def _learned(method: str, schema: OptionSchema):
