@@ -91,6 +91,13 @@ def register_train(tr_sub, parser_class) -> None:
             )
             t.add_argument("--brake-fraction", type=unit_number, help="least share of brake labels per batch")
             t.add_argument("--collectors", type=integer(1, MAX_COLLECTORS), default=1, help="collector processes")
+            t.add_argument(
+                "--scenes",
+                choices=("train", "wide"),
+                default="train",
+                help="train: the train split (the paper's protocol, the Table 1 row; default); wide: generated "
+                "scenes beyond its ranges, never a validation or test scene (a separate, labelled row)",
+            )
         if method in COLLECTED:
             t.add_argument(
                 "--executor",
@@ -292,6 +299,7 @@ def cmd_train_learner(args) -> int:
         eval_every_s=args.eval_every * 60.0,
         eval_per_scenario=args.eval_per_scenario,
         checkpoint_every_s=args.checkpoint_every * 60.0,
+        split=(meta.get("run") or {}).get("split", "train") if args.resume else getattr(args, "scenes", "train"),
     )
     best = out / "best.pt"
     best_before = best.stat().st_mtime_ns if best.exists() else None

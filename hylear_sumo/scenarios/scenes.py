@@ -69,6 +69,15 @@ _TEST_SPEEDS = _grid(25, 285, 10)
 _TEST_TRIGGERS = _grid(475, 4975, 100)
 _TEST_CAR_SPEEDS = [v / 10.0 for v in range(100, 201)]
 _TRAINED = [f"{i:02d}" for i in range(1, 10)]
+#: The generated "wide" training scenes (beyond the paper's protocol; a separate, labelled row, never the
+#: Table 1 learner): the train split's scenarios, pedestrians at 0.20-3.00 m/s on the 0.1 m/s grid of the
+#: train and validation splits (the test split's speeds end in 5: none is one) and triggers 0-50 m every
+#: 0.5 m (the validation and test triggers end in .25 and .75: none is one), so no scene of it is a
+#: validation or test scene while its ranges cover theirs.
+_WIDE_SPEEDS = _grid(20, 300, 10)
+_WIDE_TRIGGERS = _grid(0, 5000, 50)
+#: The scene sets a learner can train on: the train split (the paper's protocol) and the wide set.
+TRAINING_SCENE_SETS = ("train", "wide")
 
 
 #: What the learned rows train on (the train split): these scenarios, pedestrian speeds and triggers.
@@ -95,6 +104,15 @@ def in_training_ranges(scenario, ped_speed, trigger):
 
 def _ped_scenes(scenarios, speeds, triggers) -> list[Scene]:
     return [Scene(s, ped_speed=v, trigger=t) for s in scenarios for v in speeds for t in triggers]
+
+
+def training_scenes(name: str) -> list[Scene]:
+    """The scenes a training run draws from: the train split, or the generated wide set (above)."""
+    if name == "wide":
+        return _ped_scenes(_TRAINED, _WIDE_SPEEDS, _WIDE_TRIGGERS)
+    if name not in TRAINING_SCENE_SETS:
+        raise ScenarioError(f"unknown training scenes {name!r}: choose one of {', '.join(TRAINING_SCENE_SETS)}")
+    return split_scenes(name)
 
 
 def split_scenes(split: str, scenarios: list[str] | None = None) -> list[Scene]:

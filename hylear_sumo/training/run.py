@@ -42,7 +42,8 @@ class RunConfig:
     path: str = "astar"
     """Path source the ego steers along while training (and in the method)."""
     split: str = "train"
-    """Scenes to train on: every scenario of this split."""
+    """Scenes to train on: the train split (the paper's protocol), or ``wide`` (HyLEAR only: the
+    generated scenes of ``scenarios.scenes.training_scenes``, beyond the paper, a separate row)."""
     hours: float = 1.0
     """Wall-clock training budget in hours, counted over all resumes of the run."""
     max_env_steps: int | None = None

@@ -196,11 +196,11 @@ class CollectorWorker:
     plus its own episodes since)."""
 
     def __init__(self, seed: int, split: str, cfg_dict: dict, hcfg_dict: dict) -> None:
-        from hylear_sumo.scenarios.scenes import split_scenes
+        from hylear_sumo.scenarios.scenes import training_scenes
 
         cfg, hcfg = NavSACConfig.from_dict(cfg_dict), HyLEARConfig.from_dict(hcfg_dict)
         self.collector = InterposedCollector(cfg, hcfg, seed=seed)
-        self.scenes = split_scenes(split)
+        self.scenes = training_scenes(split)
         self.rng = np.random.default_rng(seed)
         self.env_steps = 0
 
@@ -283,7 +283,7 @@ def train_hylear(
     def validate() -> None:
         nonlocal env
         if env is None:
-            env = make_cts_env(RunConfig(path="hybrid", split=run.split), cfg)
+            env = make_cts_env(RunConfig(path="hybrid"), cfg)  # validation: its scenes are given
         tr.validate(env, eval_scenes)
 
     if eval_scenes is None:
