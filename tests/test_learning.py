@@ -71,9 +71,9 @@ RGB_NAVSAC = NavSACConfig(
 @pytest.mark.parametrize("cfg", [NavSACConfig(), RGB_NAVSAC], ids=["layers", "rgb"])
 def test_encoder_gives_the_env_and_the_policy_agent_identical_arrays(tmp_path, cfg):
     scene = Scene("01", ped_speed=1.5, trigger=25.0)  # the pedestrian crosses in view while the ego drives
-    agent = PolicyAgent(
-        "navsac-p", load_policy(_policy_file(tmp_path, cfg, favour=ACCELERATE)), "astar", keep_observations=True
-    )
+    policy = load_policy(_policy_file(tmp_path, cfg, favour=ACCELERATE))
+    # deciding at the trained period, as the env's decision_period holds: decisions 5 steps apart
+    agent = PolicyAgent("navsac-p", policy, "astar", keep_observations=True, period=cfg.decision_period)
     with Session() as session:
         result = run_episode(scene, agent, session)
     seen = agent.observations
