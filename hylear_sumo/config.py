@@ -126,6 +126,10 @@ CHECK_PREFILTER_MARGIN = 0.01
 #: the per-step geometry checks (same operations, same order, same bits): numpy's per-call overhead
 #: (about a microsecond a call) would be most of their cost; longer arrays (live mode's crowds) stay in numpy.
 SCALAR_PATH_MAX = 4
+#: Relative band around a squared radius within which a plain-Python distance test (``d^2`` against
+#: ``r^2``) defers to ``np.hypot``: outside it no rounding of either can change the answer, so the test
+#: gives ``np.hypot(dx, dy) <= r``'s result without numpy's call overhead.
+SQUARED_DISTANCE_BAND = 1e-9
 RISK_ACCEPTABLE = 0.1
 SI_CRASH_LIMIT = 5.0  # % per scenario
 SI_NEAR_MISS_LIMIT = 10.0  # %

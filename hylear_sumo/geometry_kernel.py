@@ -89,3 +89,18 @@ def project_rows(p, u, seg_len, cum, xy, rows):
     for k in range(n):
         s[k], lat[k], _ = project(p, u, seg_len, cum, xy[rows[k], 0], xy[rows[k], 1])
     return s, lat
+
+
+@njit(cache=True, nogil=True)
+def lookup_cells(classes, points, ox, oy, resolution):
+    """:meth:`RoadMap.lookup_points <hylear_sumo.sim.network.RoadMap.lookup_points>`: the class of the
+    cell holding each (n, 2) point, ``floor((point - origin) / resolution)`` per axis with numpy's
+    arithmetic, 0 (off-road) for points off the grid (NaN included)."""
+    ny, nx = classes.shape
+    out = np.zeros(points.shape[0], dtype=np.uint8)
+    for i in range(points.shape[0]):
+        col = np.floor((points[i, 0] - ox) / resolution)
+        row = np.floor((points[i, 1] - oy) / resolution)
+        if col >= 0.0 and col < nx and row >= 0.0 and row < ny:
+            out[i] = classes[int(row), int(col)]
+    return out

@@ -20,6 +20,9 @@ import numpy as np
 from hylear_sumo import config
 from hylear_sumo.errors import UserError
 from hylear_sumo.geometry import Polyline
+from hylear_sumo.lazy import lazy_import
+
+geometry_kernel = lazy_import("hylear_sumo.geometry_kernel")  # numba loads on the first footprint lookup
 
 OFFROAD, ROAD, SIDEWALK = 0, 1, 2
 #: netconvert options shared by every layout; the build is reproducible from the sources with these.
@@ -126,8 +129,17 @@ class RoadMap:
         return out
 
     def lookup_points(self, points: np.ndarray) -> np.ndarray:
-        """:meth:`lookup` of an (n, 2) array of points (the per-step footprint), in fewer array operations:
-        one gather when all lie on the grid (the usual case), else a mask of those that do."""
+        """:meth:`lookup` of an (n, 2) array of points (the per-step footprint): compiled
+        (``geometry_kernel.lookup_cells``, one call instead of a dozen array operations) for float64
+        points and a uint8 grid, the same cells; :meth:`lookup_points_reference` otherwise."""
+        if points.dtype == np.float64 and points.ndim == 2 and self.classes.dtype == np.uint8:
+            ox, oy = self.origin
+            return geometry_kernel.lookup_cells(self.classes, points, float(ox), float(oy), float(self.resolution))
+        return self.lookup_points_reference(points)
+
+    def lookup_points_reference(self, points: np.ndarray) -> np.ndarray:
+        """:meth:`lookup_points` in array operations: one gather when all points lie on the grid (the usual
+        case), else a mask of those that do."""
         cells = np.floor((points - self.origin) / self.resolution).astype(np.int64)  # (n, 2): column, row
         ny, nx = self.classes.shape
         if cells.size and cells.min() >= 0 and cells[:, 0].max() < nx and cells[:, 1].max() < ny:

@@ -339,14 +339,26 @@ def pedestrian_visibility(x: float, y: float, heading: float, actors: Actors) ->
         return np.zeros(0, dtype=bool)
     ex, ey = driver_eye(x, y, heading)
     centres = actors.xy[peds]
-    in_range = np.hypot(centres[:, 0] - ex, centres[:, 1] - ey) <= config.VISIBILITY_RANGE
     veh = actors.vehicles
+    if peds.size <= config.SCALAR_PATH_MAX and len(actors) - peds.size <= config.SCALAR_PATH_MAX:
+        in_range, near = _sight_lines_few(ex, ey, centres, actors, veh)
+        return in_range if near is None else _rim_visibility(ex, ey, centres, in_range, near, actors)
+    in_range = np.hypot(centres[:, 0] - ex, centres[:, 1] - ey) <= config.VISIBILITY_RANGE
     if not (veh.any() and in_range.any()):
         return in_range
     # only a box that comes within a disc's radius of the sight line to its centre can block a line to
     # its rim: the exact test runs for the pedestrians in range with such a box, against those boxes
     near = _boxes_near_sight_lines(ex, ey, centres, actors.xy[veh], actors.length[veh], actors.width[veh])
     near &= in_range[:, None]
+    return _rim_visibility(ex, ey, centres, in_range, near, actors)
+
+
+def _rim_visibility(
+    ex: float, ey: float, centres: np.ndarray, in_range: np.ndarray, near: np.ndarray, actors: Actors
+) -> np.ndarray:
+    """:func:`pedestrian_visibility`'s exact test: the pedestrians in range (``in_range``) with a box near
+    their sight line (``near``, pedestrians by vehicles) are hidden where every line from the eye to their
+    disc's centre and rim points crosses one of those boxes."""
     looked = np.flatnonzero(near.any(axis=1))
     if looked.size == 0:
         return in_range
@@ -357,6 +369,48 @@ def pedestrian_visibility(x: float, y: float, heading: float, actors: Actors) ->
     visible = in_range.copy()
     visible[looked] &= ~blocked.all(axis=1)
     return visible
+
+
+def _within(dx: float, dy: float, r: float) -> bool:
+    """``np.hypot(dx, dy) <= r`` for Python floats, decided by the squared distance where it is clear of
+    ``r`` by more than any rounding (``config.SQUARED_DISTANCE_BAND``), by ``np.hypot`` itself otherwise."""
+    d2, r2 = dx * dx + dy * dy, r * r
+    if d2 < r2 * (1.0 - config.SQUARED_DISTANCE_BAND):
+        return True
+    if d2 > r2 * (1.0 + config.SQUARED_DISTANCE_BAND):
+        return False
+    return bool(np.hypot(dx, dy) <= r)
+
+
+def _sight_lines_few(
+    ex: float, ey: float, centres: np.ndarray, actors: Actors, veh: np.ndarray
+) -> tuple[np.ndarray, np.ndarray | None]:
+    """:func:`pedestrian_visibility`'s range test and pre-filter (:func:`_boxes_near_sight_lines`) for a
+    few pedestrians and vehicles, on Python floats: (in range, None) where no pedestrian in range has a
+    box near its sight line, else (in range, the pre-filter's mask) for the exact test. The range test
+    gives ``np.hypot``'s answer (:func:`_within`); the pre-filter's margin absorbs its rounding."""
+    rng = config.VISIBILITY_RANGE
+    in_range = [_within(cx - ex, cy - ey, rng) for cx, cy in centres.tolist()]
+    result = np.array(in_range, dtype=bool)
+    if not any(in_range) or not veh.any():
+        return result, None
+    boxes = [
+        (bx - ex, by - ey, 0.5 * math.hypot(ln, wd))
+        for (bx, by), ln, wd in zip(actors.xy[veh].tolist(), actors.length[veh].tolist(), actors.width[veh].tolist())
+    ]
+    reach = config.PEDESTRIAN_RADIUS + config.CHECK_PREFILTER_MARGIN
+    near = [[False] * len(boxes) for _ in in_range]
+    found = False
+    for i, ((cx, cy), seen) in enumerate(zip(centres.tolist(), in_range)):
+        if not seen:
+            continue
+        dx, dy = cx - ex, cy - ey
+        d2 = dx * dx + dy * dy
+        for j, (bx, by, radius) in enumerate(boxes):
+            t = min(max((bx * dx + by * dy) / d2, 0.0), 1.0) if d2 > 0.0 else 0.0
+            if math.hypot(bx - t * dx, by - t * dy) - radius <= reach:
+                near[i][j] = found = True
+    return result, (np.array(near, dtype=bool) if found else None)
 
 
 def _boxes_near_sight_lines(

@@ -108,5 +108,7 @@ class WorldState:
     def observed(self) -> WorldState:
         """What the agent may see: every vehicle, and the pedestrians in line of sight (the state itself
         where nothing is hidden)."""
+        if self.actors.visible.all():  # the usual case: one array call
+            return self
         seen = self.actors.vehicles | self.actors.visible
         return self if seen.all() else replace(self, actors=self.actors.subset(seen))
