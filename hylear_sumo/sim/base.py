@@ -153,7 +153,7 @@ class SessionBase:
         lat: float,
         road_map: RoadMap,
         lane_width: float,
-        prev_xy: np.ndarray,
+        prev_xy: np.ndarray | None,
         prev_heading: np.ndarray,
         sumo_collision: bool,
         triggered: bool,
@@ -163,7 +163,8 @@ class SessionBase:
         """The world now, with the project's checks on the ego's footprint (hylear_sumo.sim.safety).
 
         Sets the pedestrians' line-of-sight flags in ``actors.visible``. ``prev_xy`` and ``prev_heading``
-        are the actors' poses at the last sample (for the check between samples); ``lane_width`` the ego
+        are the actors' poses at the last sample (for the check between samples; ``prev_xy`` may be None
+        where ``sweep`` is False); ``lane_width`` the ego
         lane's, for the oncoming-lane flag. Pre-filters a session may give, which skip only what cannot
         change a result: ``crash_vehicles``, a mask of the vehicles that can touch the footprint now
         (default all); ``sweep=False`` where no actor can have come near the ego between the samples.

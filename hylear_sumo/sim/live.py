@@ -512,7 +512,7 @@ class LiveSession(SessionBase):
                 x, y = x - 0.5 * ln * c, y - 0.5 * ln * s
                 r = hypot(ln / 2.0, wd / 2.0)
             gap = hypot(x - ex, y - ey) - _EGO_HALF_DIAGONAL - r
-            reach.append(gap <= margin)
+            reach.append(ln is not None and gap <= margin)  # a vehicle whose footprint can touch the ego's
             sweep = sweep or gap <= sweep_reach + abs(speed) * config.STEP_LENGTH
             ids.append(oid)
             xy.append((x, y))
@@ -527,19 +527,19 @@ class LiveSession(SessionBase):
             )
             return empty, np.zeros(0, dtype=bool), False
         roles = tuple("pedestrian" if k == PEDESTRIAN else "vehicle" for k in kind)
-        kinds = np.array(kind, dtype=np.int8)
+        heading_length_width = np.array((heading, length, width), dtype=float)  # one conversion, three rows
         actors = Actors(
             tuple(ids),
             roles,
-            kinds,
+            np.array(kind, dtype=np.int8),
             np.array(xy),
-            np.array(heading),
+            heading_length_width[0],
             np.array(velocity),
-            np.array(length, dtype=float),
-            np.array(width, dtype=float),
+            heading_length_width[1],
+            heading_length_width[2],
             np.ones(n, dtype=bool),
         )
-        return actors, (kinds == VEHICLE) & np.array(reach), sweep
+        return actors, np.array(reach, dtype=bool), sweep
 
     def _state(self, results: dict) -> WorldState:
         e = self.ego
@@ -551,8 +551,10 @@ class LiveSession(SessionBase):
             lat,
             self.network.road_map,
             self._lane_width,
-            actors.xy - actors.velocity * config.STEP_LENGTH,  # SUMO's road users moved back along
-            actors.heading,  # their reported velocity, for the check between samples
+            # SUMO's road users moved back along their reported velocity, for the check between samples
+            # (needed only where it runs)
+            actors.xy - actors.velocity * config.STEP_LENGTH if sweep else None,
+            actors.heading,
             self._sumo_collision(self._sumo, self.ego_id),
             False,
             crash_vehicles=within_reach,
