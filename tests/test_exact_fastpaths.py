@@ -74,7 +74,7 @@ def test_scalar_heading_wrap_as_numpy():
     rng = np.random.default_rng(0)
     values = [*rng.normal(0, 4, 5000), *rng.uniform(-1e-3, 1e-3, 500), 0.0, -0.0, math.pi, -math.pi, 3 * math.pi]
     for v in values:
-        assert _bits(np.float64(safety._wrap_scalar(float(v)))) == _bits(np.float64(safety._wrap(v))), v
+        assert _bits(np.float64(safety.wrap_angle(float(v)))) == _bits(np.float64(safety._wrap(v))), v
 
 
 def test_nearest_samples_is_the_full_argmin():

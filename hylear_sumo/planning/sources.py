@@ -48,6 +48,10 @@ class PlannerPath:
 
     name = "hybrid"
     variants: tuple[str, ...] = ("normal", "relaxed", "predicted")
+    #: Whether a step without a replan refreshes the risk of the path being followed (``PathPlan.risk``,
+    #: the trace's ``risk``); a caller that reads only the path (HyLEAR's collector) turns it off, and the
+    #: plan's ``risk`` is then None on those steps. The paths and every other field are the same.
+    refresh_risk = True
 
     def __init__(self, cfg: PlannerConfig = DEFAULT, rulebook: Rulebook | None = None) -> None:
         self.cfg = cfg
@@ -129,7 +133,7 @@ class PlannerPath:
         r = self._result
         e = observation.ego
         chosen_risk = None if not replanned or r.chosen < 0 else r.candidates[r.chosen].info.risk
-        if chosen_risk is None:  # refresh the risk of the path being followed
+        if chosen_risk is None and self.refresh_risk:  # refresh the risk of the path being followed
             objects = self.planner.risk_objects(observation, self.planner.predictions())
             s0, _ = self._path.project(e.x, e.y)
             chosen_risk = riskmod.path_risk(self._path, s0, e.speed, objects, cfg)
@@ -163,7 +167,7 @@ class PlannerPath:
         rule = KEEP if kept else r.rule
         return PathPlan(
             self._path,
-            risk=float(min(max(chosen_risk, 0.0), 1.0)),
+            risk=None if chosen_risk is None else float(min(max(chosen_risk, 0.0), 1.0)),
             rule=rule,
             blocked=self._blocked,
             candidates=cands,

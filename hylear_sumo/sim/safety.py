@@ -102,15 +102,17 @@ def crash_check(
     return ""
 
 
-_EGO_HALF_DIAGONAL = math.hypot(_L / 2, _W / 2)
+#: Half the ego footprint's diagonal: no point of the footprint is further from its centre.
+EGO_HALF_DIAGONAL = math.hypot(_L / 2, _W / 2)
 
 
 def _wrap(angle):
     return (np.asarray(angle) + np.pi) % (2 * np.pi) - np.pi
 
 
-def _wrap_scalar(angle: float) -> float:
-    """:func:`_wrap` of one float: Python's ``%`` on floats is numpy's (fmod, then the divisor's sign)."""
+def wrap_angle(angle: float) -> float:
+    """:func:`_wrap` of one float (the angle in [-pi, pi)): Python's ``%`` on floats is numpy's (fmod,
+    then the divisor's sign)."""
     return (angle + math.pi) % (2 * math.pi) - math.pi
 
 
@@ -159,14 +161,14 @@ def swept_crash(
         return ""
     x0, y0, h0 = prev_pose
     x1, y1, h1 = pose
-    dh = _wrap_scalar(float(h1 - h0))
-    ego_move = math.hypot(x1 - x0, y1 - y0) + abs(dh) * _EGO_HALF_DIAGONAL
+    dh = wrap_angle(float(h1 - h0))
+    ego_move = math.hypot(x1 - x0, y1 - y0) + abs(dh) * EGO_HALF_DIAGONAL
     turn = _wrap(actors.heading - prev_heading)
     reach = np.hypot(actors.length / 2, actors.width / 2)
     move = np.hypot(*(actors.xy - prev_xy).T) + np.abs(turn) * reach
     total = ego_move + move
     # centres further apart than both half-diagonals and the step's moves cannot have touched
-    gap = np.hypot(actors.xy[:, 0] - x1, actors.xy[:, 1] - y1) - _EGO_HALF_DIAGONAL - reach
+    gap = np.hypot(actors.xy[:, 0] - x1, actors.xy[:, 1] - y1) - EGO_HALF_DIAGONAL - reach
     near = gap <= total + config.SWEEP_RESOLUTION
     if not near.any():
         return ""

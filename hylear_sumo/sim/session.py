@@ -13,6 +13,7 @@ restarted, and only a change of layout reloads the network (``simulation.load``)
 
 from __future__ import annotations
 
+import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -24,6 +25,7 @@ from hylear_sumo.geometry import Polyline
 from hylear_sumo.scenarios.catalogue import Scenario, get_scenario
 from hylear_sumo.scenarios.scenes import Scene
 from hylear_sumo.scenarios.scripts import ScriptedActors
+from hylear_sumo.sim import safety
 from hylear_sumo.sim.base import ACTIVE, SessionBase, front_bumper, sumo_angle
 from hylear_sumo.sim.ego import EgoKinematics
 from hylear_sumo.sim.network import Network, net_file
@@ -345,4 +347,36 @@ class Session(SessionBase):
             self._prev_heading,
             self._sumo_collision(libsumo, self._sumo_ids[0]),
             self.actors.any_triggered(),
+            *self._prefilters(),
         )
+
+    def _prefilters(self) -> tuple[np.ndarray, bool]:
+        """The pre-filters of the checks (:meth:`SessionBase._checked_state`), on Python floats for the
+        scene's few actors: the mask of the vehicles whose footprint can touch the ego's now (centres
+        closer than the two half-diagonals), and whether any actor can have come near the ego since the
+        last sample (the reach test :func:`~hylear_sumo.sim.safety.swept_crash` starts with, its moves
+        and gaps), both with ``config.CHECK_PREFILTER_MARGIN`` for the rounding between the two."""
+        e = self.ego
+        ex, ey, margin, half = e.x, e.y, config.CHECK_PREFILTER_MARGIN, safety.EGO_HALF_DIAGONAL
+        if self.step_count > 0:
+            px, py, ph = self._prev_pose
+            ego_move = math.hypot(ex - px, ey - py) + abs(safety.wrap_angle(e.heading - ph)) * half
+            sweep_reach = ego_move + config.SWEEP_RESOLUTION + margin
+        else:  # no step yet: nothing to sweep
+            sweep_reach = -math.inf
+        touch, sweep = [], False
+        rows = zip(
+            self._xy.tolist(),
+            self._prev_xy.tolist(),
+            self._heading.tolist(),
+            self._prev_heading.tolist(),
+            self._kind.tolist(),
+            self._length.tolist(),
+            self._width.tolist(),
+        )
+        for (x, y), (qx, qy), h, qh, kind, length, width in rows:
+            reach = math.hypot(length / 2, width / 2)
+            gap = math.hypot(x - ex, y - ey) - half - reach
+            touch.append(kind == VEHICLE and gap <= margin)
+            sweep = sweep or gap <= sweep_reach + math.hypot(x - qx, y - qy) + abs(safety.wrap_angle(h - qh)) * reach
+        return np.array(touch, dtype=bool), sweep
