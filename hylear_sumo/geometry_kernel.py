@@ -92,15 +92,16 @@ def project_rows(p, u, seg_len, cum, xy, rows):
 
 
 @njit(cache=True, nogil=True)
-def lookup_cells(classes, points, ox, oy, resolution):
+def lookup_cells(classes, points, dx, dy, ox, oy, resolution):
     """:meth:`RoadMap.lookup_points <hylear_sumo.sim.network.RoadMap.lookup_points>`: the class of the
-    cell holding each (n, 2) point, ``floor((point - origin) / resolution)`` per axis with numpy's
-    arithmetic, 0 (off-road) for points off the grid (NaN included)."""
+    cell holding each (n, 2) point moved by (dx, dy), ``floor((point + d - origin) / resolution)`` per
+    axis with numpy's arithmetic (adding 0.0 changes no cell), 0 (off-road) for points off the grid (NaN
+    included)."""
     ny, nx = classes.shape
     out = np.zeros(points.shape[0], dtype=np.uint8)
     for i in range(points.shape[0]):
-        col = np.floor((points[i, 0] - ox) / resolution)
-        row = np.floor((points[i, 1] - oy) / resolution)
+        col = np.floor((points[i, 0] + dx - ox) / resolution)
+        row = np.floor((points[i, 1] + dy - oy) / resolution)
         if col >= 0.0 and col < nx and row >= 0.0 and row < ny:
             out[i] = classes[int(row), int(col)]
     return out

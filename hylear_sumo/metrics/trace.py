@@ -18,6 +18,7 @@ from hylear_sumo.sim.world import Actors, WorldState
 
 #: Planned paths kept in a trace are thinned to at most this many points per step.
 TRACE_PATH_POINTS = 40
+_min = np.minimum.reduce
 EGO_COLUMNS = ("x", "y", "heading", "speed", "accel", "steer", "s", "lat")
 
 
@@ -81,8 +82,9 @@ class Trace:
         self.in_oncoming.append(sf.in_oncoming)
         self.sumo_collision.append(sf.sumo_collision)
         self.triggered.append(state.triggered)
-        self.min_ped_distance.append(float(sf.ped_distance.min()) if sf.ped_distance.size else np.inf)
-        self.min_ped_ttc.append(float(sf.ped_ttc.min()) if sf.ped_ttc.size else np.inf)
+        # np.minimum.reduce is ndarray.min without its Python wrapper (the same reduction)
+        self.min_ped_distance.append(float(_min(sf.ped_distance)) if sf.ped_distance.size else np.inf)
+        self.min_ped_ttc.append(float(_min(sf.ped_ttc)) if sf.ped_ttc.size else np.inf)
         info = info or {}
         self.agent_risk.append(info.get("risk"))
         self.info.append(info)

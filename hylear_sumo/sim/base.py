@@ -21,7 +21,7 @@ from hylear_sumo.geometry import Polyline
 from hylear_sumo.scenarios.catalogue import Scenario
 from hylear_sumo.sim import safety
 from hylear_sumo.sim.ego import EgoKinematics
-from hylear_sumo.sim.network import ROAD, SIDEWALK, Network, RoadMap
+from hylear_sumo.sim.network import OFFROAD, ROAD, SIDEWALK, Network, RoadMap
 from hylear_sumo.sim.world import Actors, EgoState, Safety, WorldState
 
 #: The sessions that hold this process's libsumo simulation (at most one: libsumo runs one per process).
@@ -178,7 +178,10 @@ class SessionBase:
         else:  # what pedestrian_checks gives for none, without its numpy calls
             ped = _NO_PEDESTRIANS
         classes = safety.road_classes_under(road_map, e.x, e.y, e.heading)
-        crash_with = safety.crash_check(e.x, e.y, e.heading, actors, classes, ped_hit=ped.hit, vehicles=crash_vehicles)
+        present = set(classes.tolist())  # the classes under the footprint (a few dozen cells, three classes)
+        crash_with = safety.crash_check(
+            e.x, e.y, e.heading, actors, classes, ped_hit=ped.hit, vehicles=crash_vehicles, offroad=OFFROAD in present
+        )
         if not crash_with and sweep and self.step_count > 0:  # a contact between the last sample and this one
             crash_with = safety.swept_crash(
                 self._prev_pose,
@@ -194,8 +197,8 @@ class SessionBase:
             near_miss=not crash_with and ped.near_miss,
             ped_distance=ped.clearance,
             ped_ttc=ped.ttc,
-            on_sidewalk=bool((classes == SIDEWALK).any()),
-            in_oncoming=lat < -(lane_width - config.EGO_WIDTH / 2.0) and bool((classes == ROAD).any()),
+            on_sidewalk=SIDEWALK in present,
+            in_oncoming=lat < -(lane_width - config.EGO_WIDTH / 2.0) and ROAD in present,
             sumo_collision=sumo_collision,
         )
         goal = not crash_with and math.hypot(e.x - self.goal_xy[0], e.y - self.goal_xy[1]) <= config.GOAL_TOLERANCE

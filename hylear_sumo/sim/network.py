@@ -128,14 +128,18 @@ class RoadMap:
         out[inside] = self.classes[row[inside], col[inside]]
         return out
 
-    def lookup_points(self, points: np.ndarray) -> np.ndarray:
-        """:meth:`lookup` of an (n, 2) array of points (the per-step footprint): compiled
-        (``geometry_kernel.lookup_cells``, one call instead of a dozen array operations) for float64
-        points and a uint8 grid, the same cells; :meth:`lookup_points_reference` otherwise."""
+    def lookup_points(self, points: np.ndarray, offset: tuple[float, float] | None = None) -> np.ndarray:
+        """:meth:`lookup` of an (n, 2) array of points (the per-step footprint), moved by ``offset``
+        (``points + offset``, computed here) where given: compiled (``geometry_kernel.lookup_cells``, one
+        call instead of a dozen array operations) for float64 points and a uint8 grid, the same cells;
+        :meth:`lookup_points_reference` otherwise."""
         if points.dtype == np.float64 and points.ndim == 2 and self.classes.dtype == np.uint8:
+            dx, dy = (0.0, 0.0) if offset is None else offset
             ox, oy = self.origin
-            return geometry_kernel.lookup_cells(self.classes, points, float(ox), float(oy), float(self.resolution))
-        return self.lookup_points_reference(points)
+            return geometry_kernel.lookup_cells(
+                self.classes, points, float(dx), float(dy), float(ox), float(oy), float(self.resolution)
+            )
+        return self.lookup_points_reference(points if offset is None else points + offset)
 
     def lookup_points_reference(self, points: np.ndarray) -> np.ndarray:
         """:meth:`lookup_points` in array operations: one gather when all points lie on the grid (the usual

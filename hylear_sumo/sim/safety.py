@@ -57,7 +57,9 @@ def footprint_samples(x: float, y: float, heading: float) -> np.ndarray:
 
 
 def road_classes_under(road: RoadMap, x: float, y: float, heading: float) -> np.ndarray:
-    return road.lookup_points(footprint_samples(x, y, heading))
+    """The road-raster classes under :func:`footprint_samples` (the offset added in the lookup)."""
+    c, s = math.cos(heading), math.sin(heading)
+    return road.lookup_points(_OUTLINE @ np.array([[c, s], [-s, c]]), offset=(x, y))
 
 
 def vehicle_boxes(actors: Actors) -> np.ndarray:
@@ -74,12 +76,14 @@ def crash_check(
     road_classes: np.ndarray,
     ped_hit: np.ndarray | None = None,
     vehicles: np.ndarray | None = None,
+    offroad: bool | None = None,
 ) -> str:
     """The id of what the ego footprint hits ("offroad" for leaving road and sidewalk), or "".
 
     ``road_classes`` are the road-raster classes under the footprint outline; ``ped_hit`` the
     pedestrian overlaps when :func:`pedestrian_checks` already has them; ``vehicles`` a mask of the
-    vehicles that can touch the footprint at all (default: every vehicle), the others left unchecked.
+    vehicles that can touch the footprint at all (default: every vehicle), the others left unchecked;
+    ``offroad`` whether any of ``road_classes`` is off-road, when the caller already knows.
     """
     peds = actors.pedestrians
     if peds.any():
@@ -97,7 +101,7 @@ def crash_check(
         hit = np.flatnonzero(boxes_overlap(ego, corners))
         if hit.size:
             return actors.ids[np.flatnonzero(veh)[hit[0]]]
-    if (road_classes == OFFROAD).any():
+    if (road_classes == OFFROAD).any() if offroad is None else offroad:
         return "offroad"
     return ""
 
