@@ -79,29 +79,30 @@ def test_the_collector_plans_once_per_step_and_the_teacher_uses_that_plan():
     assert np.mean(ep.action == ep.label) > 0.6
 
 
-def test_the_collector_skips_the_risk_refresh_and_collects_the_same_transitions():
-    """The collector reads only the plan's path: with the path source's per-step risk refresh off (its
-    default) it collects the very transitions of a collector with it on, and its plans between replans
-    carry no risk."""
+def test_the_collector_skips_what_only_traces_read_and_collects_the_same_transitions():
+    """The collector reads only the plan's path, blocked and stop_s: with the path source's trace-only
+    work off (its default: the risk refresh between replans, the candidates' drawn points) it collects
+    the very transitions of a collector with it on, and its plans carry neither."""
     import torch
 
     episodes, risks = [], []
     for refresh in (True, False):
         torch.manual_seed(0)  # the same untrained student on both sides
         collector = InterposedCollector(NavSACConfig(), HyLEARConfig(mix=MixSchedule(start=0.5, floor=0.5)), seed=1)
-        assert collector.paths.refresh_risk is False
-        collector.paths.refresh_risk = refresh
+        assert collector.paths.for_traces is False
+        collector.paths.for_traces = refresh
         plan = collector.paths.plan
         seen = []
         collector.paths.plan = lambda obs, plan=plan, seen=seen: seen.append(plan(obs)) or seen[-1]
         episodes.append(collector.episode(Scene("01", ped_speed=1.5, trigger=25.0), 0))
-        risks.append([(p.info["replanned"], p.risk) for p in seen])
+        risks.append([(p.info["replanned"], p.risk, "candidates" in p.info) for p in seen])
     on, off = episodes
     for name in ("image", "vector", "action", "label", "reward", "next_image", "next_vector", "terminal"):
         assert np.array_equal(getattr(on, name), getattr(off, name)), name
     assert (on.env_steps, on.crash, on.goal, on.ret) == (off.env_steps, off.crash, off.goal, off.ret)
-    assert all(r is not None for _, r in risks[0])
-    assert all(r is None for replanned, r in risks[1] if not replanned) and any(not rp for rp, _ in risks[1])
+    assert all(r is not None for _, r, _ in risks[0]) and any(drawn for _, _, drawn in risks[0])
+    assert all(r is None for replanned, r, _ in risks[1] if not replanned) and not any(d for _, _, d in risks[1])
+    assert any(not replanned for replanned, _, _ in risks[1])
 
 
 def test_the_labels_are_what_the_every_step_is_despot_decides_at_those_states():

@@ -48,10 +48,12 @@ class PlannerPath:
 
     name = "hybrid"
     variants: tuple[str, ...] = ("normal", "relaxed", "predicted")
-    #: Whether a step without a replan refreshes the risk of the path being followed (``PathPlan.risk``,
-    #: the trace's ``risk``); a caller that reads only the path (HyLEAR's collector) turns it off, and the
-    #: plan's ``risk`` is then None on those steps. The paths and every other field are the same.
-    refresh_risk = True
+    #: Whether the plans carry what only traces read: the risk of the path being followed, refreshed on
+    #: the steps without a replan (``PathPlan.risk``, the trace's ``risk``), and on a replan the
+    #: candidates' drawn points (``info["candidates"]``). A caller that reads only the path, ``blocked``
+    #: and ``stop_s`` (HyLEAR's collector) turns it off: ``risk`` is then None between replans and the
+    #: candidates are not drawn. The paths and every other field are the same.
+    for_traces = True
 
     def __init__(self, cfg: PlannerConfig = DEFAULT, rulebook: Rulebook | None = None) -> None:
         self.cfg = cfg
@@ -133,7 +135,7 @@ class PlannerPath:
         r = self._result
         e = observation.ego
         chosen_risk = None if not replanned or r.chosen < 0 else r.candidates[r.chosen].info.risk
-        if chosen_risk is None and self.refresh_risk:  # refresh the risk of the path being followed
+        if chosen_risk is None and self.for_traces:  # refresh the risk of the path being followed
             objects = self.planner.risk_objects(observation, self.planner.predictions())
             s0, _ = self._path.project(e.x, e.y)
             chosen_risk = riskmod.path_risk(self._path, s0, e.speed, objects, cfg)
@@ -142,7 +144,7 @@ class PlannerPath:
             info["explanation"] = f"{KEEP} | {r.explanation}"
         if self._blocked:
             info["stop_s"] = self._stop_s
-        if replanned:
+        if replanned and self.for_traces:
             drawn: dict[int, list | None] = {}  # candidates that reuse a path share its points
 
             def points(path: Polyline | None) -> list[list[float]] | None:
@@ -162,6 +164,7 @@ class PlannerPath:
                 }
                 for c in r.candidates
             ]
+        if replanned:
             info["plan_ms"] = round(self.plan_ms[-1], 3)
         cands = tuple(c.path for c in r.candidates if c.path is not None)
         rule = KEEP if kept else r.rule

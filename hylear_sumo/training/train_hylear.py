@@ -107,9 +107,10 @@ class InterposedCollector:
         self.net = NavSACPolicy(cfg).eval()
         self.weights_version = 0
         self.paths = make_path_source(path)
-        # the collector reads only the plan's path (the feed's picture, the ego's move, the teacher's
-        # model): the risk of the followed path between replans is not computed
-        self.paths.refresh_risk = False
+        # the collector reads only the plan's path, blocked and stop_s (the feed's picture, the ego's move,
+        # the teacher's model): what only traces read is not computed (the followed path's risk between
+        # replans, the candidates' drawn points)
+        self.paths.for_traces = False
         self.given = GivenPlan()
         self.teacher = make_is_despot("lane", **{**hcfg.despot_options, "period": cfg.decision_period})
         self.teacher.paths = self.given
