@@ -6,6 +6,8 @@ first use (``lazy.lazy_import``): numba costs about a second to import.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numba import njit
 
@@ -105,3 +107,111 @@ def lookup_cells(classes, points, dx, dy, ox, oy, resolution):
         if col >= 0.0 and col < nx and row >= 0.0 and row < ny:
             out[i] = classes[int(row), int(col)]
     return out
+
+
+@njit(cache=True, nogil=True)
+def within(dx, dy, r, band):
+    """``np.hypot(dx, dy) <= r``, decided by the squared distance where it is clear of ``r`` by more than
+    any rounding (the relative ``band``), by libm's ``hypot`` (numpy's) otherwise."""
+    d2, r2 = dx * dx + dy * dy, r * r
+    if d2 < r2 * (1.0 - band):
+        return True
+    if d2 > r2 * (1.0 + band):
+        return False
+    return math.hypot(dx, dy) <= r
+
+
+@njit(cache=True, nogil=True)
+def point_box_entry_time(rx, ry, vx, vy, half_length, half_width):
+    """:func:`hylear_sumo.geometry.point_box_entry_time`, the same operations (ties give the second)."""
+    t0, t1 = 0.0, np.inf
+    for axis in range(2):
+        a, d, half = (rx, vx, half_length) if axis == 0 else (ry, vy, half_width)
+        if d == 0.0:
+            if abs(a) <= half:
+                lo, hi = 0.0, np.inf
+            else:
+                lo, hi = np.inf, -np.inf
+        else:
+            ta = (-half - a) / d
+            tb = (half - a) / d
+            lo = ta if ta < tb else tb
+            hi = ta if ta > tb else tb
+        t0 = t0 if t0 > lo else lo
+        t1 = t1 if t1 < hi else hi
+    return t0 if t0 <= t1 else np.inf
+
+
+@njit(cache=True, nogil=True)
+def pedestrian_checks(x, y, c, s, speed, kind, xy, vel, half_l, half_w, r, front, back, side):
+    """``sim.safety.pedestrian_checks`` of the actors of ``kind`` 0 (pedestrians), in their order, with the
+    operations of its plain-Python path: (clearance, hit, inside the near-miss zone, ttc). ``c``, ``s``:
+    the heading's cosine and sine; ``half_l``, ``half_w``: the footprint's halves; ``front``, ``back``,
+    ``side``: the near-miss zone's edges in the ego's frame."""
+    n = 0
+    for i in range(kind.shape[0]):
+        if kind[i] == 0:
+            n += 1
+    clearance = np.empty(n)
+    hit = np.empty(n, dtype=np.bool_)
+    ttc = np.empty(n)
+    inside_zone = False
+    svx, svy = speed * c, speed * s
+    k = 0
+    for i in range(kind.shape[0]):
+        if kind[i] != 0:
+            continue
+        dx, dy = xy[i, 0] - x, xy[i, 1] - y
+        fx, fy = dx * c + dy * s, -dx * s + dy * c
+        ax, ay = abs(fx) - half_l, abs(fy) - half_w
+        ax = ax if ax > 0.0 else 0.0
+        ay = ay if ay > 0.0 else 0.0
+        inside_zone = inside_zone or (fx <= front and fx >= back and abs(fy) <= side)
+        rvx, rvy = vel[i, 0] - svx, vel[i, 1] - svy
+        ttc[k] = point_box_entry_time(fx, fy, rvx * c + rvy * s, -rvx * s + rvy * c, half_l + r, half_w + r)
+        dist = math.hypot(ax, ay)
+        gap = dist - r
+        clearance[k] = gap if (gap > 0.0 or gap != gap) else 0.0  # np.maximum(gap, 0.0)
+        hit[k] = dist <= r
+        k += 1
+    return clearance, hit, inside_zone, ttc
+
+
+@njit(cache=True, nogil=True)
+def sight_lines(ex, ey, kind, xy, length, width, rng, band, reach):
+    """``sim.safety.pedestrian_visibility``'s range test and sight-line pre-filter: for the pedestrians
+    (``kind`` 0, in order) whether they are within ``rng`` of the eye (``np.hypot``'s answer, :func:`within`),
+    and for those in range the vehicles (``kind`` 1, in order) whose circumscribed disc comes within
+    ``reach`` of the segment from the eye to the pedestrian's centre; (in range, near, whether any near)."""
+    n_p, n_v = 0, 0
+    for i in range(kind.shape[0]):
+        if kind[i] == 0:
+            n_p += 1
+        elif kind[i] == 1:
+            n_v += 1
+    in_range = np.zeros(n_p, dtype=np.bool_)
+    near = np.zeros((n_p, n_v), dtype=np.bool_)
+    found = False
+    p = 0
+    for i in range(kind.shape[0]):
+        if kind[i] != 0:
+            continue
+        dx, dy = xy[i, 0] - ex, xy[i, 1] - ey
+        seen = within(dx, dy, rng, band)
+        in_range[p] = seen
+        if seen:
+            d2 = dx * dx + dy * dy
+            b = 0
+            for j in range(kind.shape[0]):
+                if kind[j] != 1:
+                    continue
+                bx, by = xy[j, 0] - ex, xy[j, 1] - ey
+                t = 0.0
+                if d2 > 0.0:
+                    t = min(max((bx * dx + by * dy) / d2, 0.0), 1.0)
+                if math.hypot(bx - t * dx, by - t * dy) - 0.5 * math.hypot(length[j], width[j]) <= reach:
+                    near[p, b] = True
+                    found = True
+                b += 1
+        p += 1
+    return in_range, near, found

@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 
-from hylear_sumo import config, geometry
+from hylear_sumo import config, geometry, geometry_kernel
 from hylear_sumo.metrics import perceived_risk as pr
 from hylear_sumo.sim import safety
 
@@ -118,7 +118,7 @@ def test_objects_in_boxes_as_the_row_loop():
             assert _bits(g) == _bits(cand[keep])
 
 
-def test_within_is_the_hypot_test():
+def test_compiled_within_is_the_hypot_test():
     rng = np.random.default_rng(0)
     cases = [(3.0, 4.0, 5.0), (30.0, 40.0, 50.0), (-30.0, 40.0, 50.0), (50.0, 0.0, 50.0), (0.0, -0.0, 0.0)]
     cases += [(30.0, 40.0, math.nextafter(50.0, 0.0)), (30.0, 40.0, math.nextafter(50.0, 99.0)), (1e-200, 1e-200, 0.0)]
@@ -127,7 +127,8 @@ def test_within_is_the_hypot_test():
         r = math.hypot(dx, dy)
         cases += [(dx, dy, r), (dx, dy, math.nextafter(r, 0.0)), (dx, dy, math.nextafter(r, 1e9)), (dx, dy, 50.0)]
     for dx, dy, r in cases:
-        assert safety._within(float(dx), float(dy), float(r)) == bool(np.hypot(dx, dy) <= r), (dx, dy, r)
+        got = geometry_kernel.within(float(dx), float(dy), float(r), config.SQUARED_DISTANCE_BAND)
+        assert got == bool(np.hypot(dx, dy) <= r), (dx, dy, r)
 
 
 def _visibility_scene(rng, i: int):
@@ -175,6 +176,24 @@ def test_pedestrian_visibility_few_as_numpy(numpy_only):
         assert _bits(fast) == _bits(ref), i
         hidden += int((~ref).sum())
     assert hidden > 100  # the scenes hide pedestrians: the exact test runs on the fast path too
+
+
+def test_pedestrian_checks_of_actors_as_numpy(numpy_only):
+    """The checks of a scene's pedestrians read from the actors' rows (no selection first) give the bits
+    of the numpy code on the selected rows."""
+    rng = np.random.default_rng(3)
+    for i in range(800):
+        x, y, h, actors = _visibility_scene(rng, i)
+        actors.velocity[:] = rng.normal(0, 1.5, actors.velocity.shape) * (rng.random((len(actors), 1)) > 0.3)
+        speed = float(rng.choice([0.0, 0.05, 5.0, rng.uniform(0, 14)]))
+        numpy_only(False)
+        fast = safety.actors_pedestrian_checks(x, y, h, speed, actors)
+        numpy_only(True)
+        peds = actors.pedestrians
+        ref = safety.pedestrian_checks(x, y, h, speed, actors.xy[peds], actors.velocity[peds])
+        for name in ("clearance", "hit", "ttc"):
+            assert _bits(getattr(fast, name)) == _bits(getattr(ref, name)), (i, name)
+        assert fast.near_miss == ref.near_miss
 
 
 def test_lookup_cells_as_the_array_lookup():

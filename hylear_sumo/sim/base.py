@@ -174,7 +174,7 @@ class SessionBase:
         any_peds = bool(peds.any())
         if any_peds:
             actors.visible[peds] = safety.pedestrian_visibility(e.x, e.y, e.heading, actors)
-            ped = safety.pedestrian_checks(e.x, e.y, e.heading, e.speed, actors.xy[peds], actors.velocity[peds])
+            ped = safety.actors_pedestrian_checks(e.x, e.y, e.heading, e.speed, actors)
         else:  # what pedestrian_checks gives for none, without its numpy calls
             ped = _NO_PEDESTRIANS
         classes = safety.road_classes_under(road_map, e.x, e.y, e.heading)

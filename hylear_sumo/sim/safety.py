@@ -20,13 +20,14 @@ from hylear_sumo.geometry import (
     box_corners,
     boxes_overlap,
     disc_box_distance,
-    point_box_entry_time,
     ray_box_entry_time,
     segments_hit_boxes,
 )
+from hylear_sumo.lazy import lazy_import
 from hylear_sumo.sim.network import OFFROAD, RoadMap
 from hylear_sumo.sim.world import Actors
 
+geometry_kernel = lazy_import("hylear_sumo.geometry_kernel")  # numba loads on the first check
 _L, _W = config.EGO_LENGTH, config.EGO_WIDTH
 
 
@@ -226,7 +227,7 @@ def pedestrian_checks(
     so it errs early). tests/test_world.py checks them against plainly written definitions.
     """
     if len(xy) <= config.SCALAR_PATH_MAX:
-        return _pedestrian_checks_few(x, y, heading, speed, xy, vel)
+        return _pedestrian_checks_few(x, y, heading, speed, _ALL_PEDESTRIANS[: len(xy)], xy, vel)
     r = config.PEDESTRIAN_RADIUS
     c, s = math.cos(heading), math.sin(heading)
     dx, dy = xy[:, 0] - x, xy[:, 1] - y
@@ -244,29 +245,33 @@ def pedestrian_checks(
     return PedestrianChecks(np.maximum(dist - r, 0.0), dist <= r, near, ttc)
 
 
+def actors_pedestrian_checks(x: float, y: float, heading: float, speed: float, actors: Actors) -> PedestrianChecks:
+    """:func:`pedestrian_checks` of the pedestrians among ``actors`` (where they are few, without selecting
+    their rows first)."""
+    if int(np.count_nonzero(actors.pedestrians)) <= config.SCALAR_PATH_MAX:
+        return _pedestrian_checks_few(x, y, heading, speed, actors.kind, actors.xy, actors.velocity)
+    peds = actors.pedestrians
+    return pedestrian_checks(x, y, heading, speed, actors.xy[peds], actors.velocity[peds])
+
+
+#: ``kind`` rows of pedestrians only, for :func:`pedestrian_checks`' few rows.
+_ALL_PEDESTRIANS = np.zeros(max(config.SCALAR_PATH_MAX, 0) + 1, dtype=np.int8)
+
+
 def _pedestrian_checks_few(
-    x: float, y: float, heading: float, speed: float, xy: np.ndarray, vel: np.ndarray
+    x: float, y: float, heading: float, speed: float, kind: np.ndarray, xy: np.ndarray, vel: np.ndarray
 ) -> PedestrianChecks:
-    """:func:`pedestrian_checks` for a few pedestrians: its operations on Python floats, in its order
-    (``np.maximum(a, 0.0)`` is ``a if a > 0.0 else 0.0``); the distances through the same ``np.hypot``."""
+    """:func:`pedestrian_checks` of the rows of ``kind`` 0 (pedestrians) for a few of them: compiled
+    (``geometry_kernel.pedestrian_checks``) with the operations of the numpy code on Python floats, in its
+    order (``np.maximum(a, 0.0)`` is ``a if a > 0.0 else 0.0``), the distances by libm's ``hypot`` as
+    ``np.hypot``'s; tests/test_exact_fastpaths.py compares the bits."""
     r = config.PEDESTRIAN_RADIUS
     c, s = math.cos(heading), math.sin(heading)
     front, back, side = _L / 2 + config.NEAR_MISS_FRONT, -_L / 2 - config.NEAR_MISS_SIDE, _W / 2 + config.NEAR_MISS_SIDE
-    out_x, out_y, ttc = [], [], []
-    inside_zone = False
-    svx, svy = speed * c, speed * s
-    for (px, py), (vx, vy) in zip(xy.tolist(), vel.tolist()):
-        dx, dy = px - x, py - y
-        fx, fy = dx * c + dy * s, -dx * s + dy * c
-        ax, ay = abs(fx) - _L / 2, abs(fy) - _W / 2
-        out_x.append(ax if ax > 0.0 else 0.0)
-        out_y.append(ay if ay > 0.0 else 0.0)
-        inside_zone = inside_zone or (fx <= front and fx >= back and abs(fy) <= side)
-        rvx, rvy = vx - svx, vy - svy
-        ttc.append(point_box_entry_time(fx, fy, rvx * c + rvy * s, -rvx * s + rvy * c, _L / 2 + r, _W / 2 + r))
-    dist = np.hypot(np.array(out_x, dtype=float), np.array(out_y, dtype=float))
-    near = speed > config.NEAR_MISS_MIN_SPEED and inside_zone
-    return PedestrianChecks(np.maximum(dist - r, 0.0), dist <= r, near, np.array(ttc, dtype=float))
+    clearance, hit, inside_zone, ttc = geometry_kernel.pedestrian_checks(
+        float(x), float(y), c, s, float(speed), kind, xy, vel, _L / 2, _W / 2, r, front, back, side
+    )
+    return PedestrianChecks(clearance, hit, bool(speed > config.NEAR_MISS_MIN_SPEED and inside_zone), ttc)
 
 
 def path_conflict_time(
@@ -340,15 +345,22 @@ _RIM = np.vstack([[0.0, 0.0], np.column_stack([np.cos(_RIM_ANGLES), np.sin(_RIM_
 
 def pedestrian_visibility(x: float, y: float, heading: float, actors: Actors) -> np.ndarray:
     """For each pedestrian: within range, and some point of its disc in line of sight of the driver."""
-    peds = np.flatnonzero(actors.pedestrians)
-    if peds.size == 0:
+    n_peds = int(np.count_nonzero(actors.pedestrians))
+    if n_peds == 0:
         return np.zeros(0, dtype=bool)
     ex, ey = driver_eye(x, y, heading)
-    centres = actors.xy[peds]
+    if n_peds <= config.SCALAR_PATH_MAX and len(actors) - n_peds <= config.SCALAR_PATH_MAX:
+        # a few: the range test and the pre-filter compiled (geometry_kernel.sight_lines), the same answers
+        reach = config.PEDESTRIAN_RADIUS + config.CHECK_PREFILTER_MARGIN
+        in_range, near, found = geometry_kernel.sight_lines(
+            ex, ey, actors.kind, actors.xy, actors.length, actors.width,
+            config.VISIBILITY_RANGE, config.SQUARED_DISTANCE_BAND, reach,
+        )  # fmt: skip
+        if not found:
+            return in_range
+        return _rim_visibility(ex, ey, actors.xy[actors.pedestrians], in_range, near, actors)
+    centres = actors.xy[actors.pedestrians]
     veh = actors.vehicles
-    if peds.size <= config.SCALAR_PATH_MAX and len(actors) - peds.size <= config.SCALAR_PATH_MAX:
-        in_range, near = _sight_lines_few(ex, ey, centres, actors, veh)
-        return in_range if near is None else _rim_visibility(ex, ey, centres, in_range, near, actors)
     in_range = np.hypot(centres[:, 0] - ex, centres[:, 1] - ey) <= config.VISIBILITY_RANGE
     if not (veh.any() and in_range.any()):
         return in_range
@@ -375,48 +387,6 @@ def _rim_visibility(
     visible = in_range.copy()
     visible[looked] &= ~blocked.all(axis=1)
     return visible
-
-
-def _within(dx: float, dy: float, r: float) -> bool:
-    """``np.hypot(dx, dy) <= r`` for Python floats, decided by the squared distance where it is clear of
-    ``r`` by more than any rounding (``config.SQUARED_DISTANCE_BAND``), by ``np.hypot`` itself otherwise."""
-    d2, r2 = dx * dx + dy * dy, r * r
-    if d2 < r2 * (1.0 - config.SQUARED_DISTANCE_BAND):
-        return True
-    if d2 > r2 * (1.0 + config.SQUARED_DISTANCE_BAND):
-        return False
-    return bool(np.hypot(dx, dy) <= r)
-
-
-def _sight_lines_few(
-    ex: float, ey: float, centres: np.ndarray, actors: Actors, veh: np.ndarray
-) -> tuple[np.ndarray, np.ndarray | None]:
-    """:func:`pedestrian_visibility`'s range test and pre-filter (:func:`_boxes_near_sight_lines`) for a
-    few pedestrians and vehicles, on Python floats: (in range, None) where no pedestrian in range has a
-    box near its sight line, else (in range, the pre-filter's mask) for the exact test. The range test
-    gives ``np.hypot``'s answer (:func:`_within`); the pre-filter's margin absorbs its rounding."""
-    rng = config.VISIBILITY_RANGE
-    in_range = [_within(cx - ex, cy - ey, rng) for cx, cy in centres.tolist()]
-    result = np.array(in_range, dtype=bool)
-    if not any(in_range) or not veh.any():
-        return result, None
-    boxes = [
-        (bx - ex, by - ey, 0.5 * math.hypot(ln, wd))
-        for (bx, by), ln, wd in zip(actors.xy[veh].tolist(), actors.length[veh].tolist(), actors.width[veh].tolist())
-    ]
-    reach = config.PEDESTRIAN_RADIUS + config.CHECK_PREFILTER_MARGIN
-    near = [[False] * len(boxes) for _ in in_range]
-    found = False
-    for i, ((cx, cy), seen) in enumerate(zip(centres.tolist(), in_range)):
-        if not seen:
-            continue
-        dx, dy = cx - ex, cy - ey
-        d2 = dx * dx + dy * dy
-        for j, (bx, by, radius) in enumerate(boxes):
-            t = min(max((bx * dx + by * dy) / d2, 0.0), 1.0) if d2 > 0.0 else 0.0
-            if math.hypot(bx - t * dx, by - t * dy) - radius <= reach:
-                near[i][j] = found = True
-    return result, (np.array(near, dtype=bool) if found else None)
 
 
 def _boxes_near_sight_lines(
