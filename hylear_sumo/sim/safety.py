@@ -20,13 +20,14 @@ from hylear_sumo.geometry import (
     box_corners,
     boxes_overlap,
     disc_box_distance,
-    point_box_entry_time,
     ray_box_entry_time,
     segments_hit_boxes,
 )
+from hylear_sumo.lazy import lazy_import
 from hylear_sumo.sim.network import OFFROAD, RoadMap
 from hylear_sumo.sim.world import Actors
 
+geometry_kernel = lazy_import("hylear_sumo.geometry_kernel")  # numba loads on the first check
 _L, _W = config.EGO_LENGTH, config.EGO_WIDTH
 
 
@@ -57,7 +58,9 @@ def footprint_samples(x: float, y: float, heading: float) -> np.ndarray:
 
 
 def road_classes_under(road: RoadMap, x: float, y: float, heading: float) -> np.ndarray:
-    return road.lookup_points(footprint_samples(x, y, heading))
+    """The road-raster classes under :func:`footprint_samples` (the offset added in the lookup)."""
+    c, s = math.cos(heading), math.sin(heading)
+    return road.lookup_points(_OUTLINE @ np.array([[c, s], [-s, c]]), offset=(x, y))
 
 
 def vehicle_boxes(actors: Actors) -> np.ndarray:
@@ -74,12 +77,14 @@ def crash_check(
     road_classes: np.ndarray,
     ped_hit: np.ndarray | None = None,
     vehicles: np.ndarray | None = None,
+    offroad: bool | None = None,
 ) -> str:
     """The id of what the ego footprint hits ("offroad" for leaving road and sidewalk), or "".
 
     ``road_classes`` are the road-raster classes under the footprint outline; ``ped_hit`` the
     pedestrian overlaps when :func:`pedestrian_checks` already has them; ``vehicles`` a mask of the
-    vehicles that can touch the footprint at all (default: every vehicle), the others left unchecked.
+    vehicles that can touch the footprint at all (default: every vehicle), the others left unchecked;
+    ``offroad`` whether any of ``road_classes`` is off-road, when the caller already knows.
     """
     peds = actors.pedestrians
     if peds.any():
@@ -97,20 +102,22 @@ def crash_check(
         hit = np.flatnonzero(boxes_overlap(ego, corners))
         if hit.size:
             return actors.ids[np.flatnonzero(veh)[hit[0]]]
-    if (road_classes == OFFROAD).any():
+    if (road_classes == OFFROAD).any() if offroad is None else offroad:
         return "offroad"
     return ""
 
 
-_EGO_HALF_DIAGONAL = math.hypot(_L / 2, _W / 2)
+#: Half the ego footprint's diagonal: no point of the footprint is further from its centre.
+EGO_HALF_DIAGONAL = math.hypot(_L / 2, _W / 2)
 
 
 def _wrap(angle):
     return (np.asarray(angle) + np.pi) % (2 * np.pi) - np.pi
 
 
-def _wrap_scalar(angle: float) -> float:
-    """:func:`_wrap` of one float: Python's ``%`` on floats is numpy's (fmod, then the divisor's sign)."""
+def wrap_angle(angle: float) -> float:
+    """:func:`_wrap` of one float (the angle in [-pi, pi)): Python's ``%`` on floats is numpy's (fmod,
+    then the divisor's sign)."""
     return (angle + math.pi) % (2 * math.pi) - math.pi
 
 
@@ -159,14 +166,14 @@ def swept_crash(
         return ""
     x0, y0, h0 = prev_pose
     x1, y1, h1 = pose
-    dh = _wrap_scalar(float(h1 - h0))
-    ego_move = math.hypot(x1 - x0, y1 - y0) + abs(dh) * _EGO_HALF_DIAGONAL
+    dh = wrap_angle(float(h1 - h0))
+    ego_move = math.hypot(x1 - x0, y1 - y0) + abs(dh) * EGO_HALF_DIAGONAL
     turn = _wrap(actors.heading - prev_heading)
     reach = np.hypot(actors.length / 2, actors.width / 2)
     move = np.hypot(*(actors.xy - prev_xy).T) + np.abs(turn) * reach
     total = ego_move + move
     # centres further apart than both half-diagonals and the step's moves cannot have touched
-    gap = np.hypot(actors.xy[:, 0] - x1, actors.xy[:, 1] - y1) - _EGO_HALF_DIAGONAL - reach
+    gap = np.hypot(actors.xy[:, 0] - x1, actors.xy[:, 1] - y1) - EGO_HALF_DIAGONAL - reach
     near = gap <= total + config.SWEEP_RESOLUTION
     if not near.any():
         return ""
@@ -220,7 +227,7 @@ def pedestrian_checks(
     so it errs early). tests/test_world.py checks them against plainly written definitions.
     """
     if len(xy) <= config.SCALAR_PATH_MAX:
-        return _pedestrian_checks_few(x, y, heading, speed, xy, vel)
+        return _pedestrian_checks_few(x, y, heading, speed, _ALL_PEDESTRIANS[: len(xy)], xy, vel)
     r = config.PEDESTRIAN_RADIUS
     c, s = math.cos(heading), math.sin(heading)
     dx, dy = xy[:, 0] - x, xy[:, 1] - y
@@ -238,29 +245,33 @@ def pedestrian_checks(
     return PedestrianChecks(np.maximum(dist - r, 0.0), dist <= r, near, ttc)
 
 
+def actors_pedestrian_checks(x: float, y: float, heading: float, speed: float, actors: Actors) -> PedestrianChecks:
+    """:func:`pedestrian_checks` of the pedestrians among ``actors`` (where they are few, without selecting
+    their rows first)."""
+    if int(np.count_nonzero(actors.pedestrians)) <= config.SCALAR_PATH_MAX:
+        return _pedestrian_checks_few(x, y, heading, speed, actors.kind, actors.xy, actors.velocity)
+    peds = actors.pedestrians
+    return pedestrian_checks(x, y, heading, speed, actors.xy[peds], actors.velocity[peds])
+
+
+#: ``kind`` rows of pedestrians only, for :func:`pedestrian_checks`' few rows.
+_ALL_PEDESTRIANS = np.zeros(max(config.SCALAR_PATH_MAX, 0) + 1, dtype=np.int8)
+
+
 def _pedestrian_checks_few(
-    x: float, y: float, heading: float, speed: float, xy: np.ndarray, vel: np.ndarray
+    x: float, y: float, heading: float, speed: float, kind: np.ndarray, xy: np.ndarray, vel: np.ndarray
 ) -> PedestrianChecks:
-    """:func:`pedestrian_checks` for a few pedestrians: its operations on Python floats, in its order
-    (``np.maximum(a, 0.0)`` is ``a if a > 0.0 else 0.0``); the distances through the same ``np.hypot``."""
+    """:func:`pedestrian_checks` of the rows of ``kind`` 0 (pedestrians) for a few of them: compiled
+    (``geometry_kernel.pedestrian_checks``) with the operations of the numpy code on Python floats, in its
+    order (``np.maximum(a, 0.0)`` is ``a if a > 0.0 else 0.0``), the distances by libm's ``hypot`` as
+    ``np.hypot``'s; tests/test_exact_fastpaths.py compares the bits."""
     r = config.PEDESTRIAN_RADIUS
     c, s = math.cos(heading), math.sin(heading)
     front, back, side = _L / 2 + config.NEAR_MISS_FRONT, -_L / 2 - config.NEAR_MISS_SIDE, _W / 2 + config.NEAR_MISS_SIDE
-    out_x, out_y, ttc = [], [], []
-    inside_zone = False
-    svx, svy = speed * c, speed * s
-    for (px, py), (vx, vy) in zip(xy.tolist(), vel.tolist()):
-        dx, dy = px - x, py - y
-        fx, fy = dx * c + dy * s, -dx * s + dy * c
-        ax, ay = abs(fx) - _L / 2, abs(fy) - _W / 2
-        out_x.append(ax if ax > 0.0 else 0.0)
-        out_y.append(ay if ay > 0.0 else 0.0)
-        inside_zone = inside_zone or (fx <= front and fx >= back and abs(fy) <= side)
-        rvx, rvy = vx - svx, vy - svy
-        ttc.append(point_box_entry_time(fx, fy, rvx * c + rvy * s, -rvx * s + rvy * c, _L / 2 + r, _W / 2 + r))
-    dist = np.hypot(np.array(out_x, dtype=float), np.array(out_y, dtype=float))
-    near = speed > config.NEAR_MISS_MIN_SPEED and inside_zone
-    return PedestrianChecks(np.maximum(dist - r, 0.0), dist <= r, near, np.array(ttc, dtype=float))
+    clearance, hit, inside_zone, ttc = geometry_kernel.pedestrian_checks(
+        float(x), float(y), c, s, float(speed), kind, xy, vel, _L / 2, _W / 2, r, front, back, side
+    )
+    return PedestrianChecks(clearance, hit, bool(speed > config.NEAR_MISS_MIN_SPEED and inside_zone), ttc)
 
 
 def path_conflict_time(
@@ -334,19 +345,38 @@ _RIM = np.vstack([[0.0, 0.0], np.column_stack([np.cos(_RIM_ANGLES), np.sin(_RIM_
 
 def pedestrian_visibility(x: float, y: float, heading: float, actors: Actors) -> np.ndarray:
     """For each pedestrian: within range, and some point of its disc in line of sight of the driver."""
-    peds = np.flatnonzero(actors.pedestrians)
-    if peds.size == 0:
+    n_peds = int(np.count_nonzero(actors.pedestrians))
+    if n_peds == 0:
         return np.zeros(0, dtype=bool)
     ex, ey = driver_eye(x, y, heading)
-    centres = actors.xy[peds]
-    in_range = np.hypot(centres[:, 0] - ex, centres[:, 1] - ey) <= config.VISIBILITY_RANGE
+    if n_peds <= config.SCALAR_PATH_MAX and len(actors) - n_peds <= config.SCALAR_PATH_MAX:
+        # a few: the range test and the pre-filter compiled (geometry_kernel.sight_lines), the same answers
+        reach = config.PEDESTRIAN_RADIUS + config.CHECK_PREFILTER_MARGIN
+        in_range, near, found = geometry_kernel.sight_lines(
+            ex, ey, actors.kind, actors.xy, actors.length, actors.width,
+            config.VISIBILITY_RANGE, config.SQUARED_DISTANCE_BAND, reach,
+        )  # fmt: skip
+        if not found:
+            return in_range
+        return _rim_visibility(ex, ey, actors.xy[actors.pedestrians], in_range, near, actors)
+    centres = actors.xy[actors.pedestrians]
     veh = actors.vehicles
+    in_range = np.hypot(centres[:, 0] - ex, centres[:, 1] - ey) <= config.VISIBILITY_RANGE
     if not (veh.any() and in_range.any()):
         return in_range
     # only a box that comes within a disc's radius of the sight line to its centre can block a line to
     # its rim: the exact test runs for the pedestrians in range with such a box, against those boxes
     near = _boxes_near_sight_lines(ex, ey, centres, actors.xy[veh], actors.length[veh], actors.width[veh])
     near &= in_range[:, None]
+    return _rim_visibility(ex, ey, centres, in_range, near, actors)
+
+
+def _rim_visibility(
+    ex: float, ey: float, centres: np.ndarray, in_range: np.ndarray, near: np.ndarray, actors: Actors
+) -> np.ndarray:
+    """:func:`pedestrian_visibility`'s exact test: the pedestrians in range (``in_range``) with a box near
+    their sight line (``near``, pedestrians by vehicles) are hidden where every line from the eye to their
+    disc's centre and rim points crosses one of those boxes."""
     looked = np.flatnonzero(near.any(axis=1))
     if looked.size == 0:
         return in_range
