@@ -239,3 +239,8 @@ MAX_COLLECTORS = 64
 MAX_TORCH_THREADS = 64
 #: Counts that size no memory (steps, updates, episodes, a schedule's length): about a decade of training.
 MAX_TRAINING_COUNT = 10**12
+#: HyLEAP's node head in a search: batches of at most this many rows run the compiled head
+#: (``kernels.head_forward``, no torch call), larger ones torch's ``addmm`` (MKL's kernel is faster on
+#: wide batches). Both give the same bits (tests/test_kernels.py), so this sets only the speed: about
+#: where the two cost the same on this machine (process time, docs/benchmarks.md "fourth pass").
+HEAD_COMPILED_MAX_ROWS = 224

@@ -241,6 +241,112 @@ def test_fused_learned_rollout_matches_generic_rollout(seed):
             np.testing.assert_array_equal(a.view(np.uint64), b.view(np.uint64))
 
 
+@pytest.fixture
+def one_torch_thread():
+    """torch on one thread, as a HyLEAP agent runs it (MKL splits a batch's rows over threads, and the
+    summation order with them)."""
+    import torch
+
+    before = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(before)
+
+
+def _mlp_head(seed: int, hidden: int = 64):
+    """A HyLEAP node head (learning/hyleap.py NodeHeadMLP) with random weights and a random context."""
+    from hylear_sumo.learning.hyleap import NodeHeadMLP
+    from hylear_sumo.pomdp.learned import N_FEATURES
+
+    rng = np.random.default_rng(500 + seed)
+    c = 8
+    shapes = ((hidden, N_FEATURES), (hidden, c), (hidden,), (hidden, hidden), (hidden,), (4, hidden), (4,))
+    head = NodeHeadMLP(*(rng.normal(0.0, 0.3, s) for s in shapes))
+    head.set_context(rng.normal(0.0, 1.0, c))
+    return head
+
+
+def _features(rng, n: int) -> np.ndarray:
+    """Rows of node features within their clip, some actor slots empty (zeros), as the search makes."""
+    from hylear_sumo.pomdp.learned import FEATURE_HIGH, FEATURE_LOW
+
+    x = rng.uniform(FEATURE_LOW, FEATURE_HIGH, (n, len(FEATURE_LOW)))
+    x[rng.random(x.shape) < 0.3] = 0.0
+    return x.astype(np.float32)
+
+
+def _assert_same_head(head, x) -> None:
+    v, logits = head.evaluate(x)
+    v0, logits0 = head.evaluate_reference(x)
+    assert v.dtype == v0.dtype and logits.dtype == logits0.dtype and logits.shape == logits0.shape
+    np.testing.assert_array_equal(v.view(np.uint64), v0.view(np.uint64))
+    np.testing.assert_array_equal(np.ascontiguousarray(logits).view(np.uint32), logits0.view(np.uint32))
+
+
+@pytest.mark.parametrize("hidden", [16, 32, 64, 128])
+def test_compiled_head_is_torchs(hidden, one_torch_thread):
+    """HyLEAP's compiled node head (``kernels.head_forward``) gives torch's ``addmm`` bits on every batch
+    size up to past the compiled limit (the fused-sum order from 4 rows, the plain one below and in the
+    output layer), for each width it runs for."""
+    from hylear_sumo.learning.hyleap import TORCH_FUSED_MIN_ROWS
+
+    head = _mlp_head(hidden, hidden)
+    assert head.compiled
+    rng = np.random.default_rng(hidden)
+    sizes = list(range(1, 2 * TORCH_FUSED_MIN_ROWS + 3)) + [31, 64, 111, config.HEAD_COMPILED_MAX_ROWS, 300]
+    for n in sizes:
+        _assert_same_head(head, _features(rng, n))
+    assert head.kernel_head() is not None
+
+
+def test_compiled_head_is_torchs_with_shipped_weights(one_torch_thread):
+    """The same with the shipped HyLEAP weights and contexts of real observations' scale."""
+    from hylear_sumo.agents.learned import ALGORITHMS, load_policy, resolve_checkpoint
+
+    policy = load_policy(resolve_checkpoint("hyleap", None), ALGORITHMS["hyleap"])
+    head = policy.net.node_head()
+    assert head.compiled
+    rng = np.random.default_rng(7)
+    for _ in range(4):
+        head.set_context(rng.normal(0.0, 0.5, policy.net.context_size).astype(np.float32))
+        for n in range(1, 200, 3):
+            _assert_same_head(head, _features(rng, n))
+
+
+def test_head_widths_not_checked_run_in_torch(one_torch_thread):
+    """A head of a width whose torch bits were not checked (8) is not compiled: the torch head runs."""
+    head = _mlp_head(0, hidden=8)
+    assert not head.compiled and head.kernel_head() is None
+    x = _features(np.random.default_rng(0), 9)
+    _assert_same_head(head, x)
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_compiled_learned_rollout_matches_generic_rollout(seed, one_torch_thread):
+    """HyLEAP's lower bound with the compiled head, its rollout loop in one kernel
+    (``kernels.learned_rollout``), against the generic ``RolloutLowerBound`` with the torch head: the
+    same values to the bit, the same rows through the head, both leaves, row counts beside the limit."""
+    from hylear_sumo.pomdp.learned import LearnedLowerBound, LearnedUpperBound, NodeEvaluator
+
+    rng = np.random.default_rng(700 + seed)
+    model = _model(seed, peds=seed % 4, vehicles=seed % 3, governed=seed % 2 == 1)
+    for leaf in ("profiles", "value"):
+        for (depth, steps), n in zip(((0, 3), (5, 6), (18, 4), (20, 2), (0, 3)), (90, 3, 40, 7, 400)):
+            rows = _rows(model, rng, n)
+            got = []
+            for compiled in (True, False):
+                head = _mlp_head(seed)
+                head.compiled = compiled
+                upper = LearnedUpperBound(NodeEvaluator(head))
+                upper.value(model, rows, depth)
+                lower = LearnedLowerBound(upper, steps, profiles=seed % 2 == 0, leaf=leaf, fused=compiled)
+                got.append((lower.value(model, rows, depth), head.rows, upper.clipped))
+            (a, rows_a, clip_a), (b, rows_b, clip_b) = got
+            assert a.shape == b.shape and clip_a == clip_b
+            assert rows_a <= rows_b  # the generic rollout asks the head again about the rows it just had
+            np.testing.assert_array_equal(a.view(np.uint64), b.view(np.uint64))
+
+
 def test_unique_sv_is_unique_pairs():
     from hylear_sumo.pomdp.kernels import unique_sv
     from hylear_sumo.pomdp.model import unique_pairs

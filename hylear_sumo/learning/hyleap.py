@@ -45,6 +45,8 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
+from hylear_sumo import config
+from hylear_sumo.lazy import lazy_import
 from hylear_sumo.learning.configs import IMAGE_RANGES, HyLEAPConfig, ImageConfig  # noqa: F401 (re-exported)
 from hylear_sumo.learning.networks import ImageVectorTrunk
 from hylear_sumo.observation.encoder import N_ACTIONS, VECTOR_SIZE
@@ -54,6 +56,14 @@ LOSS_COLUMNS = ("value_loss", "policy_kl", "holdout_value_loss", "holdout_policy
 SAMPLE_FIELDS = ("image", "vector", "features", "value_target", "policy_target")
 #: updates between two evaluations of the held-out losses
 HOLDOUT_PERIOD = 50
+#: the node head's hidden widths for which the compiled head (``kernels.head_forward``) was checked to
+#: give torch's ``addmm`` bits on this build (tests/test_kernels.py): 8 and odd widths take other orders
+COMPILED_WIDTHS = (16, 32, 64, 128)
+#: rows from which torch's ``addmm`` sums a hidden layer by FMAs in k order (MKL's kernel); fewer rows
+#: take its unfused loop from the bias (measured on this build, tests/test_kernels.py checks it)
+TORCH_FUSED_MIN_ROWS = 4
+
+kernels = lazy_import("hylear_sumo.pomdp.kernels")  # numba loads when a search first runs
 
 
 class NodeHeadMLP:
@@ -61,12 +71,17 @@ class NodeHeadMLP:
     node batch's features, the first layer's context part folded into its bias once per decision
     (:meth:`set_context`), so a batch costs three small matrix products over its rows.
 
-    In torch on the process's one thread, not numpy: numpy's OpenBLAS splits even these small products
+    Compiled (``kernels.head_forward``, numba on the calling thread) for batches of at most
+    ``config.HEAD_COMPILED_MAX_ROWS`` rows, with torch's bits: the summation orders torch's ``addmm``
+    takes on this build for these shapes, checked on the shipped weights and random ones
+    (tests/test_kernels.py). Only for the hidden widths checked (:data:`COMPILED_WIDTHS`, one output
+    layer of 4); larger batches, any other head, and ``compiled=False`` run :meth:`evaluate_reference`:
+    torch on the process's one thread, not numpy (numpy's OpenBLAS splits even these small products
     over both cores and then waits for the other one, which a training or a worker keeps busy; measured
     in HyLEAP's searches (``perf hyleap``'s states, cProfile), 2.6 ms per call against about 20 µs
-    alone, and 66 against 19 ms per search (docs/learning.md)."""
+    alone, and 66 against 19 ms per search (docs/learning.md))."""
 
-    def __init__(self, w1f, w1c, b1, w2, b2, w3, b3) -> None:
+    def __init__(self, w1f, w1c, b1, w2, b2, w3, b3, compiled: bool = True) -> None:
         def t(a):
             return torch.as_tensor(np.ascontiguousarray(a, dtype=np.float32))
 
@@ -74,7 +89,16 @@ class NodeHeadMLP:
         if self.w1f.shape[1] != N_FEATURES:
             raise ValueError(f"node head expects {self.w1f.shape[1]} features, the model gives {N_FEATURES}")
         self.w1f_t, self.w2_t, self.w3_t = self.w1f.T.contiguous(), self.w2.T.contiguous(), self.w3.T.contiguous()
-        self.bias1 = self.b1.clone()
+        widths = (self.w1f.shape[0], self.w2.shape[0], self.w2.shape[1], self.w3.shape[1])
+        self.compiled = (
+            compiled
+            and all(w in COMPILED_WIDTHS for w in widths)
+            and self.w1f.shape[0] == self.w2.shape[1]
+            and self.w3.shape[0] == 1 + N_ACTIONS
+        )
+        # the kernel's weights: numpy views of the same float32 tensors (in, out), contiguous
+        self._w = (self.w1f_t.numpy(), self.w2_t.numpy(), self.b2.numpy(), self.w3_t.numpy(), self.b3.numpy())
+        self.set_context(None)
         self.rows = 0
 
     @torch.inference_mode()
@@ -83,9 +107,27 @@ class NodeHeadMLP:
             self.bias1 = self.b1.clone()
         else:
             self.bias1 = torch.addmv(self.b1, self.w1c, torch.as_tensor(np.asarray(context, dtype=np.float32)))
+        self._bias1 = self.bias1.numpy()
+
+    def evaluate(self, features: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        if not self.compiled or len(features) > config.HEAD_COMPILED_MAX_ROWS:
+            return self.evaluate_reference(features)
+        self.rows += len(features)
+        x = np.ascontiguousarray(features, dtype=np.float32)
+        out = kernels.head_forward(x, *self.kernel_head())
+        return out[:, 0].astype(float), out[:, 1:]
+
+    def kernel_head(self) -> tuple | None:
+        """The compiled head's arguments after the features (``kernels.head_forward``: the weights, the
+        context's bias, the fused-sum row count), or None where the head runs in torch."""
+        if not self.compiled:
+            return None
+        w1, w2, b2, w3, b3 = self._w
+        return w1, self._bias1, w2, b2, w3, b3, TORCH_FUSED_MIN_ROWS
 
     @torch.inference_mode()
-    def evaluate(self, features: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def evaluate_reference(self, features: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The head in torch (the compiled :meth:`evaluate`'s reference)."""
         self.rows += len(features)
         x = torch.from_numpy(np.ascontiguousarray(features, dtype=np.float32))
         h = torch.addmm(self.bias1, x, self.w1f_t).clamp_(min=0.0)

@@ -14,7 +14,9 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
+from llvmlite import ir
+from numba import njit, types
+from numba.extending import intrinsic
 
 _JIT = {"cache": True, "nogil": True}
 #: the helpers, inlined into the kernels (no call passing the whole model tuple)
@@ -559,3 +561,172 @@ def rollout_step(m, idx, s, v, prev, logits, depth, alive, total, disc):
             k_idx[q], k_s[q], k_v[q], k_a[q], k_alive[q] = idx[r], s2[r], v2[r], actions[r], alive[r]
             q += 1
     return k_idx, k_s, k_v, k_a, k_alive
+
+
+# --- HyLEAP's node head (learning/hyleap.py NodeHeadMLP) -------------------------------------------------
+@intrinsic
+def _fma32(typingctx, a, b, c):
+    """float32 a * b + c rounded once (LLVM's ``llvm.fma.f32``: the FMA instruction, or libm's exact
+    ``fmaf`` where the CPU has none)."""
+    sig = types.float32(types.float32, types.float32, types.float32)
+
+    def codegen(context, builder, signature, args):
+        f32 = ir.FloatType()
+        fn = builder.module.declare_intrinsic("llvm.fma", [f32], ir.FunctionType(f32, [f32, f32, f32]))
+        return builder.call(fn, args)
+
+    return sig, codegen
+
+
+@njit(**_INLINE)
+def _fma_rows(o, p, x0, x1, x2, x3, y0, y1, y2, y3, w0, w1, w2, w3):
+    """Rows o and p += four k terms each, by FMAs in k order (one pass over the outputs)."""
+    for j in range(o.shape[0]):
+        a0, a1, a2, a3 = w0[j], w1[j], w2[j], w3[j]
+        o[j] = _fma32(x3, a3, _fma32(x2, a2, _fma32(x1, a1, _fma32(x0, a0, o[j]))))
+        p[j] = _fma32(y3, a3, _fma32(y2, a2, _fma32(y1, a1, _fma32(y0, a0, p[j]))))
+
+
+@njit(**_INLINE)
+def _fma_row(o, x0, w0):
+    for j in range(o.shape[0]):
+        o[j] = _fma32(x0, w0[j], o[j])
+
+
+@njit(**_INLINE)
+def _fused_layer(x, w, b, out, relu):
+    """out = x @ w + b as MKL's kernel sums it: per output, FMAs over k in order from 0, then + b
+    (two rows and four k at a time, the same order per output); ``relu``: then max(·, 0)."""
+    n, k_dim = x.shape
+    out[:] = np.float32(0.0)
+    i = 0
+    while i < n:
+        o = out[i]
+        if i + 1 < n:
+            p = out[i + 1]
+            k = 0
+            while k + 4 <= k_dim:
+                _fma_rows(
+                    o, p,
+                    x[i, k], x[i, k + 1], x[i, k + 2], x[i, k + 3],
+                    x[i + 1, k], x[i + 1, k + 1], x[i + 1, k + 2], x[i + 1, k + 3],
+                    w[k], w[k + 1], w[k + 2], w[k + 3],
+                )  # fmt: skip
+                k += 4
+            while k < k_dim:
+                _fma_row(o, x[i, k], w[k])
+                _fma_row(p, x[i + 1, k], w[k])
+                k += 1
+            i += 2
+        else:
+            for k in range(k_dim):
+                _fma_row(o, x[i, k], w[k])
+            i += 1
+    _bias_relu(out, b, relu)
+
+
+@njit(**_INLINE)
+def _bias_relu(out, b, relu):
+    for i in range(out.shape[0]):
+        o = out[i]
+        for j in range(o.shape[0]):
+            y = o[j] + b[j]
+            if relu and y < np.float32(0.0):
+                y = np.float32(0.0)
+            o[j] = y
+
+
+@njit(**_INLINE)
+def _plain_layer(x, w, b, out, relu):
+    """out = x @ w + b as torch's small-matrix loop sums it: per output from b, each product rounded
+    and added in k order; ``relu``: then max(·, 0)."""
+    n, k_dim = x.shape
+    for i in range(n):
+        o = out[i]
+        for j in range(o.shape[0]):
+            o[j] = b[j]
+        for k in range(k_dim):
+            xk = x[i, k]
+            wk = w[k]
+            for j in range(o.shape[0]):
+                o[j] = o[j] + xk * wk[j]
+        if relu:
+            for j in range(o.shape[0]):
+                if o[j] < np.float32(0.0):
+                    o[j] = np.float32(0.0)
+
+
+@njit(**_INLINE)
+def _plain_out4(x, w, b, out):
+    """``_plain_layer`` for a 4-column output layer, two rows at a time (eight independent sums)."""
+    n, k_dim = x.shape
+    i = 0
+    while i < n:
+        i2 = min(i + 1, n - 1)
+        c0, c1, c2, c3 = b[0], b[1], b[2], b[3]
+        d0, d1, d2, d3 = b[0], b[1], b[2], b[3]
+        for k in range(k_dim):
+            xk, yk = x[i, k], x[i2, k]
+            w0, w1, w2, w3 = w[k, 0], w[k, 1], w[k, 2], w[k, 3]
+            c0, c1, c2, c3 = c0 + xk * w0, c1 + xk * w1, c2 + xk * w2, c3 + xk * w3
+            d0, d1, d2, d3 = d0 + yk * w0, d1 + yk * w1, d2 + yk * w2, d3 + yk * w3
+        out[i, 0], out[i, 1], out[i, 2], out[i, 3] = c0, c1, c2, c3
+        out[i2, 0], out[i2, 1], out[i2, 2], out[i2, 3] = d0, d1, d2, d3
+        i += 2
+
+
+@njit(**_JIT)
+def head_forward(x, w1, b1, w2, b2, w3, b3, min_fused_rows):
+    """HyLEAP's node head on feature rows ``x`` (n, K) float32: relu(x w1 + b1) -> relu(· w2 + b2) ->
+    · w3 + b3, (n, outputs) float32, the weights transposed (in, out) and contiguous.
+
+    The bits of torch's ``addmm`` on the process's one thread (MKL on this build): for a batch of at
+    least ``min_fused_rows`` rows a hidden layer sums by FMAs in k order from 0 and adds the bias last;
+    a smaller batch, and the output layer (4 columns) at any batch, start from the bias and add each
+    rounded product in k order. ``NodeHeadMLP.evaluate_reference`` is the torch head;
+    tests/test_kernels.py compares the two bit for bit."""
+    n = x.shape[0]
+    fused = n >= min_fused_rows
+    h1 = np.empty((n, w1.shape[1]), dtype=np.float32)
+    h2 = np.empty((n, w2.shape[1]), dtype=np.float32)
+    if fused:
+        _fused_layer(x, w1, b1, h1, True)
+        _fused_layer(h1, w2, b2, h2, True)
+    else:
+        _plain_layer(x, w1, b1, h1, True)
+        _plain_layer(h1, w2, b2, h2, True)
+    out = np.empty((n, w3.shape[1]), dtype=np.float32)
+    if w3.shape[1] == 4:
+        _plain_out4(h2, w3, b3, out)
+    else:
+        _plain_layer(h2, w3, b3, out, False)
+    return out
+
+
+@njit(**_JIT)
+def learned_rollout(
+    m, pvx, pvy, vvx, vvy, idx, s, v, prev, logits, depth, steps, gamma,
+    n_peds, n_veh, scale, low, high, v_scale, d_scale, w1, b1, w2, b2, w3, b3, min_fused_rows,
+):  # fmt: skip
+    """``LearnedLowerBound._rollout``'s loop in one call: ``steps`` steps of ``rollout_step``, the first
+    on the given ``logits`` (the head's on these rows), each later one on the head's logits
+    (``head_forward``) of the survivors' features (``node_features``): the same calls on the same
+    arrays, so the same bits. Returns (total, alive, idx, s, v, prev, disc, rows the head evaluated);
+    it stops early where no row is left."""
+    n = len(s)
+    total = np.zeros(n)
+    alive = np.arange(n)
+    disc = 1.0
+    evaluated = 0
+    for j in range(steps):
+        if len(alive) == 0:
+            break
+        if j > 0:
+            feats = node_features(
+                m, pvx, pvy, vvx, vvy, idx, s, v, prev, depth + j, n_peds, n_veh, scale, low, high, v_scale, d_scale
+            )
+            logits = head_forward(feats, w1, b1, w2, b2, w3, b3, min_fused_rows)[:, 1:]
+            evaluated += len(s)
+        idx, s, v, prev, alive = rollout_step(m, idx, s, v, prev, logits, depth + j, alive, total, disc)
+        disc *= gamma
+    return total, alive, idx, s, v, prev, disc, evaluated

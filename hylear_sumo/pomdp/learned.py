@@ -73,15 +73,24 @@ def node_features(model: SpeedModel, rows: Rows, depth: int, ped_velocity: np.nd
         return node_features_reference(model, rows, depth, ped_velocity)
     return kernels.node_features(
         model.kernel_model,
-        np.ascontiguousarray(model.PVX),
-        np.ascontiguousarray(model.PVY),
-        model._vvx,
-        model._vvy,
+        *_feature_tables(model),
         rows.idx,
         rows.s,
         rows.v,
         rows.prev,
         int(depth),
+        *_feature_args(model),
+    )
+
+
+def _feature_tables(model: SpeedModel) -> tuple:
+    """``kernels.node_features``' actor velocities: (pedestrians' vx, vy, vehicles' vx, vy)."""
+    return np.ascontiguousarray(model.PVX), np.ascontiguousarray(model.PVY), model._vvx, model._vvy
+
+
+def _feature_args(model: SpeedModel) -> tuple:
+    """``kernels.node_features``' arguments after the depth: slots filled, scales and clips."""
+    return (
         min(model.n_peds, FEATURE_PEDESTRIANS),
         min(model.n_veh, FEATURE_VEHICLES),
         _ACTOR_SCALE,
@@ -236,7 +245,31 @@ class LearnedLowerBound:
             steps = min(steps, ro.max_steps)
         cur = rows
         km = model.kernel_model
-        for j in range(steps):  # over time steps, not scenarios
+        weights = getattr(evaluator.head, "kernel_head", lambda: None)()
+        done = 0
+        if weights is not None and 0 < steps and n <= config.HEAD_COMPILED_MAX_ROWS:
+            # the whole loop compiled, the head included (the same head, features and steps)
+            _, logits = evaluator(model, cur, depth)
+            total, alive, idx, s, v, a, disc, evaluated = kernels.learned_rollout(
+                km,
+                *_feature_tables(model),
+                cur.idx,
+                cur.s,
+                cur.v,
+                np.asarray(cur.prev, dtype=np.intp),
+                np.asarray(logits),
+                int(depth),
+                int(steps),
+                float(model.gamma),
+                *_feature_args(model),
+                *weights,
+            )
+            evaluator.head.rows += evaluated
+            if not len(alive):
+                return total
+            cur = Rows(idx, s, v, a)
+            done = steps  # on to the leaf
+        for j in range(done, steps):  # over time steps, not scenarios
             if not len(alive):
                 return total
             _, logits = evaluator(model, cur, depth + j)
