@@ -243,4 +243,4 @@ MAX_TRAINING_COUNT = 10**12
 #: (``kernels.head_forward``, no torch call), larger ones torch's ``addmm`` (MKL's kernel is faster on
 #: wide batches). Both give the same bits (tests/test_kernels.py), so this sets only the speed: about
 #: where the two cost the same on this machine (process time, docs/benchmarks.md "fourth pass").
-HEAD_COMPILED_MAX_ROWS = 224
+HEAD_COMPILED_MAX_ROWS = 448

@@ -276,11 +276,18 @@ def _features(rng, n: int) -> np.ndarray:
 
 
 def _assert_same_head(head, x) -> None:
+    """The head's answer, and the compiled kernel's on any batch size, are the torch head's bits."""
+    from hylear_sumo.pomdp.kernels import head_forward
+
     v, logits = head.evaluate(x)
     v0, logits0 = head.evaluate_reference(x)
     assert v.dtype == v0.dtype and logits.dtype == logits0.dtype and logits.shape == logits0.shape
     np.testing.assert_array_equal(v.view(np.uint64), v0.view(np.uint64))
     np.testing.assert_array_equal(np.ascontiguousarray(logits).view(np.uint32), logits0.view(np.uint32))
+    if head.compiled:
+        out = head_forward(x, *head.kernel_head())
+        np.testing.assert_array_equal(out[:, 1:].view(np.uint32), logits0.view(np.uint32))
+        np.testing.assert_array_equal(out[:, 0].astype(float).view(np.uint64), v0.view(np.uint64))
 
 
 @pytest.mark.parametrize("hidden", [16, 32, 64, 128])
@@ -293,7 +300,7 @@ def test_compiled_head_is_torchs(hidden, one_torch_thread):
     head = _mlp_head(hidden, hidden)
     assert head.compiled
     rng = np.random.default_rng(hidden)
-    sizes = list(range(1, 2 * TORCH_FUSED_MIN_ROWS + 3)) + [31, 64, 111, config.HEAD_COMPILED_MAX_ROWS, 300]
+    sizes = list(range(1, 2 * TORCH_FUSED_MIN_ROWS + 3)) + [31, 64, 111, 300, config.HEAD_COMPILED_MAX_ROWS, 1000]
     for n in sizes:
         _assert_same_head(head, _features(rng, n))
     assert head.kernel_head() is not None
@@ -331,7 +338,9 @@ def test_compiled_learned_rollout_matches_generic_rollout(seed, one_torch_thread
     rng = np.random.default_rng(700 + seed)
     model = _model(seed, peds=seed % 4, vehicles=seed % 3, governed=seed % 2 == 1)
     for leaf in ("profiles", "value"):
-        for (depth, steps), n in zip(((0, 3), (5, 6), (18, 4), (20, 2), (0, 3)), (90, 3, 40, 7, 400)):
+        for (depth, steps), n in zip(
+            ((0, 3), (5, 6), (18, 4), (20, 2), (0, 3)), (90, 3, 40, 7, config.HEAD_COMPILED_MAX_ROWS + 2)
+        ):
             rows = _rows(model, rng, n)
             got = []
             for compiled in (True, False):

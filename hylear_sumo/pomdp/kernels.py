@@ -579,12 +579,18 @@ def _fma32(typingctx, a, b, c):
 
 
 @njit(**_INLINE)
-def _fma_rows(o, p, x0, x1, x2, x3, y0, y1, y2, y3, w0, w1, w2, w3):
-    """Rows o and p += four k terms each, by FMAs in k order (one pass over the outputs)."""
-    for j in range(o.shape[0]):
+def _fma_rows4(o0, o1, o2, o3, x, i, k, w0, w1, w2, w3):
+    """Rows i..i+3 of the output (o0..o3) += their four k terms, by FMAs in k order (one pass)."""
+    x00, x01, x02, x03 = x[i, k], x[i, k + 1], x[i, k + 2], x[i, k + 3]
+    x10, x11, x12, x13 = x[i + 1, k], x[i + 1, k + 1], x[i + 1, k + 2], x[i + 1, k + 3]
+    x20, x21, x22, x23 = x[i + 2, k], x[i + 2, k + 1], x[i + 2, k + 2], x[i + 2, k + 3]
+    x30, x31, x32, x33 = x[i + 3, k], x[i + 3, k + 1], x[i + 3, k + 2], x[i + 3, k + 3]
+    for j in range(o0.shape[0]):
         a0, a1, a2, a3 = w0[j], w1[j], w2[j], w3[j]
-        o[j] = _fma32(x3, a3, _fma32(x2, a2, _fma32(x1, a1, _fma32(x0, a0, o[j]))))
-        p[j] = _fma32(y3, a3, _fma32(y2, a2, _fma32(y1, a1, _fma32(y0, a0, p[j]))))
+        o0[j] = _fma32(x03, a3, _fma32(x02, a2, _fma32(x01, a1, _fma32(x00, a0, o0[j]))))
+        o1[j] = _fma32(x13, a3, _fma32(x12, a2, _fma32(x11, a1, _fma32(x10, a0, o1[j]))))
+        o2[j] = _fma32(x23, a3, _fma32(x22, a2, _fma32(x21, a1, _fma32(x20, a0, o2[j]))))
+        o3[j] = _fma32(x33, a3, _fma32(x32, a2, _fma32(x31, a1, _fma32(x30, a0, o3[j]))))
 
 
 @njit(**_INLINE)
@@ -596,32 +602,24 @@ def _fma_row(o, x0, w0):
 @njit(**_INLINE)
 def _fused_layer(x, w, b, out, relu):
     """out = x @ w + b as MKL's kernel sums it: per output, FMAs over k in order from 0, then + b
-    (two rows and four k at a time, the same order per output); ``relu``: then max(·, 0)."""
+    (four rows and four k at a time, the same order per output); ``relu``: then max(·, 0)."""
     n, k_dim = x.shape
     out[:] = np.float32(0.0)
     i = 0
+    while i + 4 <= n:
+        k = 0
+        while k + 4 <= k_dim:
+            _fma_rows4(out[i], out[i + 1], out[i + 2], out[i + 3], x, i, k, w[k], w[k + 1], w[k + 2], w[k + 3])
+            k += 4
+        while k < k_dim:
+            for q in range(i, i + 4):
+                _fma_row(out[q], x[q, k], w[k])
+            k += 1
+        i += 4
     while i < n:
-        o = out[i]
-        if i + 1 < n:
-            p = out[i + 1]
-            k = 0
-            while k + 4 <= k_dim:
-                _fma_rows(
-                    o, p,
-                    x[i, k], x[i, k + 1], x[i, k + 2], x[i, k + 3],
-                    x[i + 1, k], x[i + 1, k + 1], x[i + 1, k + 2], x[i + 1, k + 3],
-                    w[k], w[k + 1], w[k + 2], w[k + 3],
-                )  # fmt: skip
-                k += 4
-            while k < k_dim:
-                _fma_row(o, x[i, k], w[k])
-                _fma_row(p, x[i + 1, k], w[k])
-                k += 1
-            i += 2
-        else:
-            for k in range(k_dim):
-                _fma_row(o, x[i, k], w[k])
-            i += 1
+        for k in range(k_dim):
+            _fma_row(out[i], x[i, k], w[k])
+        i += 1
     _bias_relu(out, b, relu)
 
 
