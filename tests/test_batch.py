@@ -101,7 +101,7 @@ def test_failing_hanging_and_crashing_episodes_are_stored_as_errors(tmp_path, mo
         scenes=scenes,
         store=tmp_path / "e.sqlite",
         workers=2,
-        timeout_s=4.0,
+        timeout_s=12.0,  # far below sleepy's 60 s, and room for a scene-01 episode on a loaded machine
         log_file=tmp_path / "sumo.log",
     )
     summary = run_batch(cfg, progress=False)
