@@ -2,10 +2,14 @@
 step) in labelled transitions per CPU second (process time, so that the machine's load does not count),
 over the quick split's middle scene of each scenario (as scripts/episode_cost.py); one JSON line.
 
-    PYTHONPATH=. python scripts/collector_cost.py
+    PYTHONPATH=. python scripts/collector_cost.py [rgb]
+
+``rgb``: the collector draws the 48 x 48 RGB picture of the shipped HyLEAR (a checkout from before the
+layered image draws it anyway), so that both sides of a comparison draw the same observation.
 """
 
 import json
+import sys
 import time
 
 from hylear_sumo.learning.navsac import NavSACConfig
@@ -21,7 +25,9 @@ by = {}
 for sc in quick:
     by.setdefault(sc.scenario, []).append(sc)
 middle = [g[len(g) // 2] for g in by.values()]
-collector = InterposedCollector(NavSACConfig(), HyLEARConfig(), seed=0)
+RGB = {"observation": "rgb", "image_height": 48, "image_width": 48, "image_resolution": 0.8, "image_ego_row": 42}
+cfg = NavSACConfig(**RGB, image_ped_radius=0.8) if sys.argv[1:] == ["rgb"] else NavSACConfig()
+collector = InterposedCollector(cfg, HyLEARConfig(), seed=0)
 collector.episode(middle[0], 0)  # warm the layouts (and the compiled loops' cache)
 c0, steps, transitions = time.process_time(), 0, 0
 for sc in middle:
