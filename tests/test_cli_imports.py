@@ -201,6 +201,9 @@ def test_the_light_registry_and_the_built_agents_agree():
         for key, value in reported.items():
             if key == "path" or (name == "hyleap" and key == "discount"):
                 continue
+            if key == "period" and defaults[key] is None:  # None: the weights' acting period, reported as such
+                assert value == agent.policy.acting_period, name
+                continue
             assert value == defaults[key], (name, key)
 
 

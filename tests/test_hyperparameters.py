@@ -94,13 +94,21 @@ def test_types_are_the_defaults_and_numbers_are_taken_as_floats():
 
 
 def test_every_set_example_of_the_docs_is_taken_by_its_trainer():
-    examples = re.findall(r"--set ([a-z_]+)=([^\s`]+)", DOCS.read_text())
-    assert ("rollout_leaf", "value") in examples
-    for key, value in examples:
-        takers = [c for c in (NavSACConfig, A2CConfig, HyLEAPConfig) if key in {f.name for f in fields(c)}]
-        assert takers, key
-        for cls in takers:
-            assert cls.parse_pairs([f"{key}={value}"]).to_dict()[key] is not None
+    # one command's --set pairs together (a command continued over lines with a backslash is one line):
+    # some values are only valid beside the others (the RGB image's size and its ego row)
+    text = re.sub(r"\\\n\s*", " ", DOCS.read_text())
+    commands = [re.findall(r"--set ([a-z_]+)=([^\s`]+)", line) for line in text.splitlines()]
+    commands = [pairs for pairs in commands if pairs]
+    assert ("rollout_leaf", "value") in [pair for pairs in commands for pair in pairs]
+    for pairs in commands:
+        for key, _ in pairs:
+            assert any(key in {f.name for f in fields(c)} for c in (NavSACConfig, A2CConfig, HyLEAPConfig)), key
+        for cls in (NavSACConfig, A2CConfig, HyLEAPConfig):
+            names = {f.name for f in fields(cls)}
+            mine = [f"{k}={v}" for k, v in pairs if k in names]
+            if mine:
+                parsed = cls.parse_pairs(mine).to_dict()
+                assert all(parsed[k] is not None for k, _ in pairs if k in names)
 
 
 # --- the command line ---------------------------------------------------------------------------------
