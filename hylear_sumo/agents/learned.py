@@ -146,7 +146,7 @@ def make_learned(method: str, path: str, checkpoint: str | None = None, weights:
     (the benchmark adds it to the method's identity, so that other weights are another method);
     ``options``: HyLEAP's IS-DESPOT options (as for ``is-despot-p``); for the policy methods
     ``shield`` ("none" or "ttc", beyond the paper), ``shield_horizon`` (s) and ``period`` (steps between
-    decisions; default the trained period), checked by the schema
+    decisions; default the weights' acting period), checked by the schema
     (agents/options.py ``learned_schema``) as every option is."""
     policy = load_policy(resolve_checkpoint(method, checkpoint), ALGORITHMS[method])
     check_weights(policy, weights)

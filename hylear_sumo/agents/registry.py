@@ -83,21 +83,11 @@ def _learned_identity(method: str, checkpoint=None, weights=None, options: dict 
             cfg = None  # bad hyperparameters in the metadata: the load below names them
         if cfg is not None:
             check_period(cfg, period)
-    load_policy(resolve_checkpoint(method, checkpoint), ALGORITHMS[method])
+    policy = load_policy(resolve_checkpoint(method, checkpoint), ALGORITHMS[method])
     identity = {"weights": meta["checkpoint_hash"]}
-    acting = _acting_period(meta.get("config"))
-    if method != "hyleap" and "period" not in (options or {}) and acting is not None:
-        identity["period"] = acting  # weights that act at another period than they were trained at say so
+    if "period" not in (options or {}) and policy.acting_period != policy.decision_period:
+        identity["period"] = policy.acting_period  # weights that act at another period than trained say so
     return identity
-
-
-def _acting_period(cfg) -> int | None:
-    """The period a policy's metadata config has it decide at (``act_period``) where that is not its
-    trained ``decision_period``; None where it acts as trained (and for configs without the field)."""
-    if not isinstance(cfg, dict):
-        return None
-    act, trained = cfg.get("act_period") or 0, cfg.get("decision_period")
-    return int(act) if act and act != trained else None
 
 
 def _learned(method: str, schema: OptionSchema):

@@ -138,6 +138,17 @@ class SessionBase:
         self._prev_pose = (self.ego.x, self.ego.y, self.ego.heading)
         self._accel, self._steer = self.ego.step(accel, path if path is not None else self.route)
 
+    def _ego_sweep_reach(self) -> float:
+        """The pre-filters' reach of the check between samples: what the ego's footprint moved in the last
+        step (its centre's move and its turn times the half-diagonal, as :func:`safety.swept_crash`
+        measures it), the sweep's resolution and ``config.CHECK_PREFILTER_MARGIN``; -inf before the first
+        step (nothing to sweep)."""
+        if self.step_count == 0:
+            return -math.inf
+        e, (px, py, ph) = self.ego, self._prev_pose
+        ego_move = math.hypot(e.x - px, e.y - py) + abs(safety.wrap_angle(e.heading - ph)) * safety.EGO_HALF_DIAGONAL
+        return ego_move + config.SWEEP_RESOLUTION + config.CHECK_PREFILTER_MARGIN
+
     def _ego_front(self) -> tuple[float, float, float]:
         e = self.ego
         return front_bumper(e.x, e.y, e.heading, config.EGO_LENGTH)

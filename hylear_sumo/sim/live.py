@@ -60,7 +60,6 @@ _POS, _ANGLE, _SPEED, _LENGTH, _WIDTH = _tc.VAR_POSITION, _tc.VAR_ANGLE, _tc.VAR
 _VEHICLE_VARS = [_POS, _ANGLE, _SPEED, _LENGTH, _WIDTH]
 _PERSON_VARS = [_POS, _ANGLE, _SPEED]
 _clock = time.perf_counter
-_EGO_HALF_DIAGONAL = math.hypot(config.EGO_LENGTH / 2.0, config.EGO_WIDTH / 2.0)
 #: The vehicle class whose lanes the ego's route follows (the ego model is a car).
 EGO_VCLASS = "passenger"
 
@@ -483,12 +482,7 @@ class LiveSession(SessionBase):
         e = self.ego
         ex, ey = e.x, e.y
         margin = config.CHECK_PREFILTER_MARGIN
-        if self.step_count > 0:  # what the ego's footprint moved in the step (safety.swept_crash)
-            px, py, ph = self._prev_pose
-            turn = abs((e.heading - ph + math.pi) % (2 * math.pi) - math.pi)
-            sweep_reach = hypot(ex - px, ey - py) + turn * _EGO_HALF_DIAGONAL + config.SWEEP_RESOLUTION + margin
-        else:
-            sweep_reach = -math.inf
+        sweep_reach = self._ego_sweep_reach()
         ped_reach = hypot(disc / 2.0, disc / 2.0)
         sweep = False
         for oid, v in results.items():
@@ -511,7 +505,7 @@ class LiveSession(SessionBase):
                 width.append(wd)
                 x, y = x - 0.5 * ln * c, y - 0.5 * ln * s
                 r = hypot(ln / 2.0, wd / 2.0)
-            gap = hypot(x - ex, y - ey) - _EGO_HALF_DIAGONAL - r
+            gap = hypot(x - ex, y - ey) - safety.EGO_HALF_DIAGONAL - r
             reach.append(ln is not None and gap <= margin)  # a vehicle whose footprint can touch the ego's
             sweep = sweep or gap <= sweep_reach + abs(speed) * config.STEP_LENGTH
             ids.append(oid)

@@ -358,12 +358,7 @@ class Session(SessionBase):
         and gaps), both with ``config.CHECK_PREFILTER_MARGIN`` for the rounding between the two."""
         e = self.ego
         ex, ey, margin, half = e.x, e.y, config.CHECK_PREFILTER_MARGIN, safety.EGO_HALF_DIAGONAL
-        if self.step_count > 0:
-            px, py, ph = self._prev_pose
-            ego_move = math.hypot(ex - px, ey - py) + abs(safety.wrap_angle(e.heading - ph)) * half
-            sweep_reach = ego_move + config.SWEEP_RESOLUTION + margin
-        else:  # no step yet: nothing to sweep
-            sweep_reach = -math.inf
+        sweep_reach = self._ego_sweep_reach()
         touch, sweep = [], False
         rows = zip(
             self._xy.tolist(),
