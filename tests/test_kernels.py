@@ -10,7 +10,7 @@ from hylear_sumo.geometry import Polyline
 from hylear_sumo.pomdp.model import ModelParams, Rows, SpeedModel
 
 
-def _model(seed: int, peds: int, vehicles: int, governed: bool) -> SpeedModel:
+def _model(seed: int, peds: int, vehicles: int, governed: bool, params: ModelParams | None = None) -> SpeedModel:
     rng = np.random.default_rng(seed)
     xs = np.linspace(0.0, 200.0, 41)
     path = Polyline(np.column_stack([xs, 3.0 * np.sin(xs / 30.0)]))
@@ -28,7 +28,7 @@ def _model(seed: int, peds: int, vehicles: int, governed: bool) -> SpeedModel:
     )
     k = 40
     model = SpeedModel(
-        ModelParams(),
+        params or ModelParams(),
         path,
         s0,
         d_goal=float(rng.uniform(10.0, 90.0)),
@@ -354,6 +354,134 @@ def test_compiled_learned_rollout_matches_generic_rollout(seed, one_torch_thread
             assert a.shape == b.shape and clip_a == clip_b
             assert rows_a <= rows_b  # the generic rollout asks the head again about the rows it just had
             np.testing.assert_array_equal(a.view(np.uint64), b.view(np.uint64))
+
+
+@pytest.mark.parametrize("hidden", [16, 32, 64, 128])
+def test_vector_head_is_the_scalar_head(hidden):
+    """The compiled head's vector blocks (``kernels._fma_block``, ``_out4_block``: eight or four outputs
+    at a time) against its scalar loops (``head_forward_scalar``): the same bits on every batch size,
+    with both sum orders (FMAs from 4 rows, the plain loop below), features in any memory layout, and
+    NaN, infinities and signed zeros among them."""
+    from hylear_sumo.pomdp.kernels import head_forward, head_forward_scalar
+
+    head = _mlp_head(hidden, hidden)
+    *weights, min_rows = head.kernel_head()
+    rng = np.random.default_rng(900 + hidden)
+    for n in [*range(1, 20), 31, 64, 127, 300, config.HEAD_COMPILED_MAX_ROWS]:
+        x = _features(rng, n)
+        if n > 5:
+            x[rng.integers(0, n, 3), rng.integers(0, x.shape[1], 3)] = (np.nan, np.inf, -0.0)
+        for fused_from in (min_rows, 1, 10**6):
+            want = head_forward_scalar(x, *weights, fused_from)
+            for layout in (x, np.asfortranarray(x)):
+                got = head_forward(layout, *weights, fused_from)
+                assert got.shape == want.shape == (n, 4)
+                np.testing.assert_array_equal(got.view(np.uint32), want.view(np.uint32))
+
+
+def _learned(seed: int, steps, leaf: str, profiles: bool, margin: float):
+    from hylear_sumo.pomdp.learned import learned_bounds
+
+    head = _mlp_head(seed)
+    return (head, *learned_bounds(head, steps, profiles, margin, leaf))
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_compiled_learned_bounds_are_the_python_bounds(seed, one_torch_thread):
+    """HyLEAP's bounds of a node batch in one kernel (``kernels.learned_bounds``) against the search's
+    Python calls (``Despot._bounds`` with ``LearnedLowerBound`` on ``LearnedUpperBound``): the same
+    columns and values to the bit and the same counters, both leaves, with and without the profile
+    column, rollouts capped, uncapped and of no step, depths up to the horizon."""
+    from hylear_sumo.pomdp import kernels
+    from hylear_sumo.pomdp.despot import Despot, DespotParams
+
+    rng = np.random.default_rng(1100 + seed)
+    model = _model(seed, peds=seed % 4, vehicles=(0, 1, 2, 5)[seed % 4], governed=seed % 2 == 0)
+    leaf, profiles, margin = ("profiles", "value")[seed % 2], seed % 4 < 2, (0.0, 0.4, -0.3)[seed % 3]
+    for steps in (3, 0, None, 6):
+        for depth in (0, 5, 17, 19, 20):
+            rows = _rows(model, rng, int(rng.integers(1, 121)))
+            head, lower, upper = _learned(seed, steps, leaf, profiles, margin)
+            want_lo, want_up = Despot(DespotParams(scenarios=model.n_scenarios), lower, upper)._bounds(
+                model, rows, depth
+            )
+            head2, lower2, upper2 = _learned(seed, steps, leaf, profiles, margin)
+            args = lower2.kernel_args(model, upper2, model.n_scenarios)
+            counts = np.zeros(kernels.N_COUNTS, dtype=np.int64)
+            lo, up = kernels.learned_bounds(
+                model.kernel_model, args, rows.idx, rows.s, rows.v, rows.prev, depth, model.p.depth, counts
+            )
+            lower2.add_kernel_counts(upper2, counts)
+            assert lo.shape == want_lo.shape and up.shape == want_up.shape
+            np.testing.assert_array_equal(lo.view(np.uint64), want_lo.view(np.uint64))
+            np.testing.assert_array_equal(up.view(np.uint64), want_up.view(np.uint64))
+            assert (upper2.rows, upper2.clipped, head2.rows) == (upper.rows, upper.clipped, head.rows)
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_compiled_learned_search_matches_python_bounds(seed, one_torch_thread):
+    """HyLEAP's whole search with its bounds compiled into the trial loop (``search_kernel.advance_learned``,
+    one kernel call per search) against the same search asking the bounds from Python for each node
+    (``Despot(fused_bounds=False)``) and on the Python tree: the same trials, nodes, root and action
+    values to the bit and the same counters; a model of 8 steps for half the seeds, so that nodes reach
+    the horizon and rollouts end at it."""
+    from hylear_sumo.pomdp.despot import Despot, DespotParams
+    from hylear_sumo.pomdp.model import rows_for
+
+    short = seed % 2 == 1
+    params = ModelParams(depth=8) if short else None
+    model = _model(seed, peds=1 + seed % 3, vehicles=seed % 3, governed=seed % 4 < 2, params=params)
+    w = np.random.default_rng(seed).uniform(0.5, 1.5, model.n_scenarios)
+    rows = rows_for(model.n_scenarios, model.s0, (0.0, 4.0, 9.0, 13.0)[seed % 4], seed % 3)
+    depth = 8 if short else (20, 12)[seed % 4 // 2]
+    params = DespotParams(scenarios=model.n_scenarios, depth=depth, max_trials=(5, 30, 12)[seed % 3])
+    leaf, profiles, margin = ("profiles", "value")[seed // 2 % 2], seed % 3 > 0, (0.0, 0.4, -0.3)[seed % 3]
+    steps = (3, 6, None, 0)[seed % 4]
+    got = []
+    for kw in ({}, {"fused_bounds": False}, {"compiled_tree": False}):
+        head, lower, upper = _learned(seed, steps, leaf, profiles, margin)
+        despot = Despot(params, lower=lower, upper=upper, **kw)
+        assert (despot._learned_args(model) is not None) == (not kw)
+        r = despot.search(model, rows, w)
+        got.append((r, (upper.rows, upper.clipped, head.rows)))
+    (fast, counts), *others = got
+    assert fast.nodes > 10 and counts[0] > 0
+    for slow, slow_counts in others:
+        assert (fast.action, fast.trials, fast.nodes) == (slow.action, slow.trials, slow.nodes)
+        for a, b in ((fast.action_lower, slow.action_lower), (fast.action_upper, slow.action_upper)):
+            assert [type(x) for x in a] == [type(x) for x in b]
+            np.testing.assert_array_equal(np.array(a).view(np.uint64), np.array(b).view(np.uint64))
+        assert (fast.root_lower, fast.root_upper) == (slow.root_lower, slow.root_upper)
+        assert counts == slow_counts
+
+
+def test_learned_bounds_left_to_python_where_not_compiled(one_torch_thread):
+    """The compiled search takes HyLEAP's bounds only as they are: a wrapped bound (``perf hyleap``'s
+    stopwatch), a head without a compiled form, the generic rollout, or more scenarios than the compiled
+    head's batch limit allows keep the per-node Python calls."""
+    from hylear_sumo.pomdp.despot import Despot, DespotParams
+
+    model = _model(0, peds=1, vehicles=1, governed=False)
+    k = model.n_scenarios
+    head, lower, upper = _learned(0, 3, "profiles", True, 0.0)
+    assert lower.kernel_args(model, upper, k) is not None
+    assert lower.kernel_args(model, upper, config.HEAD_COMPILED_MAX_ROWS // 3 + 1) is None
+    lower.fused = False
+    assert lower.kernel_args(model, upper, k) is None
+    lower.fused = True
+    head.compiled = False
+    assert lower.kernel_args(model, upper, k) is None
+
+    class Wrapped:
+        def __init__(self, bound):
+            self.bound = bound
+
+        def value(self, model, rows, depth):
+            return self.bound.value(model, rows, depth)
+
+    head.compiled = True
+    assert Despot(DespotParams(scenarios=k), Wrapped(lower), upper)._learned_args(model) is None
+    assert Despot(DespotParams(scenarios=k), lower, Wrapped(upper))._learned_args(model) is None
 
 
 def test_unique_sv_is_unique_pairs():

@@ -221,12 +221,16 @@ class Despot:
         upper: UpperBound | None = None,
         compiled: bool = True,
         compiled_tree: bool = True,
+        fused_bounds: bool = True,
     ) -> None:
         """``compiled`` False: the numpy expansion (:meth:`_expand_reference`) on the Python tree, to
         check the compiled one; ``compiled_tree`` False: the compiled expansion on the Python tree
-        (:class:`Node`), to check the compiled tree and trial loop (``search_kernel``)."""
+        (:class:`Node`), to check the compiled tree and trial loop (``search_kernel``);
+        ``fused_bounds`` False: pluggable bounds that have a compiled form (HyLEAP's learned ones,
+        ``kernel_args``) are asked from Python for each node all the same, to check the compiled form."""
         self.params = params or DespotParams()
         self.compiled_tree = compiled and compiled_tree
+        self.fused_bounds = self.compiled_tree and fused_bounds
         if not compiled:
             self._expand = self._expand_reference
         self.lower_bound = lower or OpenLoopLowerBound()
@@ -331,8 +335,21 @@ class Despot:
         p = self.params
         t0 = deadline_clock()
         K = p.scenarios
-        lo, up = self._bounds(model, rows, 0)
+        learned = self._learned_args(model)
+        if learned is not None:  # HyLEAP's bounds compiled: the root's here, the nodes' in the trial loop
+            counts = np.zeros(kernels.N_COUNTS, dtype=np.int64)
+            prev = np.asarray(rows.prev, dtype=np.intp)
+            lo, up = kernels.learned_bounds(
+                model.kernel_model, learned, rows.idx, rows.s, rows.v, prev, 0, int(model.p.depth), counts
+            )
+        else:
+            lo, up = self._bounds(model, rows, 0)
         l0, u0, weight = float((w @ lo).max() / K), float((w * up).sum() / K), float(w.sum() / K)
+        if learned is not None:
+            try:
+                return self._search_compiled(model, rows, w, (l0, u0, weight), t0, deadline_clock, learned, counts)
+            finally:
+                self.lower_bound.add_kernel_counts(self.upper_bound, counts)
         if self.compiled_tree:
             return self._search_compiled(model, rows, w, (l0, u0, weight), t0, deadline_clock)
         root = Node(0, rows, w, l0, u0, weight)
@@ -373,10 +390,21 @@ class Despot:
         best = int(np.argmax(al))
         return SearchResult(best, trials, nodes, (deadline_clock() - t0) * 1e3, root.lower, root.upper, al, au)
 
-    def _search_compiled(self, model: SpeedModel, rows: Rows, w: np.ndarray, root, t0, deadline_clock) -> SearchResult:
+    def _learned_args(self, model: SpeedModel):
+        """The lower bound's compiled form for this search (``kernels.LearnedArgs``: HyLEAP's learned
+        bounds, ``LearnedLowerBound.kernel_args``), or None where the bounds are asked from Python."""
+        if not self.fused_bounds:
+            return None
+        args = getattr(self.lower_bound, "kernel_args", None)
+        return None if args is None else args(model, self.upper_bound, self.params.scenarios)
+
+    def _search_compiled(
+        self, model: SpeedModel, rows: Rows, w: np.ndarray, root, t0, deadline_clock, learned=None, counts=None
+    ) -> SearchResult:
         """:meth:`search` from the root's values on, on the compiled tree (``search_kernel``): the same
         trials, nodes and values as the Python tree. The default bounds run compiled too (one kernel
-        call per search); other bounds (HyLEAP's) are asked here for each node the trials expand."""
+        call per search), and so do HyLEAP's (``learned``, their counters into ``counts``); other
+        bounds are asked here for each node the trials expand."""
         sk = search_kernel
         p = self.params
         K = p.scenarios
@@ -395,7 +423,29 @@ class Despot:
         budget = p.budget_ms / 1e3
         m = model.kernel_model
         nodes = 1
-        while True:
+        while learned is not None:
+            status, _, made, tree = sk.advance_learned(
+                m,
+                learned,
+                tree,
+                st,
+                stf,
+                path,
+                disc,
+                float(K),
+                float(p.lam),
+                float(p.xi),
+                int(depth_limit),
+                int(model.p.depth),
+                -1 if anytime else int(p.max_trials),
+                float(model.p.obs_resolution),
+                anytime,
+                counts,
+            )
+            nodes += made
+            if status != sk.TRIAL or deadline_clock() - t0 >= budget:
+                break
+        while learned is None:
             status, node, made, tree = sk.advance(
                 m,
                 tree,

@@ -16,6 +16,7 @@ from typing import NamedTuple
 import numpy as np
 from llvmlite import ir
 from numba import njit, types
+from numba.core import cgutils
 from numba.extending import intrinsic
 
 _JIT = {"cache": True, "nogil": True}
@@ -673,6 +674,176 @@ def _plain_out4(x, w, b, out):
         i += 2
 
 
+#: the vector head's blocks: rows x columns of a hidden layer's FMA block (two vectors of eight), and rows
+#: of the 4-column output layer's block
+_FMA_ROWS, _LANES, _OUT_ROWS = 4, 8, 8
+
+
+def _c_array_f32(t, ndim: int) -> bool:
+    return isinstance(t, types.Array) and t.dtype == types.float32 and t.ndim == ndim and t.layout == "C"
+
+
+def _vec_load(builder, vec, ptr, offset):
+    """An unaligned vector load of ``vec`` float32 from ``ptr[offset]``."""
+    return builder.load(builder.bitcast(builder.gep(ptr, [offset]), vec.as_pointer()), align=4)
+
+
+def _vec_store(builder, value, ptr, offset):
+    builder.store(value, builder.bitcast(builder.gep(ptr, [offset]), value.type.as_pointer()), align=4)
+
+
+def _broadcast(builder, vec, scalar):
+    undef = ir.Constant(vec, ir.Undefined)
+    one = builder.insert_element(undef, scalar, ir.Constant(ir.IntType(32), 0))
+    return builder.shuffle_vector(one, undef, ir.Constant(ir.VectorType(ir.IntType(32), vec.count), [0] * vec.count))
+
+
+def _k_loop(builder, n_k, inits, body):
+    """A loop over k = 0 .. n_k - 1 (n_k >= 1) carrying the values ``inits`` (phi nodes): ``body(k, values)``
+    returns the next values; returns the values after the last k."""
+    i64 = ir.IntType(64)
+    pre = builder.block
+    loop = builder.append_basic_block("head.k")
+    after = builder.append_basic_block("head.k.end")
+    builder.branch(loop)
+    builder.position_at_end(loop)
+    k = builder.phi(i64)
+    acc = [builder.phi(v.type) for v in inits]
+    k.add_incoming(ir.Constant(i64, 0), pre)
+    for a, v in zip(acc, inits):
+        a.add_incoming(v, pre)
+    new = body(k, acc)
+    k1 = builder.add(k, ir.Constant(i64, 1))
+    end = builder.block
+    k.add_incoming(k1, end)
+    for a, v in zip(acc, new):
+        a.add_incoming(v, end)
+    builder.cbranch(builder.icmp_signed("<", k1, n_k), loop, after)
+    builder.position_at_end(after)
+    return new
+
+
+@intrinsic
+def _fma_block(typingctx, x, w, b, out, i, j):
+    """out[i:i+4, j:j+16] = max(Σ_k x[i+r, k] w[k, j:j+16] + b[j:j+16], 0): per output one FMA chain over
+    k in order from 0.0, then + b, then the ReLU (``y < 0`` -> 0), as ``_fused_layer`` does each output
+    (the same IEEE operations on eight outputs at a time: ``llvm.fma.v8f32`` is the FMA per lane). All
+    four float32 arrays C-contiguous; rows i..i+3 and columns j..j+15 must exist."""
+    if not (_c_array_f32(x, 2) and _c_array_f32(w, 2) and _c_array_f32(b, 1) and _c_array_f32(out, 2)):
+        return None
+    sig = types.void(x, w, b, out, types.intp, types.intp)
+
+    def codegen(context, builder, signature, args):
+        xa, wa, ba, oa = (context.make_array(t)(context, builder, a) for t, a in zip(signature.args[:4], args[:4]))
+        i0, j0 = args[4], args[5]
+        i64 = ir.IntType(64)
+        vec = ir.VectorType(ir.FloatType(), _LANES)
+        fma = cgutils.get_or_insert_function(builder.module, ir.FunctionType(vec, [vec] * 3), "llvm.fma.v8f32")
+        n_k = builder.extract_value(xa.shape, 1)
+        n_j = builder.extract_value(wa.shape, 1)
+        n_o = builder.extract_value(oa.shape, 1)
+        lane = ir.Constant(i64, _LANES)
+        x_rows = [builder.mul(builder.add(i0, ir.Constant(i64, r)), n_k) for r in range(_FMA_ROWS)]
+        zero = ir.Constant(vec, [0.0] * _LANES)
+
+        def body(k, acc):
+            w_at = builder.add(builder.mul(k, n_j), j0)
+            w0 = _vec_load(builder, vec, wa.data, w_at)
+            w1 = _vec_load(builder, vec, wa.data, builder.add(w_at, lane))
+            new = []
+            for r in range(_FMA_ROWS):
+                xr = _broadcast(builder, vec, builder.load(builder.gep(xa.data, [builder.add(x_rows[r], k)]), align=4))
+                new += [builder.call(fma, [xr, w0, acc[2 * r]]), builder.call(fma, [xr, w1, acc[2 * r + 1]])]
+            return new
+
+        acc = _k_loop(builder, n_k, [zero] * (2 * _FMA_ROWS), body)
+        bias = (_vec_load(builder, vec, ba.data, j0), _vec_load(builder, vec, ba.data, builder.add(j0, lane)))
+        for r in range(_FMA_ROWS):
+            row = builder.add(builder.mul(builder.add(i0, ir.Constant(i64, r)), n_o), j0)
+            for h in range(2):
+                y = builder.fadd(acc[2 * r + h], bias[h])
+                y = builder.select(builder.fcmp_ordered("<", y, zero), zero, y)
+                _vec_store(builder, y, oa.data, builder.add(row, ir.Constant(i64, h * _LANES)))
+        return context.get_dummy_value()
+
+    return sig, codegen
+
+
+@intrinsic
+def _out4_block(typingctx, h, w, b, out, i):
+    """out[i:i+8, 0:4] = b + Σ_k h[i+r, k] w[k, 0:4]: per output from the bias, each product rounded and
+    added in k order (no FMA), as ``_plain_out4`` sums each output (four outputs of a row per vector).
+    All float32 arrays C-contiguous, ``w`` and ``out`` of 4 columns; rows i..i+7 must exist."""
+    if not (_c_array_f32(h, 2) and _c_array_f32(w, 2) and _c_array_f32(b, 1) and _c_array_f32(out, 2)):
+        return None
+    sig = types.void(h, w, b, out, types.intp)
+
+    def codegen(context, builder, signature, args):
+        ha, wa, ba, oa = (context.make_array(t)(context, builder, a) for t, a in zip(signature.args[:4], args[:4]))
+        i0 = args[4]
+        i64 = ir.IntType(64)
+        vec = ir.VectorType(ir.FloatType(), 4)
+        n_k = builder.extract_value(ha.shape, 1)
+        h_rows = [builder.mul(builder.add(i0, ir.Constant(i64, r)), n_k) for r in range(_OUT_ROWS)]
+        bias = _vec_load(builder, vec, ba.data, ir.Constant(i64, 0))
+
+        def body(k, acc):
+            wk = _vec_load(builder, vec, wa.data, builder.mul(k, ir.Constant(i64, 4)))
+            new = []
+            for r in range(_OUT_ROWS):
+                hr = _broadcast(builder, vec, builder.load(builder.gep(ha.data, [builder.add(h_rows[r], k)]), align=4))
+                new.append(builder.fadd(acc[r], builder.fmul(hr, wk)))
+            return new
+
+        acc = _k_loop(builder, n_k, [bias] * _OUT_ROWS, body)
+        for r in range(_OUT_ROWS):
+            _vec_store(builder, acc[r], oa.data, builder.mul(builder.add(i0, ir.Constant(i64, r)), ir.Constant(i64, 4)))
+        return context.get_dummy_value()
+
+    return sig, codegen
+
+
+@njit(**_INLINE)
+def _vector_head(x, w1, w2, w3):
+    """Whether ``_head_vector`` runs this head: hidden widths in whole FMA blocks, a 4-column output."""
+    block = 2 * _LANES
+    return (
+        x.shape[1] > 0
+        and w1.shape[1] % block == 0
+        and w2.shape[1] % block == 0
+        and w2.shape[0] == w1.shape[1]
+        and w3.shape[0] == w2.shape[1]
+        and w3.shape[1] == 4
+    )
+
+
+@njit(**_JIT)
+def _head_vector(x, w1, b1, w2, b2, w3, b3, fused):
+    """``head_forward`` by the vector blocks: the rows padded with zeros to whole blocks (each row's
+    outputs depend on its own features only, so the padding changes no bit of the others)."""
+    n = x.shape[0]
+    n_pad = (n + _OUT_ROWS - 1) // _OUT_ROWS * _OUT_ROWS
+    h2 = np.zeros((n_pad, w2.shape[1]), dtype=np.float32)
+    if fused:
+        xp = np.zeros((n_pad, x.shape[1]), dtype=np.float32)
+        xp[:n] = x
+        h1 = np.empty((n_pad, w1.shape[1]), dtype=np.float32)
+        for i in range(0, n_pad, _FMA_ROWS):
+            for j in range(0, w1.shape[1], 2 * _LANES):
+                _fma_block(xp, w1, b1, h1, i, j)
+        for i in range(0, n_pad, _FMA_ROWS):
+            for j in range(0, w2.shape[1], 2 * _LANES):
+                _fma_block(h1, w2, b2, h2, i, j)
+    else:
+        h1 = np.empty((n, w1.shape[1]), dtype=np.float32)
+        _plain_layer(x, w1, b1, h1, True)
+        _plain_layer(h1, w2, b2, h2[:n], True)
+    out = np.empty((n_pad, 4), dtype=np.float32)
+    for i in range(0, n_pad, _OUT_ROWS):
+        _out4_block(h2, w3, b3, out, i)
+    return out[:n]
+
+
 @njit(**_JIT)
 def head_forward(x, w1, b1, w2, b2, w3, b3, min_fused_rows):
     """HyLEAP's node head on feature rows ``x`` (n, K) float32: relu(x w1 + b1) -> relu(· w2 + b2) ->
@@ -681,8 +852,20 @@ def head_forward(x, w1, b1, w2, b2, w3, b3, min_fused_rows):
     The bits of torch's ``addmm`` on the process's one thread (MKL on this build): for a batch of at
     least ``min_fused_rows`` rows a hidden layer sums by FMAs in k order from 0 and adds the bias last;
     a smaller batch, and the output layer (4 columns) at any batch, start from the bias and add each
-    rounded product in k order. ``NodeHeadMLP.evaluate_reference`` is the torch head;
-    tests/test_kernels.py compares the two bit for bit."""
+    rounded product in k order. Hidden widths in multiples of 16 and a 4-column output run in vector
+    blocks (``_fma_block``, ``_out4_block``: the same operations per output, eight or four outputs at a
+    time), other shapes in the scalar loops (``head_forward_scalar``). ``NodeHeadMLP.evaluate_reference``
+    is the torch head; tests/test_kernels.py compares them bit for bit."""
+    n = x.shape[0]
+    fused = n >= min_fused_rows
+    if n > 0 and _vector_head(x, w1, w2, w3):
+        return _head_vector(np.ascontiguousarray(x), w1, b1, w2, b2, w3, b3, fused)
+    return head_forward_scalar(x, w1, b1, w2, b2, w3, b3, min_fused_rows)
+
+
+@njit(**_JIT)
+def head_forward_scalar(x, w1, b1, w2, b2, w3, b3, min_fused_rows):
+    """``head_forward`` in scalar loops (any widths; the vector blocks' reference in tests/test_kernels.py)."""
     n = x.shape[0]
     fused = n >= min_fused_rows
     h1 = np.empty((n, w1.shape[1]), dtype=np.float32)
@@ -728,3 +911,163 @@ def learned_rollout(
         idx, s, v, prev, alive = rollout_step(m, idx, s, v, prev, logits, depth + j, alive, total, disc)
         disc *= gamma
     return total, alive, idx, s, v, prev, disc, evaluated
+
+
+# --- HyLEAP's learned bounds in one call (learned.py LearnedUpperBound, LearnedLowerBound) ---------------
+class LearnedArgs(NamedTuple):
+    """A search's learned bounds for the kernels (``LearnedLowerBound.kernel_args``, built once per
+    search): the node features' tables and scales, the compiled head's weights, and the bounds' settings."""
+
+    pvx: np.ndarray  # (K, P) the pedestrians' intended velocity
+    pvy: np.ndarray
+    vvx: np.ndarray  # (m,) the vehicles' velocity
+    vvy: np.ndarray
+    n_peds: int  # pedestrian and vehicle slots filled
+    n_veh: int
+    scale: np.ndarray
+    low: np.ndarray
+    high: np.ndarray
+    v_scale: float
+    d_scale: float
+    w1: np.ndarray  # the head (``NodeHeadMLP.kernel_head``)
+    b1: np.ndarray
+    w2: np.ndarray
+    b2: np.ndarray
+    w3: np.ndarray
+    b3: np.ndarray
+    min_fused_rows: int
+    margin: float  # LearnedUpperBound.margin
+    rollout_steps: int  # the rollout's cap (-1: none)
+    leaf_value: bool  # the rollout ends with the learned value (else the open-loop profiles)
+    profiles: bool  # the open-loop profiles are a column of the lower bound
+    column_steps: np.ndarray  # the profiles' braking steps (the column's, the leaf's)
+    leaf_steps: np.ndarray
+    gamma: float
+
+
+#: ``learned_bounds``' counters: rows of the upper bound, of them cut to the optimistic value, rows the head ran on
+C_UPPER_ROWS, C_CLIPPED, C_HEAD_ROWS = 0, 1, 2
+N_COUNTS = 3
+
+
+@njit(**_INLINE)
+def _np_minimum(a, b):
+    """``np.minimum`` of two floats (NaN first; a tie gives ``b``, as numpy does)."""
+    if np.isnan(a):
+        return a
+    return a if a < b else b
+
+
+@njit(**_INLINE)
+def _np_maximum(a, b):
+    """``np.maximum`` of two floats (NaN first; a tie gives ``b``, as numpy does)."""
+    if np.isnan(a):
+        return a
+    return a if a > b else b
+
+
+@njit(**_JIT)
+def learned_upper(m, la, idx, s, v, prev, depth, counts):
+    """``LearnedUpperBound.value`` on the rows: (the bound (n,), the head's output (n, 4)); the rows and the
+    cut ones counted in ``counts``."""
+    feats = node_features(
+        m, la.pvx, la.pvy, la.vvx, la.vvy, idx, s, v, prev, depth, la.n_peds, la.n_veh, la.scale, la.low, la.high,
+        la.v_scale, la.d_scale,
+    )  # fmt: skip
+    out = head_forward(feats, la.w1, la.b1, la.w2, la.b2, la.w3, la.b3, la.min_fused_rows)
+    counts[C_HEAD_ROWS] += len(s)
+    return _upper_of(m, la, s, v, out, counts), out
+
+
+@njit(**_JIT)
+def _upper_of(m, la, s, v, out, counts):
+    """``LearnedUpperBound.value`` from the head's output ``out`` on the rows (``NodeEvaluator``'s answer)."""
+    n = len(s)
+    opt = optimistic_values(m, s, v)
+    up = np.empty(n)
+    clipped = 0
+    for r in range(n):
+        learned = float(out[r, 0]) + la.margin
+        if learned > opt[r]:
+            clipped += 1
+        up[r] = _np_minimum(learned, opt[r])
+    counts[C_UPPER_ROWS] += n
+    counts[C_CLIPPED] += clipped
+    return up
+
+
+@njit(**_JIT)
+def profiles(m, idx, s, v, depth, model_depth, brake_steps):
+    """``SpeedModel.profile_values`` (the optimistic value in every column at the horizon)."""
+    steps = model_depth - depth
+    if steps <= 0:
+        out = np.empty((len(s), len(brake_steps) + 1))
+        for r in range(len(s)):
+            o = _optimistic(m, s[r], v[r])
+            for c in range(out.shape[1]):
+                out[r, c] = o
+        return out
+    us, uv, inv = unique_sv(s, v)
+    return profile_values(m, us, uv, inv, idx, depth, brake_steps, steps)
+
+
+@njit(**_JIT)
+def learned_bounds(m, la, idx, s, v, prev, depth, model_depth, counts):
+    """``Despot._bounds`` with HyLEAP's bounds (``LearnedLowerBound`` on ``LearnedUpperBound``, one head):
+    the per-row lower bounds (n, columns) and upper bounds (n,), the same values, columns and counts as
+    the Python calls (tests/test_kernels.py). The head runs compiled: every batch must be within
+    ``config.HEAD_COMPILED_MAX_ROWS`` (the caller checks: a search's batches have at most 3 K rows)."""
+    up, out = learned_upper(m, la, idx, s, v, prev, depth, counts)
+    n = len(s)
+    if depth >= model_depth:
+        return up.reshape((n, 1)).copy(), up
+    steps = model_depth - depth
+    if 0 <= la.rollout_steps < steps:
+        steps = la.rollout_steps
+    total = np.zeros(n)
+    alive = np.arange(n)
+    ci, cs, cv, cp = idx, s, v, prev
+    disc = 1.0
+    if steps > 0:
+        total, alive, ci, cs, cv, cp, disc, evaluated = learned_rollout(
+            m, la.pvx, la.pvy, la.vvx, la.vvy, idx, s, v, prev, out[:, 1:], depth, steps, la.gamma,
+            la.n_peds, la.n_veh, la.scale, la.low, la.high, la.v_scale, la.d_scale,
+            la.w1, la.b1, la.w2, la.b2, la.w3, la.b3, la.min_fused_rows,
+        )  # fmt: skip
+        counts[C_HEAD_ROWS] += evaluated
+    end = depth + steps
+    if len(alive) == 0:
+        rollout = total.reshape((n, 1)).copy()
+    elif la.leaf_value:
+        if steps == 0:  # the same rows at the same depth: the evaluator's last answer, no head call
+            tail = _upper_of(m, la, cs, cv, out, counts)
+        else:
+            tail, _ = learned_upper(m, la, ci, cs, cv, cp, end, counts)
+        for q in range(len(alive)):
+            total[alive[q]] += disc * tail[q]
+        rollout = total.reshape((n, 1)).copy()
+    else:
+        tail = profiles(m, ci, cs, cv, end, model_depth, la.leaf_steps)
+        rollout = np.empty((n, tail.shape[1]))
+        for r in range(n):
+            for c in range(tail.shape[1]):
+                rollout[r, c] = total[r]
+        for q in range(len(alive)):
+            for c in range(tail.shape[1]):
+                rollout[alive[q], c] += disc * tail[q, c]
+    if la.profiles:
+        col = profiles(m, idx, s, v, depth, model_depth, la.column_steps)
+        lo = np.empty((n, col.shape[1] + rollout.shape[1]))
+        lo[:, : col.shape[1]] = col
+        lo[:, col.shape[1] :] = rollout
+    else:
+        lo = rollout
+    for r in range(n):
+        best = lo[r, 0]
+        for c in range(1, lo.shape[1]):
+            if np.isnan(best):
+                break
+            x = lo[r, c]
+            best = best if best > x else x  # lo.max(axis=1): NaN first, a tie gives the later column
+        up[r] = _np_maximum(up[r], best)
+    return lo, up

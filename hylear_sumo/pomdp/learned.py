@@ -287,6 +287,49 @@ class LearnedLowerBound:
             total[alive] += disc * tail
         return total
 
+    def kernel_args(self, model: SpeedModel, upper, scenarios: int):
+        """These bounds (this lower bound on ``upper``) for the compiled search of ``model``
+        (``kernels.LearnedArgs``, ``search_kernel.advance_learned``), or None where the search must ask
+        them from Python: another class or head, a head without a compiled form, or a search whose
+        batches (at most 3 ``scenarios`` rows) could exceed ``config.HEAD_COMPILED_MAX_ROWS``."""
+        ro = self.rollout
+        evaluator = getattr(upper, "evaluator", None)
+        if not (
+            self.fused
+            and type(self) is LearnedLowerBound
+            and type(upper) is LearnedUpperBound
+            and type(evaluator) is NodeEvaluator
+            and type(ro.policy) is LearnedPolicy
+            and ro.policy.evaluator is evaluator
+            and (self.profiles is None or type(self.profiles) is OpenLoopLowerBound)
+            and (ro.leaf is upper or type(ro.leaf) is OpenLoopLowerBound)
+            and 3 * scenarios <= config.HEAD_COMPILED_MAX_ROWS
+        ):
+            return None
+        weights = getattr(evaluator.head, "kernel_head", lambda: None)()
+        if weights is None:
+            return None
+        default = OpenLoopLowerBound().brake_steps
+        return kernels.LearnedArgs(
+            *(np.ascontiguousarray(t) for t in _feature_tables(model)),  # one array type: one compiled search
+            *_feature_args(model),
+            *weights,
+            margin=float(upper.margin),
+            rollout_steps=-1 if ro.max_steps is None else int(ro.max_steps),
+            leaf_value=ro.leaf is upper,
+            profiles=self.profiles is not None,
+            column_steps=np.asarray(default if self.profiles is None else self.profiles.brake_steps, dtype=np.intp),
+            leaf_steps=np.asarray(default if ro.leaf is upper else ro.leaf.brake_steps, dtype=np.intp),
+            gamma=float(model.gamma),
+        )
+
+    def add_kernel_counts(self, upper, counts: np.ndarray) -> None:
+        """A compiled search's counters (``kernels.C_*``) into the upper bound's and the head's, as the
+        Python calls count them."""
+        upper.rows += int(counts[kernels.C_UPPER_ROWS])
+        upper.clipped += int(counts[kernels.C_CLIPPED])
+        upper.evaluator.head.rows += int(counts[kernels.C_HEAD_ROWS])
+
     def value(self, model: SpeedModel, rows: Rows, depth: int) -> np.ndarray:
         learned = self._rollout(model, rows, depth) if self.fused else self.rollout.value(model, rows, depth)
         learned = learned[:, None] if learned.ndim == 1 else learned

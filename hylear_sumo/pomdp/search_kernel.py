@@ -12,7 +12,8 @@ sum below runs in that order: the values are the Python tree's to the bit.
 backups) until the search ends, until a node must be expanded by bounds that are not compiled (the
 learned ones: the caller expands it, :func:`insert_children`, and calls again), or, in the anytime
 mode, after each trial (the caller checks its clock). With the default bounds (the open-loop profiles
-and the optimistic value) the expansion runs here too: one call per search.
+and the optimistic value) the expansion runs here too: one call per search. :func:`advance_learned` is
+the same loop with HyLEAP's learned bounds compiled (``kernels.learned_bounds``): one call per search too.
 """
 
 from __future__ import annotations
@@ -20,7 +21,14 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from hylear_sumo.pomdp.kernels import expand_step, group_sums, optimistic_values, profile_values, unique_sv
+from hylear_sumo.pomdp.kernels import (
+    expand_step,
+    group_sums,
+    learned_bounds,
+    optimistic_values,
+    profile_values,
+    unique_sv,
+)
 
 _JIT = {"cache": True, "nogil": True}
 
@@ -260,6 +268,89 @@ def advance(
                     st[S_CUR] = node
                     return EXPAND, node, made, tree
                 tree, n_new = _expand_default(m, tree, st, node, disc, k, lam, model_depth, obs_resolution, brake_steps)
+                made += n_new
+                nf, ni = tree[0], tree[1]
+            a = 0
+            best = _action_value(nf, ni, node, 0, UPPER)
+            for b in range(1, 3):
+                x = _action_value(nf, ni, node, b, UPPER)
+                if x > best:
+                    a, best = b, x
+            c_lo, c_hi = ni[node, CH_LO + a], ni[node, CH_HI + a]
+            if c_hi == c_lo:
+                break
+            pick = c_lo
+            ex_best = nf[c_lo, UPPER] - nf[c_lo, LOWER] - xi * nf[c_lo, WEIGHT] * gap0
+            for c in range(c_lo + 1, c_hi):
+                ex = nf[c, UPPER] - nf[c, LOWER] - xi * nf[c, WEIGHT] * gap0
+                if ex > ex_best:
+                    pick, ex_best = c, ex
+            if ex_best <= 0.0:
+                break
+            node = pick
+            path[st[S_PATH]] = node
+            st[S_PATH] += 1
+        for q in range(st[S_PATH] - 1, -1, -1):
+            b = path[q]
+            if ni[b, EXPANDED]:
+                _backup(nf, ni, b)
+        st[S_IN_TRIAL] = 0
+        if one_trial:
+            return TRIAL, -1, made, tree
+
+
+@njit(**_JIT)
+def _expand_learned(m, la, tree, st, node, disc, k, lam, model_depth, obs_resolution, counts):
+    """``_expand_default`` with HyLEAP's learned bounds (``kernels.learned_bounds``)."""
+    nf, ni, ridx, rprev, rs, rv, rw = tree
+    lo_r, hi_r = ni[node, ROW_LO], ni[node, ROW_HI]
+    depth = ni[node, DEPTH]
+    idx, s, v, actions, cw, rho, order, starts, group_action = expand_step(
+        m, ridx[lo_r:hi_r], rs[lo_r:hi_r], rv[lo_r:hi_r], rprev[lo_r:hi_r], rw[lo_r:hi_r], depth, 3, obs_resolution
+    )
+    if len(s) == 0:
+        empty = np.zeros(0)
+        tree = insert_children(
+            tree, st, node, disc, k, lam, idx, s, v, actions, cw, rho, order, starts, group_action[:0], empty, empty,
+            empty,
+        )  # fmt: skip
+        return tree, 0
+    lo, up = learned_bounds(m, la, idx, s, v, actions, depth + 1, model_depth, counts)
+    best, upper, weight = group_sums(order, starts, cw, lo, up)
+    tree = insert_children(
+        tree, st, node, disc, k, lam, idx, s, v, actions, cw, rho, order, starts, group_action, best, upper, weight
+    )
+    return tree, len(group_action)
+
+
+@njit(**_JIT)
+def advance_learned(
+    m, la, tree, st, stf, path, disc, k, lam, xi, depth_limit, model_depth, max_trials, obs_resolution, one_trial,
+    counts,
+):  # fmt: skip
+    """:func:`advance` with HyLEAP's learned bounds ``la`` (``kernels.LearnedArgs``) expanding every node
+    here (never returns EXPAND); their counters go to ``counts`` (``kernels.C_*``)."""
+    made = 0
+    while True:
+        nf, ni = tree[0], tree[1]
+        if st[S_IN_TRIAL] == 0:
+            trials = st[S_TRIALS]
+            if trials > 0:
+                if max_trials >= 0 and trials >= max_trials:
+                    return DONE, -1, made, tree
+                if nf[0, UPPER] - nf[0, LOWER] <= 1e-6:
+                    return DONE, -1, made, tree
+            st[S_TRIALS] = trials + 1
+            stf[0] = nf[0, UPPER] - nf[0, LOWER]
+            st[S_IN_TRIAL] = 1
+            st[S_CUR] = 0
+            path[0] = 0
+            st[S_PATH] = 1
+        gap0 = stf[0]
+        node = st[S_CUR]
+        while ni[node, DEPTH] < depth_limit:
+            if ni[node, EXPANDED] == 0:
+                tree, n_new = _expand_learned(m, la, tree, st, node, disc, k, lam, model_depth, obs_resolution, counts)
                 made += n_new
                 nf, ni = tree[0], tree[1]
             a = 0
