@@ -22,6 +22,10 @@ from numba.extending import intrinsic
 _JIT = {"cache": True, "nogil": True}
 #: the helpers, inlined into the kernels (no call passing the whole model tuple)
 _INLINE = {**_JIT, "inline": "always"}
+#: helpers that take arrays, inlined by LLVM instead (numba's own inlining copies each array argument,
+#: and with it counts a reference up and down, an atomic operation, on every call: in a per-row loop
+#: that cost more than the arithmetic; docs/benchmarks.md, "fifth pass")
+_FORCE = {**_JIT, "forceinline": True}
 
 
 @njit(**_INLINE)
@@ -48,7 +52,7 @@ def _advance(v, acc, t, vmin, vmax):
     return v * t1 + 0.5 * acc * t1 * t1 + v_end * (t - t1), v_end
 
 
-@njit(**_INLINE)
+@njit(**_FORCE)
 def _ped_hit(px, py, j, k, ex, ey, c, sn, rx, ry):
     """Whether any pedestrian of scenario ``k`` at half step ``j`` is in the ego's grown box."""
     for q in range(px.shape[2]):
@@ -61,7 +65,7 @@ def _ped_hit(px, py, j, k, ex, ey, c, sn, rx, ry):
     return False
 
 
-@njit(**_INLINE)
+@njit(**_FORCE)
 def _veh_hit(vx, vy, vc, vs, vhl, vhw, j, ex, ey, c, sn, grow_x, grow_y):
     """Whether any vehicle box at half step ``j`` meets the ego's footprint (grown by ``grow_x/y``)."""
     for q in range(vx.shape[1]):
@@ -127,21 +131,21 @@ class KernelModel(NamedTuple):
     maintain: int
 
 
-@njit(**_INLINE)
-def _cap(m, s):
-    return m.gcap[_pose_index(s, m.s_lo, m.inv_res, m.gmax)] if m.has_cap else m.v_hi
+@njit(**_FORCE)
+def _cap_at(gcap, has_cap, v_hi, s_lo, inv_res, gmax, s):
+    """The governor's speed at arc ``s`` (``SpeedModel.speed_cap``), from the model's arrays."""
+    return gcap[_pose_index(s, s_lo, inv_res, gmax)] if has_cap else v_hi
 
 
-@njit(**_INLINE)
-def _collides(m, s, k, j):
-    """``SpeedModel.collides`` for one row: scenario ``k``, arc ``s``, half step ``j``."""
-    i = _pose_index(s, m.s_lo, m.inv_res, m.gmax)
-    ex, ey, c, sn = m.gx[i], m.gy[i], m.gc[i], m.gs[i]
-    if m.px.shape[2] > 0 and _ped_hit(m.px, m.py, j, k, ex, ey, c, sn, m.ped_rx, m.ped_ry):
+@njit(**_FORCE)
+def _collides_at(gx, gy, gc, gs, px, py, vx, vy, vc, vs, vhl, vhw, s_lo, inv_res, gmax, m, s, k, j):
+    """``SpeedModel.collides`` for one row: scenario ``k``, arc ``s``, half step ``j``, on the model's
+    arrays taken once per call (``m`` for its scalars)."""
+    i = _pose_index(s, s_lo, inv_res, gmax)
+    ex, ey, c, sn = gx[i], gy[i], gc[i], gs[i]
+    if px.shape[2] > 0 and _ped_hit(px, py, j, k, ex, ey, c, sn, m.ped_rx, m.ped_ry):
         return True
-    return m.vx.shape[1] > 0 and _veh_hit(
-        m.vx, m.vy, m.vc, m.vs, m.vhl, m.vhw, j, ex, ey, c, sn, m.veh_grow_x, m.veh_grow_y
-    )
+    return vx.shape[1] > 0 and _veh_hit(vx, vy, vc, vs, vhl, vhw, j, ex, ey, c, sn, m.veh_grow_x, m.veh_grow_y)
 
 
 @njit(**_JIT)
@@ -153,12 +157,17 @@ def model_step(m, idx, s, v, prev, actions, depth):
     reward = np.empty(n)
     terminal = np.empty(n, dtype=np.bool_)
     crash = np.empty(n, dtype=np.bool_)
+    # the model's arrays once (see _FORCE)
+    gx, gy, gc, gs, gcap, px, py = m.gx, m.gy, m.gc, m.gs, m.gcap, m.px, m.py
+    vx, vy, vc, vs, vhl, vhw = m.vx, m.vy, m.vc, m.vs, m.vhl, m.vhw
+    fail_u, acc_table = m.fail_u, m.acc_table
+    s_lo, inv_res, gmax = m.s_lo, m.inv_res, m.gmax
     for r in range(n):
         k, vr, sr, a = idx[r], v[r], s[r], actions[r]
-        acc = m.acc_table[a]
-        if m.fail_u[depth, k] < m.action_failure:
+        acc = acc_table[a]
+        if fail_u[depth, k] < m.action_failure:
             acc = 0.0
-        cap = _cap(m, sr)
+        cap = _cap_at(gcap, m.has_cap, m.v_hi, s_lo, inv_res, gmax, sr)
         if vr > cap + m.curve_tolerance:
             acc = m.brake_accel
         if vr < m.v_lo - 1e-9:
@@ -168,8 +177,12 @@ def model_step(m, idx, s, v, prev, actions, depth):
         d_half, v_half = _advance(vr, acc, m.dt / 2.0, vmin, vmax)
         d_full, v_full = _advance(vr, acc, m.dt, vmin, vmax)
         s_full = sr + d_full
-        hit_half = _collides(m, sr + d_half, k, 2 * depth + 1)
-        hit_full = (not hit_half) and _collides(m, s_full, k, 2 * depth + 2)
+        hit_half = _collides_at(
+            gx, gy, gc, gs, px, py, vx, vy, vc, vs, vhl, vhw, s_lo, inv_res, gmax, m, sr + d_half, k, 2 * depth + 1
+        )
+        hit_full = (not hit_half) and _collides_at(
+            gx, gy, gc, gs, px, py, vx, vy, vc, vs, vhl, vhw, s_lo, inv_res, gmax, m, s_full, k, 2 * depth + 2
+        )
         remaining = m.d_goal - (s_full - m.s0)
         frac = max(remaining, 0.0) * m.inv_route_length
         rw = m.progress_coef * frac**m.progress_exponent
@@ -188,7 +201,7 @@ def model_step(m, idx, s, v, prev, actions, depth):
     return s_out, v_out, reward, terminal, crash
 
 
-@njit(**_INLINE)
+@njit(**_FORCE)
 def _optimistic(m, s, v):
     """``SpeedModel.optimistic_value`` of one row."""
     d = max(m.d_goal - (s - m.s0) - m.goal_tolerance, 0.0)
@@ -216,6 +229,10 @@ def profile_values(m, us, uv, inv, idx, depth, brake_steps, steps):
     leaf = np.empty((n_u, n_p))
     dist = np.empty(n_t)
     has_veh = m.vx.shape[1] > 0
+    # the model's arrays once (see _FORCE)
+    gx, gy, gc, gs, gcap, px, py = m.gx, m.gy, m.gc, m.gs, m.gcap, m.px, m.py
+    vx, vy, vc, vs, vhl, vhw = m.vx, m.vy, m.vc, m.vs, m.vhl, m.vhw
+    s_lo, inv_res, gmax = m.s_lo, m.inv_res, m.gmax
     j0 = 2 * depth + 2
     gk = np.empty(n_t + 1)  # γ^k, each the same power as computed in place
     for k in range(n_t + 1):
@@ -235,7 +252,7 @@ def profile_values(m, us, uv, inv, idx, depth, brake_steps, steps):
                     dist[k], vel[u, i, k] = v0 * t, v0
             if m.has_cap:
                 for k in range(n_t):
-                    vel[u, i, k] = min(vel[u, i, k], _cap(m, su + dist[k]))
+                    vel[u, i, k] = min(vel[u, i, k], _cap_at(gcap, True, m.v_hi, s_lo, inv_res, gmax, su + dist[k]))
                 acc = 0.0
                 for k in range(n_t):
                     acc += 0.5 * ((v0 if k == 0 else vel[u, i, k - 1]) + vel[u, i, k]) * m.dt
@@ -243,16 +260,16 @@ def profile_values(m, us, uv, inv, idx, depth, brake_steps, steps):
             total = 0.0
             for k in range(n_t):
                 s = su + dist[k]
-                g = _pose_index(s, m.s_lo, m.inv_res, m.gmax)
-                ex[u, i, k], ey[u, i, k], ec[u, i, k], es[u, i, k] = m.gx[g], m.gy[g], m.gc[g], m.gs[g]
+                g = _pose_index(s, s_lo, inv_res, gmax)
+                ex[u, i, k], ey[u, i, k], ec[u, i, k], es[u, i, k] = gx[g], gy[g], gc[g], gs[g]
                 if has_veh:
                     veh_hit[u, i, k] = _veh_hit(
-                        m.vx,
-                        m.vy,
-                        m.vc,
-                        m.vs,
-                        m.vhl,
-                        m.vhw,
+                        vx,
+                        vy,
+                        vc,
+                        vs,
+                        vhl,
+                        vhw,
                         j0 + 2 * k,
                         ex[u, i, k],
                         ey[u, i, k],
@@ -279,7 +296,7 @@ def profile_values(m, us, uv, inv, idx, depth, brake_steps, steps):
             leaf[u, i] = _optimistic(m, su + dist[n_t - 1], vel[u, i, n_t - 1]) * gk[n_t]
     n = len(inv)
     out = np.empty((n, n_p))
-    has_peds = m.px.shape[2] > 0
+    has_peds = px.shape[2] > 0
     for r in range(n):
         u, sc = inv[r], idx[r]
         for i in range(n_p):
@@ -288,8 +305,8 @@ def profile_values(m, us, uv, inv, idx, depth, brake_steps, steps):
                 hit = veh_hit[u, i, k] or (
                     has_peds
                     and _ped_hit(
-                        m.px,
-                        m.py,
+                        px,
+                        py,
                         j0 + 2 * k,
                         sc,
                         ex[u, i, k],
@@ -369,14 +386,17 @@ def node_features(m, pvx, pvy, vvx, vvy, idx, s, v, prev, depth, n_peds, n_veh, 
     )
     feats = np.empty(6 + 5 * n_slots)
     n_all_veh = m.vx.shape[1]
+    # the model's arrays once (see _FORCE)
+    gx, gy, gc, gs, gcap, px, py, vx, vy = m.gx, m.gy, m.gc, m.gs, m.gcap, m.px, m.py, m.vx, m.vy
+    s_lo, inv_res, gmax = m.s_lo, m.inv_res, m.gmax
     for r in range(n):
-        g = _pose_index(s[r], m.s_lo, m.inv_res, m.gmax)
-        ex, ey, c, sn = m.gx[g], m.gy[g], m.gc[g], m.gs[g]
+        g = _pose_index(s[r], s_lo, inv_res, gmax)
+        ex, ey, c, sn = gx[g], gy[g], gc[g], gs[g]
         vr, k = v[r], idx[r]
         for q in range(n_slots):
             ax[q] = ay[q] = avx[q] = avy[q] = present[q] = 0.0
         for q in range(n_peds):
-            ax[q], ay[q] = m.px[j, k, q], m.py[j, k, q]
+            ax[q], ay[q] = px[j, k, q], py[j, k, q]
             avx[q], avy[q] = pvx[k, q], pvy[k, q]
             present[q] = 1.0
         # the nearest vehicles, in the order of a stable sort by squared distance
@@ -386,16 +406,16 @@ def node_features(m, pvx, pvy, vvx, vvy, idx, s, v, prev, depth, n_peds, n_veh, 
             for w in range(n_all_veh):
                 if w == taken:
                     continue
-                d = (m.vx[j, w] - ex) ** 2 + (m.vy[j, w] - ey) ** 2
+                d = (vx[j, w] - ex) ** 2 + (vy[j, w] - ey) ** 2
                 if best < 0 or d < best_d:
                     best, best_d = w, d
             taken = best
             slot = 3 + q
-            ax[slot], ay[slot], avx[slot], avy[slot] = m.vx[j, best], m.vy[j, best], vvx[best], vvy[best]
+            ax[slot], ay[slot], avx[slot], avy[slot] = vx[j, best], vy[j, best], vvx[best], vvy[best]
             present[slot] = 1.0
         vc, vs = vr * c, vr * sn
         feats[0] = vr / v_scale
-        feats[1] = _cap(m, s[r]) / v_scale
+        feats[1] = _cap_at(gcap, m.has_cap, m.v_hi, s_lo, inv_res, gmax, s[r]) / v_scale
         feats[2] = (m.d_goal - (s[r] - m.s0)) / d_scale
         for a in range(3):
             feats[3 + a] = 1.0 if prev[r] == a else 0.0
@@ -449,7 +469,8 @@ def expand_step(m, idx, s, v, prev, w, depth, n_actions, obs_resolution):
             n_live += 1
     live = np.empty(n_live, dtype=np.intp)
     keys = np.empty(n_live, dtype=np.uint64)
-    n_peds = m.px.shape[2]
+    px, py = m.px, m.py
+    n_peds = px.shape[2]
     j = 2 * depth + 2
     q = 0
     for i in range(n * n_actions):
@@ -459,8 +480,8 @@ def expand_step(m, idx, s, v, prev, w, depth, n_actions, obs_resolution):
         key = np.uint64(np.rint(v2[i] * 100.0))
         k = tiled_idx[i]
         for p in range(n_peds):
-            ix = np.uint64(np.int64(np.floor(m.px[j, k, p] / obs_resolution)))
-            iy = np.uint64(np.int64(np.floor(m.py[j, k, p] / obs_resolution)))
+            ix = np.uint64(np.int64(np.floor(px[j, k, p] / obs_resolution)))
+            iy = np.uint64(np.int64(np.floor(py[j, k, p] / obs_resolution)))
             key = key * np.uint64(1_000_003) + ix
             key = key * np.uint64(998_244_353) + iy
         keys[q] = key

@@ -31,6 +31,8 @@ from hylear_sumo.pomdp.kernels import (
 )
 
 _JIT = {"cache": True, "nogil": True}
+#: the per-node helpers, inlined by LLVM (no reference counting of the tree's arrays per call)
+_FORCE = {**_JIT, "forceinline": True}
 
 # node float columns
 L0, LOWER, UPPER, WEIGHT, RHO = 0, 1, 2, 3, 4
@@ -194,7 +196,7 @@ def _expand_default(m, tree, st, node, disc, k, lam, model_depth, obs_resolution
     return tree, len(group_action)
 
 
-@njit(**_JIT)
+@njit(**_FORCE)
 def _action_value(nf, ni, node, a, col):
     total = 0.0
     for c in range(ni[node, CH_LO + a], ni[node, CH_HI + a]):
@@ -212,7 +214,7 @@ def action_values(tree, node, col):
     return out
 
 
-@njit(**_JIT)
+@njit(**_FORCE)
 def _backup(nf, ni, node):
     for col in (UPPER, LOWER):
         best = _action_value(nf, ni, node, 0, col)
