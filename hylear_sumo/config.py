@@ -249,7 +249,11 @@ MAX_TORCH_THREADS = 64
 #: Counts that size no memory (steps, updates, episodes, a schedule's length): about a decade of training.
 MAX_TRAINING_COUNT = 10**12
 #: HyLEAP's node head in a search: batches of at most this many rows run the compiled head
-#: (``kernels.head_forward``, no torch call), larger ones torch's ``addmm`` (MKL's kernel is faster on
-#: wide batches). Both give the same bits (tests/test_kernels.py), so this sets only the speed: about
-#: where the two cost the same on this machine (process time, docs/benchmarks.md "fourth pass").
-HEAD_COMPILED_MAX_ROWS = 448
+#: (``kernels.head_forward``, no torch call), larger ones torch's ``addmm``. Both give the same bits
+#: (tests/test_kernels.py checks the compiled head against torch up to past this limit), so this sets
+#: only the speed and the largest search (3 K rows a batch) whose learned bounds run compiled in the
+#: trial loop: since the head's vector blocks (docs/benchmarks.md "fifth pass") the compiled head is
+#: about twice as fast as torch's on one thread at 64 to 2,000 rows (process time, best of 7: 448 rows
+#: 75 against 158 µs, 1,000 rows 167 / 324), so the limit is no longer a crossover but the batch size
+#: checked against torch (tests at 1,024 and 2,000 rows).
+HEAD_COMPILED_MAX_ROWS = 1024

@@ -300,7 +300,7 @@ def test_compiled_head_is_torchs(hidden, one_torch_thread):
     head = _mlp_head(hidden, hidden)
     assert head.compiled
     rng = np.random.default_rng(hidden)
-    sizes = list(range(1, 2 * TORCH_FUSED_MIN_ROWS + 3)) + [31, 64, 111, 300, config.HEAD_COMPILED_MAX_ROWS, 1000]
+    sizes = list(range(1, 2 * TORCH_FUSED_MIN_ROWS + 3)) + [31, 64, 111, 300, 448, config.HEAD_COMPILED_MAX_ROWS, 2000]
     for n in sizes:
         _assert_same_head(head, _features(rng, n))
     assert head.kernel_head() is not None
