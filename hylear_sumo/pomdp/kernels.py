@@ -29,7 +29,7 @@ _FORCE = {**_JIT, "forceinline": True}
 
 
 @intrinsic
-def _borrowed(typingctx, tup):
+def borrowed(typingctx, tup):
     """``tup`` (a tuple or named tuple, the kernels' model) with its arrays' references taken out: the
     same arrays (data, shape, strides) without meminfo or parent, so that the copies numba makes of
     them in a kernel (for each helper's arguments, in every loop) count no reference up and down, an
@@ -176,7 +176,7 @@ def _collides_at(gx, gy, gc, gs, px, py, vx, vy, vc, vs, vhl, vhw, s_lo, inv_res
 @njit(**_JIT)
 def model_step(m, idx, s, v, prev, actions, depth):
     """One model step of every row (:meth:`SpeedModel.step`): (s, v, reward, terminal, crash)."""
-    m = _borrowed(m)  # see _borrowed: the model outlives the call
+    m = borrowed(m)  # see borrowed: the model outlives the call
     n = len(s)
     s_out = np.empty(n)
     v_out = np.empty(n)
@@ -245,7 +245,7 @@ def _optimistic(m, s, v):
 def profile_values(m, us, uv, inv, idx, depth, brake_steps, steps):
     """:meth:`SpeedModel.profile_values` for ``steps`` > 0 model steps: the ego's part once per distinct
     (s, v) (``us``, ``uv``; row r has pair ``inv[r]``), then the pedestrians and the end per row."""
-    m = _borrowed(m)  # see _borrowed: the model outlives the call
+    m = borrowed(m)  # see borrowed: the model outlives the call
     n_u, n_b, n_t = len(us), len(brake_steps), steps
     n_p = n_b + 1
     shape = (n_u, n_p, n_t)
@@ -400,7 +400,7 @@ def _clip(x, lo, hi):
 def node_features(m, pvx, pvy, vvx, vvy, idx, s, v, prev, depth, n_peds, n_veh, scale, low, high, v_scale, d_scale):
     """``learned.node_features`` (its docstring says what the columns are) for rows without an observed
     pedestrian velocity: ``n_peds`` pedestrian and ``n_veh`` vehicle slots filled of the 3 + 2."""
-    m = _borrowed(m)  # see _borrowed: the model outlives the call
+    m = borrowed(m)  # see borrowed: the model outlives the call
     n = len(s)
     n_slots = 5
     out = np.empty((n, 6 + 5 * n_slots), dtype=np.float32)
@@ -464,7 +464,7 @@ def node_features(m, pvx, pvy, vvx, vvy, idx, s, v, prev, depth, n_peds, n_veh, 
 @njit(**_JIT)
 def optimistic_values(m, s, v):
     """``SpeedModel.optimistic_value`` of every row."""
-    m = _borrowed(m)  # see _borrowed: the model outlives the call
+    m = borrowed(m)  # see borrowed: the model outlives the call
     out = np.empty(len(s))
     for r in range(len(s)):
         out[r] = _optimistic(m, s[r], v[r])
@@ -479,7 +479,7 @@ def expand_step(m, idx, s, v, prev, w, depth, n_actions, obs_resolution):
     observation key) as ``unique_pairs`` groups them (keys as ``SpeedModel.observation_keys``):
     ``order`` lists the live rows group after group (each group's in their live order), ``starts``
     (n_groups + 1) the group bounds, ``group_action`` each group's action."""
-    m = _borrowed(m)  # see _borrowed: the model outlives the call
+    m = borrowed(m)  # see borrowed: the model outlives the call
     n = len(s)
     tiled_idx = np.empty(n * n_actions, dtype=idx.dtype)
     tiled_s = np.empty(n * n_actions)
@@ -583,7 +583,7 @@ def rollout_step(m, idx, s, v, prev, logits, depth, alive, total, disc):
     greedy action (``logits.argmax(axis=1)``: the first largest, the first NaN if any), the model step,
     ``total[alive] += disc * reward`` and the rows that go on (not terminal): (idx, s, v, action, alive)
     of those; ``total`` is updated in place."""
-    m = _borrowed(m)  # see _borrowed: the model outlives the call
+    m = borrowed(m)  # see borrowed: the model outlives the call
     n = len(s)
     actions = np.empty(n, dtype=np.intp)
     for r in range(n):
@@ -946,7 +946,7 @@ def learned_rollout(
     (``head_forward``) of the survivors' features (``node_features``): the same calls on the same
     arrays, so the same bits. Returns (total, alive, idx, s, v, prev, disc, rows the head evaluated);
     it stops early where no row is left."""
-    m = _borrowed(m)  # see _borrowed: the model outlives the call
+    m = borrowed(m)  # see borrowed: the model outlives the call
     n = len(s)
     total = np.zeros(n)
     alive = np.arange(n)
@@ -1023,7 +1023,7 @@ def _np_maximum(a, b):
 def learned_upper(m, la, idx, s, v, prev, depth, counts):
     """``LearnedUpperBound.value`` on the rows: (the bound (n,), the head's output (n, 4)); the rows and the
     cut ones counted in ``counts``."""
-    m = _borrowed(m)  # see _borrowed: the model outlives the call
+    m = borrowed(m)  # see borrowed: the model outlives the call
     feats = node_features(
         m, la.pvx, la.pvy, la.vvx, la.vvy, idx, s, v, prev, depth, la.n_peds, la.n_veh, la.scale, la.low, la.high,
         la.v_scale, la.d_scale,
@@ -1036,7 +1036,7 @@ def learned_upper(m, la, idx, s, v, prev, depth, counts):
 @njit(**_JIT)
 def _upper_of(m, la, s, v, out, counts):
     """``LearnedUpperBound.value`` from the head's output ``out`` on the rows (``NodeEvaluator``'s answer)."""
-    m = _borrowed(m)  # see _borrowed: the model outlives the call
+    m = borrowed(m)  # see borrowed: the model outlives the call
     n = len(s)
     opt = optimistic_values(m, s, v)
     up = np.empty(n)
@@ -1054,7 +1054,7 @@ def _upper_of(m, la, s, v, out, counts):
 @njit(**_JIT)
 def profiles(m, idx, s, v, depth, model_depth, brake_steps):
     """``SpeedModel.profile_values`` (the optimistic value in every column at the horizon)."""
-    m = _borrowed(m)  # see _borrowed: the model outlives the call
+    m = borrowed(m)  # see borrowed: the model outlives the call
     steps = model_depth - depth
     if steps <= 0:
         out = np.empty((len(s), len(brake_steps) + 1))
@@ -1073,7 +1073,7 @@ def learned_bounds(m, la, idx, s, v, prev, depth, model_depth, counts):
     the per-row lower bounds (n, columns) and upper bounds (n,), the same values, columns and counts as
     the Python calls (tests/test_kernels.py). The head runs compiled: every batch must be within
     ``config.HEAD_COMPILED_MAX_ROWS`` (the caller checks: a search's batches have at most 3 K rows)."""
-    m, la = _borrowed(m), _borrowed(la)  # see _borrowed: both outlive the call
+    m, la = borrowed(m), borrowed(la)  # see borrowed: both outlive the call
     up, out = learned_upper(m, la, idx, s, v, prev, depth, counts)
     n = len(s)
     if depth >= model_depth:

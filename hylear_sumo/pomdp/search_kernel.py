@@ -22,7 +22,7 @@ import numpy as np
 from numba import njit
 
 from hylear_sumo.pomdp.kernels import (
-    _borrowed,
+    borrowed,
     expand_step,
     group_sums,
     learned_bounds,
@@ -247,7 +247,7 @@ def advance(
 ):
     """Run ``Despot.search``'s trials (see the module docstring): returns (status, node, nodes made by
     the compiled expansions, tree). ``max_trials`` < 0: none (the anytime mode, with ``one_trial``)."""
-    m = _borrowed(m)  # kernels._borrowed: the model outlives the call
+    m = borrowed(m)  # kernels.borrowed: the model outlives the call
     made = 0
     while True:
         nf, ni = tree[0], tree[1]
@@ -334,7 +334,7 @@ def advance_learned(
 ):  # fmt: skip
     """:func:`advance` with HyLEAP's learned bounds ``la`` (``kernels.LearnedArgs``) expanding every node
     here (never returns EXPAND); their counters go to ``counts`` (``kernels.C_*``)."""
-    m, la = _borrowed(m), _borrowed(la)  # kernels._borrowed: both outlive the call
+    m, la = borrowed(m), borrowed(la)  # kernels.borrowed: both outlive the call
     made = 0
     while True:
         nf, ni = tree[0], tree[1]
