@@ -861,6 +861,7 @@ def _vector_head(x, w1, w2, w3):
     block = 2 * _LANES
     return (
         x.shape[1] > 0
+        and w1.shape[0] == x.shape[1]
         and w1.shape[1] % block == 0
         and w2.shape[1] % block == 0
         and w2.shape[0] == w1.shape[1]
