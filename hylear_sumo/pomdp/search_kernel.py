@@ -14,6 +14,10 @@ learned ones: the caller expands it, :func:`insert_children`, and calls again), 
 mode, after each trial (the caller checks its clock). With the default bounds (the open-loop profiles
 and the optimistic value) the expansion runs here too: one call per search. :func:`advance_learned` is
 the same loop with HyLEAP's learned bounds compiled (``kernels.learned_bounds``): one call per search too.
+
+numba's cache keys each kernel on its own source file: after an edit of ``kernels.py`` alone, delete this
+module's cached kernels (``__pycache__/search_kernel.*.nbi`` and ``.nbc``), or they keep the compiled code
+of the kernels they call from before the edit.
 """
 
 from __future__ import annotations
