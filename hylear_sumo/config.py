@@ -233,6 +233,18 @@ LAYER_EGO = 128
 #: ``--imitation`` says otherwise: the annealed mix with this term won the measured comparison of the
 #: three mixes (docs/learning.md, "Which mix").
 HYLEAR_IMITATION_WEIGHT = 0.2
+#: Learners fed by collectors (HyLEAR's, and NavSAC-p's with ``--collectors N``;
+#: ``training/collectors.py``): learner updates between two publications of the policy's weights to
+#: the collectors (the default of ``HyLEARConfig.sync_every_updates``; NavSAC-p's collectors use it as
+#: it is). Each sync copies the acting network (0.7 MB) to every collector before its next episode.
+COLLECTOR_SYNC_EVERY_UPDATES = 250
+#: Owed updates above which such a learner takes no new episode (the collectors wait for it), so that
+#: the ratio of updates to decisions holds where the learner is the slower side (the default of
+#: ``HyLEARConfig.max_update_backlog``; NavSAC-p's collectors use it as it is).
+COLLECTOR_MAX_UPDATE_BACKLOG = 400
+#: Most updates such a learner runs before it looks for a collected episode again: a few at a time, so
+#: episodes keep flowing in while it pays off its debt.
+COLLECTOR_UPDATES_PER_LOOK = 8
 #: The upper ends of the hyperparameters that size memory or processes (every trainer's ranges,
 #: hylear_sumo/learning/hyperparameters.py): no value a run can ask for allocates without limit.
 #: Replay or training-data capacity in decisions: 10x NavSAC's default, about 14 GB of 48 x 48 images.

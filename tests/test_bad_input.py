@@ -258,7 +258,12 @@ CASES = [
     ("train hylear --address 127.0.0.1:1", "goes with --executor ray"),
     ("train a2c-cadrl-p --address auto", "goes with --executor ray"),
     ("train hyleap --executor slurm", "--executor"),
-    ("train navsac-p --executor ray", "unrecognized arguments: --executor"),
+    ("train navsac-p --executor ray", "give --collectors N (N >= 1) as well"),
+    ("train navsac-p --executor ray --collectors 0", "give --collectors N (N >= 1) as well"),
+    ("train navsac-p --collectors -1", "--collectors: must be in [0, 64], got -1"),
+    ("train navsac-p --collectors 65", "--collectors"),
+    ("train navsac-p --collectors 2 --address auto", "goes with --executor ray"),
+    ("train navsac-p --collectors 2 --executor dask", "--executor"),
     # table and replay: files (item 3), numbers
     ("table --store DIR/missing.sqlite", "no such file"),
     ("table --store FOREIGN", "not a hylear-sumo results store"),
@@ -506,17 +511,22 @@ def test_an_unreachable_ray_cluster_fails_fast_and_records_no_run(files, capsys,
 
 
 @pytest.mark.parametrize(
-    ("where", "message"),
-    [("NOWHERE", "cannot reach the Ray cluster at NOWHERE"), ("ray://head:port", "bad Ray address 'ray://head:port'")],
+    ("method", "where", "message"),
+    [
+        ("hylear", "NOWHERE", "cannot reach the Ray cluster at NOWHERE"),
+        ("hylear", "ray://head:port", "bad Ray address 'ray://head:port'"),
+        ("navsac-p --collectors 2", "NOWHERE", "cannot reach the Ray cluster at NOWHERE"),
+    ],
 )
-def test_a_training_whose_ray_cluster_cannot_be_reached_stops_before_its_run_folder(where, message, tmp_path):
+def test_a_training_whose_ray_cluster_cannot_be_reached_stops_before_its_run_folder(method, where, message, tmp_path):
     pytest.importorskip("ray")
     out = tmp_path / "run"
     env = {**os.environ, "XDG_STATE_HOME": str(tmp_path / "state")}
     env.pop("RAY_ADDRESS", None)
     with socket_listening_nowhere() as address:
         where, message = where.replace("NOWHERE", address), message.replace("NOWHERE", address)
-        argv = [*CLI, "train", "hylear", "--executor", "ray", "--address", where, "--out", str(out), "--no-progress"]
+        argv = [*CLI, "train", *method.split(), "--executor", "ray", "--address", where, "--out", str(out)]
+        argv.append("--no-progress")
         done = subprocess.run(argv, capture_output=True, text=True, timeout=120, env=env)
     lines = done.stderr.strip().splitlines()
     assert done.returncode == 2 and len(lines) == 1, done.stderr
@@ -530,10 +540,11 @@ def test_collectors_on_ray_without_ray_say_what_to_install(monkeypatch, capsys, 
     monkeypatch.setitem(sys.modules, "ray", None)  # import ray fails as where it is not installed
     monkeypatch.setenv("XDG_STATE_HOME", str(tmp_path / "state"))
     out = tmp_path / "run"
-    assert main(["train", "a2c-cadrl-p", "--executor", "ray", "--out", str(out), "--no-progress"]) == 2
-    err = capsys.readouterr().err.strip().splitlines()
-    assert err == ["hylear-sumo: error: --executor ray needs Ray: pip install 'hylear-sumo[ray]'"]
-    assert not out.exists()
+    for method in (["a2c-cadrl-p"], ["navsac-p", "--collectors", "1"]):
+        assert main(["train", *method, "--executor", "ray", "--out", str(out), "--no-progress"]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert err == ["hylear-sumo: error: --executor ray needs Ray: pip install 'hylear-sumo[ray]'"]
+        assert not out.exists()
     with pytest.raises(ExecutorError, match=r"needs Ray: pip install 'hylear-sumo\[ray\]'"):
         RayPool(1, dict)
 

@@ -98,6 +98,9 @@ CASES = [
     (["train", "hylear", "--hours", "-1"], 2),
     (["train", "navsac-p", "--out", "FILE"], 2),
     (["train", "navsac-p", "--out", "DIR", "--resume"], 2),
+    (["train", "navsac-p", "--collectors", "-1"], 2),
+    (["train", "navsac-p", "--executor", "ray"], 2),
+    (["train", "navsac-p", "--collectors", "1", "--address", "auto"], 2),
     (["train", "predictor"], 2),
     # perf
     (["perf", "env", "--steps", "5"], 2),

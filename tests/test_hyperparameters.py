@@ -241,6 +241,22 @@ def test_options_reach_the_config(no_training, tmp_path):
     assert [c.imitation_weight for c in no_training[:2]] == [0.4, 0.2] and no_training[2].collectors == 3
 
 
+def test_navsac_p_gets_its_collectors_and_their_executor_from_the_command_line(no_training, monkeypatch, tmp_path):
+    from hylear_sumo.training import train_navsac
+
+    got = []
+
+    def record(out, run, cfg, **kwargs):
+        got.append((kwargs["collectors"], kwargs["executor"], kwargs["address"]))
+        counts = dict.fromkeys(("env_steps", "updates", "episodes"), 0)
+        return {"validation": None, "stopped": "test", "training_time_s": 0.0, **counts}
+
+    monkeypatch.setattr(train_navsac, "train_navsac", record)
+    assert main(["train", "navsac-p", "--out", str(tmp_path / "a")]) == 0
+    assert main(["train", "navsac-p", "--out", str(tmp_path / "b"), "--collectors", "2"]) == 0
+    assert got == [(0, "local", None), (2, "local", None)]  # 0: the loop in the learner's process
+
+
 def _acting_only_run(folder: Path) -> None:
     from hylear_sumo.checkpoint import save_checkpoint
     from hylear_sumo.learning.navsac import NavSAC

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
 import signal
 import subprocess
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import gymnasium as gym
@@ -26,11 +27,12 @@ from hylear_sumo.learning.policy import load_policy
 from hylear_sumo.learning.replay import ReplayBuffer
 from hylear_sumo.observation.encoder import VECTOR_SIZE
 from hylear_sumo.observation.layers import PEDESTRIANS
+from hylear_sumo.parallel import Weights
 from hylear_sumo.runner.episode import run_episode
 from hylear_sumo.scenarios.scenes import Scene
 from hylear_sumo.sim.session import Session
 from hylear_sumo.training.run import RunConfig
-from hylear_sumo.training.train_navsac import train_navsac
+from hylear_sumo.training.train_navsac import NavSACCollector, train_navsac
 
 CLI = [sys.executable, "-m", "hylear_sumo.cli.main"]
 
@@ -189,6 +191,75 @@ def test_a_short_training_run_learns_a_task_whose_answer_is_known(tmp_path):
     for name in ("train.csv", "eval.csv", "curve.png", "last.pt", "last.json", "buffer.npz"):
         assert (tmp_path / name).stat().st_size > 0
     assert list((tmp_path / "tb").iterdir()), "no TensorBoard event file"
+
+
+TASK_NAVSAC = NavSACConfig(observation="rgb", image_height=36, image_width=36, image_ego_row=30)
+
+
+def test_a_navsac_p_collector_acts_by_its_seed_from_the_warm_up_then_from_pi():
+    cfg = replace(TASK_NAVSAC, warmup_decisions=10, warmup_probabilities=(0.0, 0.0, 1.0))
+    algo = NavSAC(cfg, seed=0)
+
+    def collector(seed: int, decisions: int, favour: int | None = None) -> NavSACCollector:
+        c = NavSACCollector(seed, "train", "astar", cfg.to_dict(), functools.partial(SignalTask, cfg))
+        state = algo.policy_state_dict()
+        if favour is not None:
+            state = {**state, "policy": {**state["policy"]}}
+            last = [k for k in state["policy"] if k.endswith("bias")][-1]  # the output layer's
+            bias = state["policy"][last] = torch.zeros_like(state["policy"][last])
+            bias[favour] = 30.0
+        c.load_weights(Weights.of(1, state, env_steps=0, decisions=decisions))
+        return c
+
+    def actions(c: NavSACCollector, n: int) -> list[int]:
+        return [int(a) for _ in range(n) for a in c.episode().action]
+
+    favouring = collector(0, decisions=4, favour=ACCELERATE)
+    # the learner had 4 decisions: 6 more from the warm-up's probabilities (all brake here), then π's
+    assert actions(favouring, 16) == [BRAKE] * 6 + [ACCELERATE] * 10
+    favouring.load_weights(Weights.of(2, algo.policy_state_dict(), env_steps=0, decisions=0))
+    assert favouring.decisions == 0 and favouring.weights_version == 2  # the learner's count again
+    same, other = (actions(collector(s, decisions=10), 40) for s in (5, 5)), actions(collector(6, decisions=10), 40)
+    first, second = same
+    assert first == second and first != other and len(set(first)) > 1  # π sampled with the seed's RNG
+    ep = collector(5, decisions=10).episode()
+    assert ep.label.tolist() == [-1] and ep.terminal.tolist() == [1.0] and ep.env_steps == 1
+
+
+def test_navsac_p_with_a_collector_process_trains_on_its_episodes_and_resumes_with_a_fresh_one(
+    tmp_path, monkeypatch, capsys
+):
+    from hylear_sumo.cli.main import main
+
+    cfg = replace(TASK_NAVSAC, batch_size=8, buffer_size=500, warmup_decisions=20)
+    run = RunConfig(max_env_steps=60, eval_every_s=3600, checkpoint_every_s=3600)
+    scenes = [TaskScene("ped", True), TaskScene("free", False)]
+    task = functools.partial(SignalTask, cfg)  # pickles: each collector process builds its own
+    given = {"progress": False, "make_env": task, "eval_scenes": scenes}
+    result = train_navsac(tmp_path, run, cfg, collectors=1, **given)
+    assert result["stopped"] == "step budget" and result["env_steps"] >= 60
+    assert result["episodes"] == result["decisions"] == result["env_steps"]  # one decision, one step an episode
+    assert result["updates"] > 0 and result["weights_version"] >= 1 and result["validation"]["episodes"] == 2
+    with np.load(tmp_path / "buffer.npz", allow_pickle=False) as buffer:
+        assert len(buffer["action"]) == result["decisions"] and (buffer["label"] == -1).all()
+    meta = read_meta(tmp_path / "last.pt", "navsac")
+    assert meta["extra_config"] == {"collectors": 1} and meta["updates"] == result["updates"]
+    assert "collector_steps_per_s" in (tmp_path / "train.csv").read_text().splitlines()[0]
+    more = replace(run, max_env_steps=result["env_steps"] + 30)
+    again = train_navsac(
+        tmp_path, more, cfg, resume=True, progress=False, make_env=task, eval_scenes=scenes, collectors=1
+    )
+    assert again["env_steps"] >= result["env_steps"] + 30 and again["updates"] > result["updates"]
+    assert again["weights_version"] > result["weights_version"]  # fresh collectors, the resumed weights sent
+    with pytest.raises(CheckpointError, match="other hyperparameters"):  # its collector count is the run's
+        train_navsac(tmp_path, more, cfg, resume=True, **given)
+    monkeypatch.setenv("XDG_STATE_HOME", str(tmp_path / "state"))
+    capsys.readouterr()
+    assert main(["train", "navsac-p", "--resume", "--out", str(tmp_path), "--collectors", "3", "--no-progress"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == [
+        "hylear-sumo: error: --collectors 3: the run being resumed has 1 (a resumed run keeps its collectors)"
+    ]
 
 
 def _filled_buffer(cfg: NavSACConfig, n: int = 200) -> ReplayBuffer:

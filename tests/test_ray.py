@@ -1,5 +1,6 @@
 """Ray on a local 2-CPU instance: the Ray executor gives the same results as the local executor, the Ray
-pool works as the process pool does, and HyLEAR's collectors on Ray deliver episodes its learner takes."""
+pool works as the process pool does, and HyLEAR's and NavSAC-p's collectors on Ray deliver episodes their
+learner takes."""
 
 from __future__ import annotations
 
@@ -155,4 +156,33 @@ def test_hylear_collectors_on_ray_deliver_episodes_that_the_learner_takes(tmp_pa
         assert set(buffer["label"]) <= {0, 1, 2}  # each with IS-DESPOT's label from the collector
     assert result["updates"] > 0  # past the warm-up, the learner trained on them
     assert result["validation"] is not None and (out / "last.pt").exists()
+    assert ray.is_initialized()
+
+
+@pytest.mark.slow
+def test_navsac_p_collectors_on_ray_deliver_episodes_that_the_learner_takes(tmp_path, local_ray, monkeypatch):
+    import hylear_sumo.parallel as parallel
+    from hylear_sumo.checkpoint import read_meta
+    from hylear_sumo.learning.navsac import NavSACConfig
+    from hylear_sumo.scenarios.scenes import Scene
+    from hylear_sumo.training.run import RunConfig
+    from hylear_sumo.training.train_navsac import train_navsac
+
+    pools = []
+    make_pool = parallel.make_pool
+    monkeypatch.setattr(parallel, "make_pool", lambda *a, **k: pools.append(make_pool(*a, **k)) or pools[-1])
+    cfg = NavSACConfig.parse_pairs(["batch_size=8", "buffer_size=3000", "warmup_decisions=20"])
+    run = RunConfig(max_env_steps=400, eval_every_s=36000.0, eval_per_scenario=1, checkpoint_every_s=3600.0)
+    out = tmp_path / "run"
+    scenes = [Scene("01", ped_speed=1.5, trigger=25.0)]
+    result = train_navsac(out, run, cfg, progress=False, eval_scenes=scenes, collectors=2, executor="ray")
+    assert len(pools) == 1 and isinstance(pools[0], parallel.RayPool) and pools[0].slots == []  # closed
+    assert result["stopped"] == "step budget" and result["env_steps"] >= 400
+    assert result["episodes"] >= 1 and result["decisions"] > 0 and result["weights_version"] >= 1
+    with np.load(out / "buffer.npz", allow_pickle=False) as buffer:  # the learner's buffer, as checkpointed
+        assert len(buffer["action"]) == result["decisions"]  # every collected decision went into it
+        assert (buffer["label"] == -1).all()  # NavSAC-p's transitions carry no planner's label
+    assert result["updates"] > 0  # past the warm-up, the learner trained on them
+    assert result["validation"] is not None
+    assert read_meta(out / "last.pt", "navsac")["extra_config"] == {"collectors": 2}  # what a resume starts again
     assert ray.is_initialized()

@@ -30,8 +30,9 @@ CONFIG_NAME = {"navsac": "NavSACConfig", "a2c": "A2CConfig", "hyleap": "HyLEAPCo
 #: Most env steps or updates a run may ask for, and most collector processes.
 MAX_COUNT = 10**12
 MAX_COLLECTORS = 64
-#: the trained methods whose episodes collectors drive (they can run on a Ray cluster: --executor ray)
-COLLECTED = ("hylear", "a2c-cadrl-p", "hyleap")
+#: the trained methods whose episodes collectors drive (they can run on a Ray cluster: --executor ray);
+#: navsac-p's only with --collectors N >= 1 (by default its env runs in the learner's process)
+COLLECTED = ("navsac-p", "hylear", "a2c-cadrl-p", "hyleap")
 #: Exit code of a run that stopped because a collector failed (bad input is 2, a signal 128 + its number).
 EXIT_COLLECTOR_FAILED = 1
 
@@ -73,6 +74,13 @@ def register_train(tr_sub, parser_class) -> None:
                 "--collectors",
                 type=integer(1, MAX_COLLECTORS),
                 help="processes that drive the episodes (default 2; a resumed run keeps its)",
+            )
+        if method == "navsac-p":
+            t.add_argument(
+                "--collectors",
+                type=integer(0, MAX_COLLECTORS),
+                help="collector processes (or Ray actors) that drive the episodes, the learner training on what "
+                "they send (default 0: the one env runs in the learner's process; a resumed run keeps its)",
             )
         if method == "hylear":
             t.add_argument(
@@ -135,7 +143,7 @@ def _options_as_pairs(args) -> list[str]:
 
     given = {pair.partition("=")[0].strip() for pair in args.set}
     options = {"imitation_weight": ("--imitation", getattr(args, "imitation", None))}
-    if args.method != "hylear":  # hylear's --collectors is its own setting, not NavSAC's
+    if args.method not in ("hylear", "navsac-p"):  # their --collectors is a run's setting, not NavSAC's
         options["collectors"] = ("--collectors", getattr(args, "collectors", None))
     pairs = []
     for key, (flag, value) in options.items():
@@ -280,6 +288,9 @@ def cmd_train_learner(args) -> int:
         seed = args.seed
         if (out / "last.pt").exists():
             raise UsageError(f"{out} already holds a run: pass --resume, or choose another --out")
+    collectors = _navsac_collectors(args, out, meta if args.resume else None) if args.method == "navsac-p" else None
+    if collectors == 0 and executor == "ray":
+        raise UsageError("--executor ray runs navsac-p's collectors on Ray: give --collectors N (N >= 1) as well")
     owns_ray = _join_ray(args) if executor == "ray" else False  # before the run folder: a bad address leaves none
     if not args.resume:
         try:
@@ -324,7 +335,8 @@ def cmd_train_learner(args) -> int:
             else:
                 from hylear_sumo.training.train_navsac import train_navsac
 
-                result = train_navsac(out, run, cfg, resume=args.resume, progress=not args.no_progress)
+                pools = {**pools, "collectors": collectors}
+                result = train_navsac(out, run, cfg, resume=args.resume, progress=not args.no_progress, **pools)
     except WorkerFailed as exc:  # one line, as a worker's failure always is: the run stops at its last checkpoint
         text = " ".join(str(exc).split())
         if "collector failed" not in text:
@@ -357,6 +369,24 @@ def cmd_train_learner(args) -> int:
     if stop.signum is not None:
         print(f"hylear-sumo: {'terminated' if stop.signum == signal.SIGTERM else 'interrupted'}", file=sys.stderr)
     return stop.exit_code
+
+
+def _navsac_collectors(args, out: Path, meta: dict | None) -> int:
+    """navsac-p's collectors: ``--collectors`` (default 0) for a new run; a resumed run's own count (kept
+    in its checkpoint's ``extra_config``), which ``--collectors`` may repeat but not change."""
+    from hylear_sumo.checkpoint import CheckpointError
+    from hylear_sumo.cli.common import UsageError
+
+    if meta is None:
+        return args.collectors or 0
+    kept = (meta.get("extra_config") or {}).get("collectors", 0)
+    if isinstance(kept, bool) or not isinstance(kept, int) or not 0 <= kept <= MAX_COLLECTORS:
+        raise CheckpointError(f"{out / 'last.pt'}: its collector count {kept!r} is not one a run can have")
+    if args.collectors is not None and args.collectors != kept:
+        raise UsageError(
+            f"--collectors {args.collectors}: the run being resumed has {kept} (a resumed run keeps its collectors)"
+        )
+    return kept
 
 
 def _join_ray(args) -> bool:

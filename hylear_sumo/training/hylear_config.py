@@ -77,9 +77,9 @@ class HyLEARConfig(Hyperparameters):
     """Least share of brake-labelled transitions in a batch (stratified sampling; 0 = uniform)."""
     collectors: int = 1
     """Collector processes (each runs SUMO, the hybrid planner and IS-DESPOT)."""
-    sync_every_updates: int = 250
+    sync_every_updates: int = config.COLLECTOR_SYNC_EVERY_UPDATES
     """Learner updates between two weight syncs to the collectors."""
-    max_update_backlog: int = 400
+    max_update_backlog: int = config.COLLECTOR_MAX_UPDATE_BACKLOG
     """Owed updates above which the learner takes no new episodes (the collectors wait for it to),
     so that the ratio of updates to decisions holds when the learner is the slower side."""
     despot_options: dict = field(default_factory=dict)

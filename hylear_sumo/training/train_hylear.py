@@ -23,13 +23,13 @@ the learner process, which trains, validates, checkpoints, and publishes its pol
 ``sync_every_updates`` updates (a collector takes the newest before its next episode). A collector
 dies with the learner (a kill -9 of the learner leaves no collector behind). With ``executor="ray"``
 the collectors are Ray actors on a cluster instead (:class:`~hylear_sumo.parallel.RayPool`, the same
-setup and jobs; docs/cluster.md).
+setup and jobs; docs/cluster.md). The learner's loop is
+:func:`~hylear_sumo.training.collectors.learn_from_collectors`, which NavSAC-p's collectors share.
 """
 
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -39,6 +39,7 @@ from hylear_sumo import config
 from hylear_sumo.actions import BRAKE
 from hylear_sumo.learning.navsac import NavSACConfig, NavSACPolicy
 from hylear_sumo.observation.encoder import N_ACTIONS, ObservationEncoder, ObservationFeed, ObservationSpec
+from hylear_sumo.training.collectors import Episode, learn_from_collectors
 from hylear_sumo.training.hylear_config import (  # noqa: F401 (re-exported)
     DEFAULT_HYLEAR,
     ORIGINAL_MIX,
@@ -72,27 +73,6 @@ class GivenPlan:
         if self.current is None:
             raise RuntimeError("GivenPlan.plan before a plan was given")
         return self.current
-
-
-@dataclass
-class Episode:
-    """One collected episode at decision granularity (arrays, ready for the replay buffer)."""
-
-    image: np.ndarray
-    vector: np.ndarray
-    action: np.ndarray
-    label: np.ndarray
-    reward: np.ndarray
-    next_image: np.ndarray
-    next_vector: np.ndarray
-    terminal: np.ndarray
-    env_steps: int
-    crash: bool
-    goal: bool
-    ret: float
-    planner_s: float
-    wall_s: float
-    weights_version: int
 
 
 class InterposedCollector:
@@ -222,18 +202,6 @@ def collect_episode(worker: CollectorWorker, job) -> Episode:
     return ep
 
 
-def _add_episode(buffer, ep: Episode) -> None:
-    for i in range(len(ep.action)):
-        buffer.add(
-            {"image": ep.image[i], "vector": ep.vector[i]},
-            int(ep.action[i]),
-            float(ep.reward[i]),
-            {"image": ep.next_image[i], "vector": ep.next_vector[i]},
-            bool(ep.terminal[i]),
-            label=int(ep.label[i]),
-        )
-
-
 def stratified_sample(buffer, batch_size: int, fraction: float, label: int = BRAKE) -> dict:
     """A batch with at least ``fraction`` of transitions labelled ``label`` (where the buffer has any)."""
     n_label = int(round(batch_size * fraction))
@@ -261,27 +229,8 @@ def train_hylear(
     """Train (or resume) HyLEAR in folder ``out``: collectors in their own processes, the learner here.
     ``executor``: where the collectors run, ``local`` processes or ``ray`` actors on the Ray cluster at
     ``address`` (:func:`~hylear_sumo.parallel.make_pool`; docs/cluster.md)."""
-    from hylear_sumo.parallel import Weights, WorkerFailed, WorkerSettings, make_pool
-    from hylear_sumo.sim.logs import default_log_file
-
     tr = navsac_run(out, run, cfg, resume=resume, progress=progress, extra_config={"hylear": hcfg.to_dict()})
-    c, algo, buffer = tr.counters, tr.algo, tr.buffer
-    first_seed = run.seed * 1000 + 17 * c["episodes"]
-    pool = make_pool(
-        executor,
-        hcfg.collectors,
-        CollectorWorker,
-        lambda w: (first_seed + w, run.split, cfg.to_dict(), hcfg.to_dict()),
-        address=address,
-        settings=WorkerSettings(log_file=str(default_log_file()), torch_threads=1),
-        load_weights=collector_weights,
-        name="hylear-collector",
-    )
-
-    def sync() -> None:
-        c["weights_version"] += 1
-        pool.publish(Weights.of(c["weights_version"], algo.policy_state_dict(), env_steps=c["env_steps"]))
-
+    c, buffer = tr.counters, tr.buffer
     env = None
 
     def validate() -> None:
@@ -292,54 +241,36 @@ def train_hylear(
 
     if eval_scenes is None:
         eval_scenes = validation_scenes(run.eval_per_scenario)
-    sync()
-    collecting = [pool.submit(collect_episode, None, worker=w) for w in range(hcfg.collectors)]
-    update_debt, since_sync, labels_seen, brakes_seen = 0.0, 0, 0, 0
-    collector_steps, collector_wall, collector_planner = 0, 0.0, 0.0
-    try:
-        while not tr.done():
-            ep = None
-            if update_debt < hcfg.max_update_backlog:
-                done = pool.wait(collecting, timeout=0.05 if update_debt >= 1.0 else 1.0)
-                if done:
-                    job = done[0]
-                    try:
-                        ep = job.result()
-                    except WorkerFailed as exc:
-                        raise WorkerFailed(f"a HyLEAR collector failed: {exc} (see the SUMO log)") from None
-                    collecting[collecting.index(job)] = pool.submit(collect_episode, None, worker=job.worker)
-            if ep is not None:
-                _add_episode(buffer, ep)
-                c["env_steps"] += ep.env_steps
-                c["decisions"] += len(ep.action)
-                tr.episode_ended(ep.ret, ep.crash, ep.goal)
-                labels_seen += len(ep.label)
-                brakes_seen += int((ep.label == BRAKE).sum())
-                collector_steps += ep.env_steps
-                collector_wall += ep.wall_s
-                collector_planner += ep.planner_s
-                if c["decisions"] >= cfg.warmup_decisions and len(buffer) >= cfg.batch_size:
-                    update_debt += cfg.updates_per_decision * len(ep.action)
-            if update_debt >= 1.0:
-                n = min(int(update_debt), 8)  # a few at a time, so episodes keep flowing in
-                update_debt -= n
-                tr.update(n, lambda: stratified_sample(buffer, cfg.batch_size, hcfg.brake_fraction))
-                since_sync += n
-                if since_sync >= hcfg.sync_every_updates:
-                    since_sync = 0
-                    sync()
-            extra = {
-                "beta": round(hcfg.mix.beta(c["env_steps"]), 4),
-                "brake_label_pct": round(100.0 * brakes_seen / max(labels_seen, 1), 2),
-                "collector_steps_per_s": round(collector_steps / max(collector_wall, 1e-9), 1),
-                "collector_planner_share": round(collector_planner / max(collector_wall, 1e-9), 3),
-                "weights_version": c["weights_version"],
-            }
-            tr.periodic(validate, extra)
-    except KeyboardInterrupt:
-        tr.stop_reason = "interrupted"
-    finally:
-        pool.close()
+    labels_seen, brakes_seen = 0, 0
+
+    def taken(ep: Episode) -> None:
+        nonlocal labels_seen, brakes_seen
+        labels_seen += len(ep.label)
+        brakes_seen += int((ep.label == BRAKE).sum())
+
+    def columns() -> dict:
+        return {
+            "beta": round(hcfg.mix.beta(c["env_steps"]), 4),
+            "brake_label_pct": round(100.0 * brakes_seen / max(labels_seen, 1), 2),
+        }
+
+    learn_from_collectors(
+        tr,
+        who="HyLEAR",
+        executor=executor,
+        address=address,
+        collectors=hcfg.collectors,
+        setup=CollectorWorker,
+        setup_args=lambda seed: (seed, run.split, cfg.to_dict(), hcfg.to_dict()),
+        load_weights=collector_weights,
+        collect=collect_episode,
+        validate=validate,
+        sync_every_updates=hcfg.sync_every_updates,
+        max_update_backlog=hcfg.max_update_backlog,
+        sample=lambda: stratified_sample(buffer, cfg.batch_size, hcfg.brake_fraction),
+        taken=taken,
+        columns=columns,
+    )
     result = tr.finish(validate)
     if env is not None:
         env.close()

@@ -2,7 +2,12 @@
 logs, validation and checkpoints are :class:`~hylear_sumo.training.run.TrainingRun`'s.
 
 :func:`train_navsac` runs on the train split (every scenario), the ego steering along the single
-hybrid A* path (path source ``astar``).
+hybrid A* path (path source ``astar``). By default its one env runs in this process, the loop stepping
+it, adding each transition to the replay buffer and updating in turn. With ``collectors`` N >= 1, N
+collector workers (local processes, or Ray actors with ``executor="ray"``; docs/cluster.md) each drive
+whole episodes of that env with their copy of the learner's policy (:class:`NavSACCollector`) and send
+them to the learner, which trains on them as HyLEAR's does
+(:func:`~hylear_sumo.training.collectors.learn_from_collectors`).
 """
 
 from __future__ import annotations
@@ -11,9 +16,14 @@ import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from hylear_sumo.learning.navsac import NavSAC, NavSACConfig
+import numpy as np
+import torch
+
+from hylear_sumo import config
+from hylear_sumo.learning.navsac import NavSAC, NavSACConfig, NavSACPolicy
 from hylear_sumo.learning.replay import ReplayBuffer
-from hylear_sumo.observation.encoder import VECTOR_SIZE
+from hylear_sumo.observation.encoder import N_ACTIONS, VECTOR_SIZE
+from hylear_sumo.training.collectors import Episode, learn_from_collectors
 from hylear_sumo.training.run import DEFAULT_RUN, RunConfig, TrainingRun, make_cts_env, validation_scenes
 
 DEFAULT_NAVSAC = NavSACConfig()
@@ -56,13 +66,39 @@ def train_navsac(
     progress: bool = True,
     make_env: Callable[[], object] | None = None,
     eval_scenes: Sequence | None = None,
+    collectors: int = 0,
+    executor: str = "local",
+    address: str | None = None,
 ) -> dict:
     """Train (or resume) a NavSAC run in folder ``out``; returns the final counters and validation.
 
     ``make_env`` and ``eval_scenes`` replace the benchmark's env and validation scenes (tests use a
     small task); an env must follow the Gymnasium API, return ``info["metrics"]`` with crash,
     near_miss and goal at an episode's end, and accept ``reset(options={"scene": s})``.
+
+    ``collectors`` 0 (the default): the env runs here. N >= 1: N collector workers drive the episodes,
+    ``executor`` ``local`` processes or ``ray`` actors on the Ray cluster at ``address``
+    (:func:`~hylear_sumo.parallel.make_pool`); ``make_env`` is then called in each of them (and here,
+    for validation), so it must pickle (a module's function or class, a ``functools.partial`` of one).
+    The count is kept in the checkpoint (``extra_config``): a run resumes with as many fresh collectors.
     """
+    if isinstance(collectors, bool) or not isinstance(collectors, int) or not 0 <= collectors <= config.MAX_COLLECTORS:
+        raise ValueError(f"collectors must be a whole number in [0, {config.MAX_COLLECTORS}], got {collectors!r}")
+    if collectors:
+        return _train_with_collectors(
+            out,
+            run,
+            cfg,
+            collectors=collectors,
+            resume=resume,
+            progress=progress,
+            make_env=make_env,
+            eval_scenes=eval_scenes,
+            executor=executor,
+            address=address,
+        )
+    if executor != "local" or address is not None:
+        raise ValueError("an executor runs collectors: it needs collectors >= 1")
     tr = navsac_run(out, run, cfg, resume=resume, progress=progress)
     c, algo, buffer = tr.counters, tr.algo, tr.buffer
     env = make_env() if make_env is not None else make_cts_env(run, cfg)
@@ -112,6 +148,139 @@ def train_navsac(
     except KeyboardInterrupt:
         tr.stop_reason = "interrupted"
     result = tr.finish(lambda: tr.validate(env, eval_scenes))
+    close = getattr(env, "close", None)
+    if callable(close):
+        close()
+    return result
+
+
+# --- collectors (``collectors`` >= 1) ---------------------------------------------------------------------
+class NavSACCollector:
+    """A NavSAC-p collector's state (a pool worker's): its env (the run's: its split, its path source,
+    the observation and decision period of the config; ``make_env()`` instead where given), its copy of
+    the learner's policy, the RNG that draws its actions and its episodes' seeds (one seed, one sequence
+    of episodes for given weights), and the decisions it counts toward the warm-up: the learner's when
+    it sent its last weights, plus its own since."""
+
+    def __init__(
+        self, seed: int, split: str, path: str, cfg_dict: dict, make_env: Callable[[], object] | None = None
+    ) -> None:
+        self.cfg = cfg = NavSACConfig.from_dict(cfg_dict)
+        self.env = make_env() if make_env is not None else make_cts_env(RunConfig(split=split, path=path), cfg)
+        self.net = NavSACPolicy(cfg).eval()
+        self.rng = np.random.default_rng(seed)
+        self.decisions = 0
+        self.weights_version = 0
+
+    def load_weights(self, weights) -> None:
+        """The learner's policy (:class:`~hylear_sumo.parallel.Weights`) and its decisions then."""
+        state = weights.state_dict()
+        self.net.trunk.load_state_dict(state["trunk"])
+        self.net.policy.load_state_dict(state["policy"])
+        self.weights_version = weights.version
+        self.decisions = int(weights.extra["decisions"])
+
+    @torch.inference_mode()
+    def act(self, obs: dict) -> int:
+        """SAC's exploration: an action drawn from π with this collector's RNG; from the config's
+        ``warmup_probabilities`` while fewer than ``warmup_decisions`` decisions were made."""
+        if self.decisions < self.cfg.warmup_decisions:
+            p = self.cfg.warmup_probabilities
+            return int(self.rng.choice(len(p), p=p))
+        image = torch.from_numpy(np.ascontiguousarray(obs["image"]))[None]
+        vector = torch.from_numpy(np.asarray(obs["vector"], dtype=np.float32))[None]
+        pi = torch.softmax(self.net.logits(image, vector).double(), dim=1)[0].numpy()
+        return int(self.rng.choice(N_ACTIONS, p=pi / pi.sum()))
+
+    def episode(self) -> Episode:
+        """One whole training episode, on a scene the env draws with a seed of this collector's RNG."""
+        t_start = time.monotonic()
+        env = self.env
+        obs = env.reset(seed=int(self.rng.integers(config.SEED_MAX)))[0]
+        seen, actions, rewards, terminals = [obs], [], [], []
+        step, planner_s = 0, 0.0
+        while True:
+            action = self.act(obs)
+            obs, reward, terminated, truncated, info = env.step(action)
+            self.decisions += 1
+            planner_s += getattr(env, "step_plan_ms", 0.0) / 1e3
+            step = int(info.get("step", step + 1))
+            seen.append(obs)
+            actions.append(action)
+            rewards.append(reward)
+            terminals.append(terminated)
+            if terminated or truncated:
+                break
+        n = len(actions)
+        return Episode(
+            image=np.stack([o["image"] for o in seen[:-1]]),
+            vector=np.stack([o["vector"] for o in seen[:-1]]),
+            action=np.asarray(actions, dtype=np.int64),
+            label=np.full(n, -1, dtype=np.int64),
+            reward=np.asarray(rewards, dtype=np.float32),
+            next_image=np.stack([o["image"] for o in seen[1:]]),
+            next_vector=np.stack([o["vector"] for o in seen[1:]]),
+            terminal=np.asarray(terminals, dtype=np.float32),
+            env_steps=step,
+            crash=bool(info.get("crash")),
+            goal=bool(info.get("goal")),
+            ret=float(sum(rewards)),
+            planner_s=planner_s,
+            wall_s=time.monotonic() - t_start,
+            weights_version=self.weights_version,
+        )
+
+
+def navsac_collector_weights(worker: NavSACCollector, weights) -> None:
+    """The pool's weights into a collector."""
+    worker.load_weights(weights)
+
+
+def navsac_collect_episode(worker: NavSACCollector, job) -> Episode:
+    """A pool job: the collector's next training episode."""
+    return worker.episode()
+
+
+def _train_with_collectors(
+    out,
+    run: RunConfig,
+    cfg: NavSACConfig,
+    *,
+    collectors: int,
+    resume,
+    progress,
+    make_env,
+    eval_scenes,
+    executor,
+    address,
+) -> dict:
+    """NavSAC-p's learner here, its ``collectors`` collectors on ``executor``'s pool."""
+    tr = navsac_run(out, run, cfg, resume=resume, progress=progress, extra_config={"collectors": collectors})
+    env = None
+
+    def validate() -> None:
+        nonlocal env
+        if env is None:
+            env = make_env() if make_env is not None else make_cts_env(run, cfg)  # its scenes are given
+        tr.validate(env, eval_scenes)
+
+    if eval_scenes is None:
+        eval_scenes = validation_scenes(run.eval_per_scenario)
+    learn_from_collectors(
+        tr,
+        who="NavSAC-p",
+        executor=executor,
+        address=address,
+        collectors=collectors,
+        setup=NavSACCollector,
+        setup_args=lambda seed: (seed, run.split, run.path, cfg.to_dict(), make_env),
+        load_weights=navsac_collector_weights,
+        collect=navsac_collect_episode,
+        validate=validate,
+        sync_every_updates=config.COLLECTOR_SYNC_EVERY_UPDATES,
+        max_update_backlog=config.COLLECTOR_MAX_UPDATE_BACKLOG,
+    )
+    result = tr.finish(validate)
     close = getattr(env, "close", None)
     if callable(close):
         close()
