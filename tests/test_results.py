@@ -346,3 +346,26 @@ def test_export_picks_a_label_alone_and_a_name_with_all_its_labels():
     assert select_methods(df, ["ttc"]).tolist() == [True, False, False, False]
     assert select_methods(df, ["ttc:path=hybrid"]).tolist() == [False, True, False, False]
     assert select_methods(df, ["a2c-cadrl-p", "constant"]).tolist() == [False, False, True, True]
+
+
+def test_export_picks_a_method_by_the_options_it_was_benched_with():
+    """``bench --methods hylear:checkpoint=X`` stores the label the agent gives itself
+    (``hylear:checkpoint=X;period=1;weights=<hash>``): ``export --methods hylear:checkpoint=X`` finds it,
+    and not a row with another checkpoint or a label without the option."""
+    from hylear_sumo.runner.results import select_methods
+
+    df = pd.DataFrame(
+        {
+            "method": ["hylear", "hylear", "hylear", "ttc"],
+            "method_label": [
+                "hylear:checkpoint=runs/a/best.pt;period=1;weights=aa",
+                "hylear:checkpoint=runs/b/best.pt;period=1;weights=bb",
+                "hylear:period=1;weights=cc",
+                "ttc:horizon=3.0",
+            ],
+        }
+    )
+    assert select_methods(df, ["hylear:checkpoint=runs/a/best.pt"]).tolist() == [True, False, False, False]
+    assert select_methods(df, ["hylear:period=1"]).tolist() == [True, True, True, False]
+    assert select_methods(df, ["hylear:period=5"]).tolist() == [False, False, False, False]
+    assert select_methods(df, ["ttc:horizon=3"]).tolist() == [False, False, False, True]

@@ -396,3 +396,28 @@ def test_claims_common_keeps_the_shared_scenes(uneven, capsys):
     assert "common scenes only: the 40 scenes all 2 rows ran" in err.splitlines()[0]
     rows = json.loads(out)
     assert any("beta crashes less than alpha" in json.dumps(r) for r in rows)
+
+
+def test_table_takes_a_method_as_it_was_benched(tmp_path, capsys):
+    """``table --methods hylear:checkpoint=X`` is the row that ``bench --methods hylear:checkpoint=X``
+    stored under its full label (with the period and weights the agent added); an option no row has is
+    refused in one line."""
+    from hylear_sumo.scenarios.scenes import split_scenes
+
+    path = tmp_path / "s.sqlite"
+    scenes = split_scenes("test", ["01"])[:10]
+    with Store(path) as s:
+        for label in (
+            "hylear:checkpoint=runs/a/best.pt;period=1;weights=aa",
+            "hylear:checkpoint=runs/b/best.pt;weights=bb",
+        ):
+            for row in coverage_rows("hylear", scenes, 4):
+                s.write_episode({**row, "method_label": label})
+    assert (
+        main(["table", "--store", str(path), "--methods", "hylear:checkpoint=runs/a/best.pt", "--format", "csv"]) == 0
+    )
+    out = capsys.readouterr().out
+    assert "runs/a/best.pt;period=1;weights=aa" in out and "runs/b" not in out
+    assert main(["table", "--store", str(path), "--methods", "hylear:checkpoint=runs/c/best.pt"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "runs/c/best.pt" in err[0]

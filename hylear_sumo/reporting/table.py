@@ -116,11 +116,17 @@ def load_episodes(
         keys = {scene.key for scene in split_scenes(split)}
         df = df[df["scene_key"].isin(keys)]
     if methods:
-        known = set(df["method_label"]) | set(df["method"])
-        missing = [m for m in methods if m not in known]
+        from hylear_sumo.runner.results import labels_with_options
+
+        labels = set(df["method_label"])
+        known = labels | set(df["method"])
+        # a method as given to bench (hylear:checkpoint=X) is the labels that carry its options
+        benched = {m: labels_with_options(labels, m) for m in methods if m not in known}
+        missing = [m for m, found in benched.items() if not found]
         if missing:
             raise TableError(f"no episodes of method(s) {', '.join(missing)} in {source}")
-        df = df[df["method_label"].isin(methods) | df["method"].isin(methods)]
+        picked = set(methods).union(*benched.values())
+        df = df[df["method_label"].isin(picked) | df["method"].isin(picked)]
     if df.empty:
         raise TableError(f"no episodes in {source}" + (f" for the {split} split" if split else ""))
     return df.reset_index(drop=True)

@@ -67,14 +67,48 @@ def typed_frame(df: pd.DataFrame) -> pd.DataFrame:
     return df
 
 
+def _label_parts(text: str) -> tuple[str, dict[str, str]]:
+    """A method text's name and options: ``hylear:checkpoint=X;period=1`` -> ("hylear", {...})."""
+    name, _, rest = text.partition(":")
+    options = dict(opt.partition("=")[::2] for opt in rest.split(";") if opt)
+    return name.strip(), {k.strip(): v.strip() for k, v in options.items()}
+
+
+def _same_value(a: str, b: str) -> bool:
+    if a == b:
+        return True
+    try:
+        return float(a) == float(b)
+    except ValueError:
+        return False
+
+
+def _label_has(label: str, name: str, options: dict[str, str]) -> bool:
+    """Whether a row's label is the method ``name`` with at least ``options`` (the label also names
+    what the agent added: its weights' hash, a period that differs from the trained one)."""
+    own_name, own = _label_parts(label)
+    return own_name == name and all(k in own and _same_value(own[k], v) for k, v in options.items())
+
+
+def labels_with_options(labels, text: str) -> set[str]:
+    """The labels of method ``text``'s name that carry its options (none for a text without options)."""
+    if ":" not in text:
+        return set()
+    name, options = _label_parts(text)
+    return {lab for lab in labels if _label_has(lab, name, options)}
+
+
 def select_methods(df: pd.DataFrame, methods: list[str]):
     """The rows of ``methods``: a text that is some row's label picks that label alone (``ttc`` is the
-    row ``ttc``, not ``ttc:path=hybrid`` too); any other text picks every label of that method name
-    (``a2c-cadrl-p`` picks ``a2c-cadrl-p:weights=<hash>``)."""
+    row ``ttc``, not ``ttc:path=hybrid`` too); a name without options picks every label of that method
+    (``a2c-cadrl-p`` picks ``a2c-cadrl-p:weights=<hash>``); a name with options, as given to ``bench``,
+    picks the labels that carry those options (``hylear:checkpoint=X`` picks
+    ``hylear:checkpoint=X;period=1;weights=<hash>``)."""
     labels = set(df["method_label"])
     exact = [m for m in methods if m in labels]
-    by_name = [m for m in methods if m not in labels]
-    return df["method_label"].isin(exact) | df["method"].isin(by_name)
+    by_name = [m for m in methods if m not in labels and ":" not in m]
+    with_options = set().union(*(labels_with_options(labels, m) for m in methods if m not in labels))
+    return df["method_label"].isin(exact) | df["method"].isin(by_name) | df["method_label"].isin(with_options)
 
 
 #: Kinds of the layout's columns: text, boolean, whole number, number (every other column).
