@@ -228,6 +228,11 @@ LAYER_GROUND_LEVELS = (0, 128, 255)
 LAYER_FULL = 255
 LAYER_EGO = 128
 
+# --- the observation encoder (hylear_sumo/observation/encoder.py) -------------------------------------------
+#: Rows a pedestrian's position history holds before it doubles (one row per step it is visible; a
+#: benchmark episode has at most MAX_STEPS + 1 observations, so one buffer of this size rarely grows).
+PED_HISTORY_ROWS = 128
+
 # --- Learning (the learners' own hyperparameters are their config dataclasses in hylear_sumo/learning/)
 #: The weight of HyLEAR's imitation loss toward IS-DESPOT's action that ``train hylear`` uses unless
 #: ``--imitation`` says otherwise: the annealed mix with this term won the measured comparison of the

@@ -17,7 +17,12 @@ import json
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
+from actor_helpers import crafted_actors
+
+from hylear_sumo.geometry import Polyline
+from hylear_sumo.sim.world import PEDESTRIAN, VEHICLE
 
 DATA = Path(__file__).parent / "data" / "observation_hashes.json"
 #: (scene fields, path source, action pattern)
@@ -79,6 +84,146 @@ def recorded() -> dict:
 @pytest.mark.parametrize("case", range(len(CASES)), ids=[f"{c[0]['scenario']}-{c[1]}-{c[2]}" for c in CASES])
 def test_recorded_episode_draws_the_recorded_observations(recorded, case):
     assert episode_hashes(*CASES[case]) == recorded["episodes"][case]
+
+
+# --- constructed frames against the numpy reference ----------------------------------------------------------
+def _random_walk(rng, start, n, step, stops=True) -> np.ndarray:
+    """``n`` points from ``start``, steps of up to ``step`` metres, some repeated (a stop)."""
+    moves = rng.normal(size=(n - 1, 2)) * step
+    if stops:
+        moves[rng.random(n - 1) < 0.3] = 0.0
+    return np.vstack([start, start + np.cumsum(moves, axis=0)])
+
+
+def _random_frame(rng, road_map, k: int) -> dict:
+    """A frame: the ego anywhere on the raster or beyond, actors near and far, histories and a plan."""
+    ny, nx = road_map.classes.shape
+    ox, oy = road_map.origin
+    lo = np.array([ox - 20.0, oy - 20.0])
+    hi = np.array([ox + nx * road_map.resolution + 20.0, oy + ny * road_map.resolution + 20.0])
+    x, y = rng.uniform(lo, hi)
+    if k % 4 == 0:  # a heading along the axes: points on pixel centres and edges, ties of rint
+        h = float(rng.integers(-4, 5)) * np.pi / 2
+        x, y = np.round((x, y), 1)
+    else:
+        h = float(rng.uniform(-4.0, 4.0))
+    n = int(rng.integers(0, 12))
+    kinds = rng.choice([PEDESTRIAN, VEHICLE], n)
+    xy = np.array([x, y]) + rng.normal(size=(n, 2)) * rng.choice([3.0, 15.0, 60.0], (n, 1))
+    actors = crafted_actors(
+        list(kinds),
+        xy,
+        heading=rng.uniform(-4.0, 4.0, n),
+        velocity=rng.normal(size=(n, 2)) * 2.5,  # some beyond the velocity levels' range
+        length=np.where(kinds == PEDESTRIAN, 0.5, rng.uniform(0.5, 12.0, n)),
+        width=np.where(kinds == PEDESTRIAN, 0.5, rng.uniform(0.5, 3.0, n)),
+    )
+    ego_past = _random_walk(rng, (x, y), int(rng.integers(1, 400)), 0.6) if k % 5 else np.zeros((0, 2))
+    peds = np.flatnonzero(actors.pedestrians)
+    ped_past = [_random_walk(rng, actors.xy[i], int(rng.integers(1, 60)), 0.1) for i in peds]
+    planned = None
+    if k % 3:
+        pts = _random_walk(rng, (x, y) + rng.normal(size=2) * 3.0, int(rng.integers(2, 30)), 4.0, stops=False)
+        planned = Polyline(pts)
+    return {"ego": (x, y, h), "actors": actors, "ego_past": ego_past, "ped_past": ped_past, "planned": planned}
+
+
+@pytest.mark.parametrize("spec_name", ["OBSERVATION_IMAGE", "LEARNER_IMAGE", "RENDER_IMAGE", "LAYERED_IMAGE"])
+def test_constructed_frames_equal_the_numpy_reference(spec_name):
+    from hylear_sumo.observation import image
+    from hylear_sumo.observation.image import BirdsEyeRenderer, constant_velocity_prediction
+    from hylear_sumo.observation.layers import LayerRenderer
+    from hylear_sumo.sim.network import Network
+
+    spec = getattr(image, spec_name)
+    rng = np.random.default_rng(20)
+    frames = 0
+    for layout in ("straight", "tjunction"):
+        road_map = Network(layout).road_map
+        renderer = (LayerRenderer if spec.layers else BirdsEyeRenderer)(road_map, spec)
+        for k in range(60 if spec_name != "RENDER_IMAGE" else 15):
+            fr = _random_frame(rng, road_map, k)
+            if spec.layers:
+                args = {"actors": fr["actors"], "planned": fr["planned"]}
+            else:
+                seen = fr["actors"].subset(fr["actors"].pedestrians)
+                predicted = constant_velocity_prediction(seen, spec.prediction_horizon) if len(seen) else []
+                args = {**fr, "ped_predicted": predicted}
+                del args["ego"]
+            got = renderer.draw(fr["ego"], **args)
+            want = renderer.draw_reference(fr["ego"], **args)
+            assert got.dtype == want.dtype and got.shape == want.shape
+            assert np.array_equal(got, want), (spec_name, layout, k, int((got != want).any(axis=-1).sum()))
+            frames += 1
+        assert np.array_equal(
+            renderer.ground(*fr["ego"]),
+            renderer.ground_reference(*fr["ego"]).squeeze(-1) if spec.layers else renderer.ground_reference(*fr["ego"]),
+        )
+    assert frames > 0
+
+
+@pytest.mark.parametrize("layers", [False, True])
+def test_frames_on_pixel_ties_equal_the_numpy_reference(layers):
+    """Heading 0 and every coordinate a multiple of 1/8 m on a 0.25 m grid: points fall on pixel edges
+    (the ties of ``rint``), disc and box edges through pixel centres (the ``<=`` of their masks), paths
+    whose length is a whole number of sample spacings."""
+    from hylear_sumo.observation.image import BirdsEyeRenderer, ImageSpec, constant_velocity_prediction
+    from hylear_sumo.observation.layers import LayerRenderer
+    from hylear_sumo.sim.network import Network
+
+    spec = ImageSpec(height=40, width=40, resolution=0.25, ego_row=30, ped_draw_radius=0.5, layers=layers)
+    renderer = (LayerRenderer if layers else BirdsEyeRenderer)(Network("straight").road_map, spec)
+    rng = np.random.default_rng(8)
+    for k in range(40):
+        ego = (30.0 + rng.integers(-40, 40) / 8.0, -2.0 + rng.integers(-16, 16) / 8.0, 0.0)
+        n = int(rng.integers(1, 6))
+        kinds = rng.choice([PEDESTRIAN, VEHICLE], n)
+        xy = np.array(ego[:2]) + rng.integers(-40, 40, (n, 2)) / 8.0
+        actors = crafted_actors(
+            list(kinds),
+            xy,
+            heading=np.zeros(n),
+            velocity=rng.integers(-16, 16, (n, 2)) / 8.0,
+            length=np.where(kinds == PEDESTRIAN, 0.5, rng.integers(2, 16, n) / 4.0),
+            width=np.where(kinds == PEDESTRIAN, 0.5, rng.integers(2, 8, n) / 4.0),
+        )
+        planned = Polyline(np.array([ego[:2], np.array(ego[:2]) + (rng.integers(8, 40) / 8.0, 0.0)]))
+        if layers:
+            args = {"actors": actors, "planned": planned}
+        else:
+            corner = np.array(ego[:2]) - (rng.integers(1, 40) / 8.0, 0.0)
+            ego_past = np.array([corner - (0.0, rng.integers(0, 16) / 8.0), corner, corner, ego[:2]])
+            seen = actors.subset(actors.pedestrians)
+            ped_past = [np.array([p - (0.5, 0.0), p - (0.25, 0.0), p]) for p in seen.xy]
+            predicted = constant_velocity_prediction(seen, 1.0) if len(seen) else []
+            args = {"actors": actors, "ego_past": ego_past, "planned": planned, "ped_past": ped_past}
+            args["ped_predicted"] = predicted
+        assert np.array_equal(renderer.draw(ego, **args), renderer.draw_reference(ego, **args)), k
+
+
+def test_constructed_frames_paint_what_they_show():
+    """The constructed frames are not blank: a vehicle's box, a disc, paths and unseen cells appear (so
+    the equality above compares drawn pixels, not two empty images)."""
+    from hylear_sumo.observation.image import (
+        COLOUR_EGO_PAST,
+        COLOUR_PED_PREDICTED,
+        COLOUR_VEHICLE,
+        LEARNER_IMAGE,
+        BirdsEyeRenderer,
+    )
+    from hylear_sumo.sim.network import Network
+
+    renderer = BirdsEyeRenderer(Network("straight").road_map, LEARNER_IMAGE)
+    ego = (30.0, -2.0, 0.0)
+    actors = crafted_actors([PEDESTRIAN, VEHICLE], [(40.0, 3.0), (50.0, -2.0)], velocity=[(0.0, 1.0), (0.0, 0.0)])
+    past = np.array([(45.0, -2.0), (40.0, -2.0), (40.0, -2.0), (31.0, -2.0)])  # drawn ahead, where it shows
+    predicted = [np.array([(40.0, 3.0), (40.0, 6.0)])]
+    img = renderer.draw(ego, actors=actors, ego_past=past, ped_predicted=predicted)
+    assert np.array_equal(img, renderer.draw_reference(ego, actors=actors, ego_past=past, ped_predicted=predicted))
+    painted = {c: (img == c).all(axis=-1).sum() for c in (COLOUR_EGO_PAST, COLOUR_PED_PREDICTED, COLOUR_VEHICLE)}
+    assert painted[COLOUR_EGO_PAST] >= 10  # 14 m at 0.8 m/px, less what the ego's box covers
+    assert painted[COLOUR_PED_PREDICTED] >= 2  # 3 m, less the disc
+    assert painted[COLOUR_VEHICLE] >= 10
 
 
 if __name__ == "__main__":  # write the reference digests (run with the code the test should hold to)

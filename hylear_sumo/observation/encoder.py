@@ -87,6 +87,8 @@ class ObservationEncoder:
         self.spec = spec
         self.predictor = predictor
         self._renderers: dict[int, tuple[RoadMap, BirdsEyeRenderer]] = {}
+        #: the last (image spec, road map, renderer) asked for: the usual next answer, without hashing
+        self._last_renderer: tuple | None = None
         self._road_map: RoadMap | None = None
         self._state: WorldState | None = None
 
@@ -95,7 +97,8 @@ class ObservationEncoder:
         self._road_map = road_map
         self._ego_hist = np.zeros((config.MAX_STEPS + 1, 2))
         self._n = 0
-        self._ped_hist: dict[str, list[tuple[float, float]]] = {}
+        #: each pedestrian's positions while visible: a buffer (grown by doubling) and its row count
+        self._ped_hist: dict[str, list] = {}
         self.last_reward = 0.0
         self.previous_action: int | None = None
         self._record(state, planned)
@@ -158,9 +161,8 @@ class ObservationEncoder:
         if image.layers:
             return self.renderer(image).draw((e.x, e.y, e.heading), actors=actors, planned=self._planned)
         peds = np.flatnonzero(actors.pedestrians)
-        past = [np.asarray(self._ped_hist[actors.ids[i]]) for i in peds]
-        seen = actors.subset(actors.pedestrians)
-        predicted = self.predictor(seen, image.prediction_horizon) if len(seen) else []
+        past = [self.pedestrian_history(actors.ids[i]) for i in peds]
+        predicted = self.predictor(actors.subset(actors.pedestrians), image.prediction_horizon) if peds.size else []
         return self.renderer(image).draw(
             (e.x, e.y, e.heading),
             actors=actors,
@@ -177,17 +179,32 @@ class ObservationEncoder:
         self._n += 1
         a = state.actors
         for i in np.flatnonzero(a.pedestrians & a.visible):
-            self._ped_hist.setdefault(a.ids[i], []).append((float(a.xy[i, 0]), float(a.xy[i, 1])))
+            hist = self._ped_hist.get(a.ids[i])
+            if hist is None:
+                hist = self._ped_hist[a.ids[i]] = [np.empty((config.PED_HISTORY_ROWS, 2)), 0]
+            elif hist[1] == len(hist[0]):
+                hist[0] = np.concatenate([hist[0], np.empty_like(hist[0])])
+            hist[0][hist[1]] = a.xy[i]
+            hist[1] += 1
         self._state = state
         self._planned = planned
 
+    def pedestrian_history(self, ped_id: str) -> np.ndarray:
+        """(n, 2) positions of pedestrian ``ped_id`` at the steps it was visible, oldest first."""
+        buf, n = self._ped_hist[ped_id]
+        return buf[:n]
+
     def renderer(self, image: ImageSpec) -> BirdsEyeRenderer:
+        last = self._last_renderer
+        if last is not None and last[0] is image and last[1] is self._road_map:
+            return last[2]
         key = hash((id(self._road_map), image))
         hit = self._renderers.get(key)
         if hit is None or hit[0] is not self._road_map:
             kind = LayerRenderer if image.layers else BirdsEyeRenderer
             hit = (self._road_map, kind(self._road_map, image))
             self._renderers[key] = hit
+        self._last_renderer = (image, self._road_map, hit[1])
         return hit[1]
 
 

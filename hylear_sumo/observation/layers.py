@@ -18,6 +18,10 @@ out of colours. Here each channel holds one quantity, drawn on the same heading-
 
 Velocities are the pedestrians' own (over the ground), in the ego's frame: a standing walker reads 0
 whatever the ego does; the ego's speed is in the vector part.
+
+The frame is drawn by the compiled loops of :mod:`hylear_sumo.observation.draw_kernel` (issue 20); the
+numpy drawing before them stays as :meth:`LayerRenderer.draw_reference` (the same bytes:
+tests/test_observation_drawing.py).
 """
 
 from __future__ import annotations
@@ -28,7 +32,7 @@ import numpy as np
 
 from hylear_sumo import config
 from hylear_sumo.geometry import Polyline, segments_hit_boxes
-from hylear_sumo.observation.image import LAYER_NAMES, BirdsEyeRenderer, ImageSpec
+from hylear_sumo.observation.image import LAYER_NAMES, BirdsEyeRenderer, ImageSpec, draw_kernel
 from hylear_sumo.sim.network import OFFROAD, ROAD, SIDEWALK, RoadMap
 from hylear_sumo.sim.safety import driver_eye, vehicle_boxes
 from hylear_sumo.sim.world import Actors
@@ -55,14 +59,25 @@ def level_velocity(level: np.ndarray | int) -> np.ndarray:
 class LayerRenderer(BirdsEyeRenderer):
     """Draws layered crops of one layout's road raster (``spec.layers`` must be set)."""
 
+    ground_palette = GROUND_LEVELS[:, None]  # ground() returns (h, w) levels
+
     def __init__(self, road_map: RoadMap, spec: ImageSpec) -> None:
         if not spec.layers:
             raise ValueError("LayerRenderer draws layered images: spec.layers must be True")
         super().__init__(road_map, spec)
-        classes = np.pad(road_map.classes, 1, constant_values=OFFROAD)
-        self._colours = GROUND_LEVELS[classes].reshape(-1)  # ground() now returns (h, w) levels
         self._fwd_flat = self._fwd.reshape(-1)
         self._left_flat = self._left.reshape(-1)
+        #: a frame before drawing: every channel 0 but the velocities at their zero level
+        self._blank = np.zeros(spec.shape, dtype=np.uint8)
+        self._blank[..., PED_FORWARD] = config.LAYER_ZERO_VELOCITY
+        self._blank[..., PED_LEFT] = config.LAYER_ZERO_VELOCITY
+        self._full = np.array([config.LAYER_FULL], dtype=np.uint8)
+        self._ego_level = np.array([config.LAYER_EGO], dtype=np.uint8)
+        self._no_boxes = np.zeros(0)
+
+    def ground(self, x: float, y: float, heading: float) -> np.ndarray:
+        """The road raster's ``ground`` levels around pose (x, y, heading), (h, w) uint8."""
+        return super().ground(x, y, heading)[..., 0]
 
     def draw(
         self,
@@ -71,10 +86,67 @@ class LayerRenderer(BirdsEyeRenderer):
         planned: Polyline | None = None,
     ) -> np.ndarray:
         """One layered frame, (h, w, 7) uint8. ``actors``: what the agent observes."""
+        x, y, h = float(ego[0]), float(ego[1]), float(ego[2])
+        img = self._blank.copy()
+        self._ground_into(img, x, y, h)  # GROUND is channel 0
+        frame = self._frame(x, y, h)
+        if planned is not None:
+            self._planned_into(img, ego, planned, frame, ROUTE, self._full)
+        if actors is not None and len(actors):
+            self._vehicles_into(img, frame, h, actors, VEHICLES, self._full)
+            peds = np.flatnonzero(actors.pedestrians)
+            if peds.size:
+                c, s_ = frame[2], frame[3]
+                vx, vy = actors.velocity[peds, 0], actors.velocity[peds, 1]
+                levels = np.empty((peds.size, 3), dtype=np.uint8)  # PEDESTRIANS, PED_FORWARD, PED_LEFT
+                levels[:, 0] = config.LAYER_FULL
+                levels[:, 1] = velocity_level(vx * c + vy * s_)
+                levels[:, 2] = velocity_level(-vx * s_ + vy * c)
+                self._discs_into(img, frame, actors, peds, PEDESTRIANS, levels)
+        self._ego_into(img, frame, h, VEHICLES, self._ego_level)
+        self._unseen_into(img, UNSEEN, ego, actors)
+        return img
+
+    def unseen(self, ego: tuple[float, float, float], actors: Actors | None) -> np.ndarray:
+        """(h, w) uint8: ``LAYER_FULL`` where the driver's line of sight to the cell's centre is out of
+        range or crosses a vehicle."""
+        out = np.empty((self.spec.height, self.spec.width, 1), dtype=np.uint8)
+        self._unseen_into(out, 0, ego, actors)
+        return out[..., 0]
+
+    def _unseen_into(self, img: np.ndarray, ch: int, ego: tuple[float, float, float], actors: Actors | None) -> None:
+        """:meth:`unseen_reference` into channel ``ch`` of ``img``: the vehicles near enough to hide a cell
+        chosen as there, their headings' cosines and sines numpy's (``segments_hit_boxes``)."""
+        x, y, h = ego
+        ex, ey = driver_eye(x, y, h)
+        c, s = math.cos(h), math.sin(h)
+        bx = by = bc = bs = half_l = half_w = self._no_boxes  # no vehicle near enough
+        if actors is not None and actors.vehicles.any():
+            boxes = vehicle_boxes(actors)
+            reach = config.VISIBILITY_RANGE + 0.5 * np.hypot(boxes[:, 3], boxes[:, 4])
+            boxes = boxes[np.hypot(boxes[:, 0] - ex, boxes[:, 1] - ey) <= reach]
+            if boxes.shape[0]:
+                heading = boxes[:, 2][:, None]
+                bc, bs = np.cos(heading)[:, 0].copy(), np.sin(heading)[:, 0].copy()
+                bx, by = boxes[:, 0].copy(), boxes[:, 1].copy()
+                half_l, half_w = boxes[:, 3] / 2.0, boxes[:, 4] / 2.0
+        draw_kernel.unseen(
+            img, ch, self._fwd, self._left, float(x), float(y), c, s, ex, ey, config.VISIBILITY_RANGE,
+            bx, by, bc, bs, half_l, half_w, config.LAYER_FULL,
+        )  # fmt: skip
+
+    # --- the numpy drawing before issue 20's kernels (the reference the tests hold them to) ---------------
+    def draw_reference(
+        self,
+        ego: tuple[float, float, float],
+        actors: Actors | None = None,
+        planned: Polyline | None = None,
+    ) -> np.ndarray:
+        """:meth:`draw` in numpy."""
         x, y, h = ego
         sp = self.spec
         img = np.zeros(sp.shape, dtype=np.uint8)
-        img[..., GROUND] = self.ground(x, y, h)
+        img[..., GROUND] = self.ground_reference(x, y, h)[..., 0]
         img[..., PED_FORWARD] = config.LAYER_ZERO_VELOCITY
         img[..., PED_LEFT] = config.LAYER_ZERO_VELOCITY
         if planned is not None:
@@ -97,12 +169,11 @@ class LayerRenderer(BirdsEyeRenderer):
                 img[win + (PED_FORWARD,)][mask] = velocity_level(vx * c + vy * s_)
                 img[win + (PED_LEFT,)][mask] = velocity_level(-vx * s_ + vy * c)
         self._draw_box(vehicles, ego, (x, y), h, config.EGO_LENGTH, config.EGO_WIDTH, config.LAYER_EGO)
-        img[..., UNSEEN] = self.unseen(ego, actors)
+        img[..., UNSEEN] = self.unseen_reference(ego, actors)
         return img
 
-    def unseen(self, ego: tuple[float, float, float], actors: Actors | None) -> np.ndarray:
-        """(h, w) uint8: ``LAYER_FULL`` where the driver's line of sight to the cell's centre is out of
-        range or crosses a vehicle."""
+    def unseen_reference(self, ego: tuple[float, float, float], actors: Actors | None) -> np.ndarray:
+        """:meth:`unseen` in numpy."""
         x, y, h = ego
         ex, ey = driver_eye(x, y, h)
         c, s = math.cos(h), math.sin(h)
