@@ -229,6 +229,12 @@ LAYER_FULL = 255
 LAYER_EGO = 128
 
 # --- the observation encoder (hylear_sumo/observation/encoder.py) -------------------------------------------
+#: The observation's ground crop reads each pixel's road-raster class from a table of blocks of
+#: 2**GROUND_BLOCK_SHIFT cells a side that hold one class (observation/draw_kernel.py), and the raster
+#: itself only in blocks where classes differ: 2 (0.4 m blocks of the 0.1 m cells) leaves no such block in
+#: the shipped layouts (their edges lie on a 0.4 m grid), and a frame touches 1/16 of the memory it would
+#: in the raster (the T-junction's is 5.5 MB). Any value gives the same images.
+GROUND_BLOCK_SHIFT = 2
 #: Rows a pedestrian's position history holds before it doubles (one row per step it is visible; a
 #: benchmark episode has at most MAX_STEPS + 1 observations, so one buffer of this size rarely grows).
 PED_HISTORY_ROWS = 128

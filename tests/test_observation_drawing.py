@@ -201,6 +201,40 @@ def test_frames_on_pixel_ties_equal_the_numpy_reference(layers):
         assert np.array_equal(renderer.draw(ego, **args), renderer.draw_reference(ego, **args)), k
 
 
+def _uniform_blocks_reference(classes: np.ndarray, shift: int) -> np.ndarray:
+    b = 1 << shift
+    ny, nx = classes.shape
+    padded = np.pad(classes, ((0, -ny % b), (0, -nx % b)), mode="edge")
+    cells = padded.reshape(padded.shape[0] // b, b, padded.shape[1] // b, b)
+    lo, hi = cells.min(axis=(1, 3)), cells.max(axis=(1, 3))
+    return np.where(lo == hi, lo.astype(np.int16), np.int16(-1))
+
+
+def test_uniform_blocks_and_the_ground_of_a_raster_with_mixed_blocks():
+    """The block table marks exactly the blocks whose cells differ; on a raster full of them (random
+    classes in patches, uniform regions between) the ground crop still equals numpy's, for any block size."""
+    from hylear_sumo import config
+    from hylear_sumo.observation import draw_kernel
+    from hylear_sumo.observation.image import OBSERVATION_IMAGE, BirdsEyeRenderer
+    from hylear_sumo.observation.image_spec import LAYERED_IMAGE
+    from hylear_sumo.observation.layers import LayerRenderer
+    from hylear_sumo.sim.network import RoadMap
+
+    rng = np.random.default_rng(4)
+    classes = np.repeat(np.repeat(rng.integers(0, 3, (37, 61)), 3, axis=0), 5, axis=1).astype(np.uint8)
+    classes[rng.random(classes.shape) < 0.02] = 2  # single cells of another class
+    for shift in range(5):
+        assert np.array_equal(draw_kernel.uniform_blocks(classes, shift), _uniform_blocks_reference(classes, shift))
+    road_map = RoadMap(classes, (-3.0, 7.0), 0.1)
+    assert (draw_kernel.uniform_blocks(classes, config.GROUND_BLOCK_SHIFT) < 0).mean() > 0.3
+    for kind, spec in ((BirdsEyeRenderer, OBSERVATION_IMAGE), (LayerRenderer, LAYERED_IMAGE)):
+        renderer = kind(road_map, spec)
+        for _ in range(30):
+            x, y, h = rng.uniform(-8.0, 35.0), rng.uniform(0.0, 20.0), rng.uniform(-4.0, 4.0)
+            want = renderer.ground_reference(x, y, h)
+            assert np.array_equal(renderer.ground(x, y, h), want[..., 0] if spec.layers else want)
+
+
 def test_constructed_frames_paint_what_they_show():
     """The constructed frames are not blank: a vehicle's box, a disc, paths and unseen cells appear (so
     the equality above compares drawn pixels, not two empty images)."""

@@ -25,8 +25,12 @@ _INLINE = {**_JIT, "inline": "always"}
 
 
 @njit(**_JIT)
-def ground(classes, fwd_cells, left_cells, cos_h, sin_h, off_x, off_y, border, palette, img):
+def ground(classes, blocks, shift, fwd_cells, left_cells, cos_h, sin_h, off_x, off_y, border, palette, img):
     """The road raster's class under every pixel, through ``palette`` (256, k), into ``img[..., :k]``.
+
+    ``blocks`` holds the class of each block of 2**shift x 2**shift cells whose cells share one, -1
+    where they differ (:func:`uniform_blocks`): most pixels read their cell's class there, from a table
+    that stays in cache, and only those in a mixed block read the raster itself.
 
     ``fwd_cells``, ``left_cells`` (float32) are the pixels' ego-frame offsets in raster cells; ``cos_h``,
     ``sin_h``, ``off_x``, ``off_y`` (the pose's offsets in cells of a raster padded by one border cell)
@@ -55,9 +59,30 @@ def ground(classes, fwd_cells, left_cells, cos_h, sin_h, off_x, off_y, border, p
             if col < 1 or col > nx or row < 1 or row > ny:
                 cls = border
             else:
-                cls = classes[row - 1, col - 1]
+                cls = blocks[(row - 1) >> shift, (col - 1) >> shift]
+                if cls < 0:
+                    cls = classes[row - 1, col - 1]
             for j in range(k):
                 img[r, q, j] = palette[cls, j]
+
+
+@njit(**_JIT)
+def uniform_blocks(classes, shift):
+    """(ceil(ny / b), ceil(nx / b)) int16, b = 2**shift: the class shared by all cells of each b x b block
+    of ``classes`` (a block at the raster's far edges holds only the cells there are), -1 where they
+    differ. One pass over the raster, made once per renderer."""
+    ny, nx = classes.shape
+    b = 1 << shift
+    out = np.empty(((ny + b - 1) >> shift, (nx + b - 1) >> shift), dtype=np.int16)
+    for i in range(out.shape[0]):
+        for j in range(out.shape[1]):
+            out[i, j] = classes[i << shift, j << shift]
+    for r in range(ny):
+        for q in range(nx):
+            i, j = r >> shift, q >> shift
+            if out[i, j] >= 0 and classes[r, q] != out[i, j]:
+                out[i, j] = -1
+    return out
 
 
 @njit(**_INLINE)

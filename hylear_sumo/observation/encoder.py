@@ -34,6 +34,7 @@ from hylear_sumo.observation.image import (
     constant_velocity_prediction,
 )
 from hylear_sumo.observation.layers import LayerRenderer
+from hylear_sumo.observation.reward import reward_after_step
 from hylear_sumo.sim.network import RoadMap
 from hylear_sumo.sim.world import WorldState
 
@@ -256,8 +257,6 @@ class ObservationFeed:
 
     def see(self, state: WorldState, planned: Polyline | None) -> None:
         """Record ``state`` (observed) and the plan the next step follows."""
-        from hylear_sumo.observation.reward import reward_after_step
-
         if self.previous is None:
             self.encoder.reset(self.road_map, state, planned)
         else:

@@ -84,6 +84,7 @@ class BirdsEyeRenderer:
         self._fwd = np.repeat(((spec.ego_row - rows) * spec.resolution)[:, None], spec.width, axis=1)
         self._left = np.repeat(((spec.ego_col - cols) * spec.resolution)[None, :], spec.height, axis=0)
         self._classes = np.ascontiguousarray(road_map.classes)
+        self._blocks = draw_kernel.uniform_blocks(self._classes, config.GROUND_BLOCK_SHIFT)
         # the grid in raster cells (float32 halves the memory traffic per frame)
         self._fwd_cells = (self._fwd / road_map.resolution).astype(np.float32)
         self._left_cells = (self._left / road_map.resolution).astype(np.float32)
@@ -106,8 +107,9 @@ class BirdsEyeRenderer:
         c, s = math.cos(heading), math.sin(heading)  # rounded to float32 in the kernel
         off_x, off_y = (x - ox) / res + 1.0, (y - oy) / res + 1.0
         draw_kernel.ground(
-            self._classes, self._fwd_cells, self._left_cells, c, s, off_x, off_y, OFFROAD, self.ground_palette, img
-        )
+            self._classes, self._blocks, config.GROUND_BLOCK_SHIFT, self._fwd_cells, self._left_cells,
+            c, s, off_x, off_y, OFFROAD, self.ground_palette, img,
+        )  # fmt: skip
 
     def draw(
         self,
