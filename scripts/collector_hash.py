@@ -5,10 +5,13 @@ it from two checkouts and compare (docs/benchmarks.md, "HyLEAR's collector").
 
     OMP_NUM_THREADS=1 PYTHONPATH=/work/main python scripts/collector_hash.py   # before
     OMP_NUM_THREADS=1 PYTHONPATH=.          python scripts/collector_hash.py   # after
+
+``rgb``: the collector draws the 48 x 48 RGB picture of the shipped HyLEAR (as ``collector_cost.py rgb``).
 """
 
 import hashlib
 import json
+import sys
 
 import torch
 
@@ -21,7 +24,9 @@ for sc in split_scenes("quick"):
     by.setdefault(sc.scenario, []).append(sc)
 scenes = [g[len(g) // 2] for g in by.values()] + [g[0] for g in by.values()]
 torch.manual_seed(0)  # the untrained student's weights
-collector = InterposedCollector(NavSACConfig(), HyLEARConfig(), seed=0)
+RGB = {"observation": "rgb", "image_height": 48, "image_width": 48, "image_resolution": 0.8, "image_ego_row": 42}
+cfg = NavSACConfig(**RGB, image_ped_radius=0.8) if sys.argv[1:] == ["rgb"] else NavSACConfig()
+collector = InterposedCollector(cfg, HyLEARConfig(), seed=0)
 h = hashlib.sha256()
 steps = 0
 for i, sc in enumerate(scenes):
