@@ -228,11 +228,34 @@ LAYER_GROUND_LEVELS = (0, 128, 255)
 LAYER_FULL = 255
 LAYER_EGO = 128
 
+# --- the observation encoder (hylear_sumo/observation/encoder.py) -------------------------------------------
+#: The observation's ground crop reads each pixel's road-raster class from a table of blocks of
+#: 2**GROUND_BLOCK_SHIFT cells a side that hold one class (observation/draw_kernel.py), and the raster
+#: itself only in blocks where classes differ: 2 (0.4 m blocks of the 0.1 m cells) leaves no such block in
+#: the shipped layouts (their edges lie on a 0.4 m grid), and a frame touches 1/16 of the memory it would
+#: in the raster (the T-junction's is 5.5 MB). Any value gives the same images.
+GROUND_BLOCK_SHIFT = 2
+#: Rows a pedestrian's position history holds before it doubles (one row per step it is visible; a
+#: benchmark episode has at most MAX_STEPS + 1 observations, so one buffer of this size rarely grows).
+PED_HISTORY_ROWS = 128
+
 # --- Learning (the learners' own hyperparameters are their config dataclasses in hylear_sumo/learning/)
 #: The weight of HyLEAR's imitation loss toward IS-DESPOT's action that ``train hylear`` uses unless
 #: ``--imitation`` says otherwise: the annealed mix with this term won the measured comparison of the
 #: three mixes (docs/learning.md, "Which mix").
 HYLEAR_IMITATION_WEIGHT = 0.2
+#: Learners fed by collectors (HyLEAR's, and NavSAC-p's with ``--collectors N``;
+#: ``training/collectors.py``): learner updates between two publications of the policy's weights to
+#: the collectors (the default of ``HyLEARConfig.sync_every_updates``; NavSAC-p's collectors use it as
+#: it is). Each sync copies the acting network (0.7 MB) to every collector before its next episode.
+COLLECTOR_SYNC_EVERY_UPDATES = 250
+#: Owed updates above which such a learner takes no new episode (the collectors wait for it), so that
+#: the ratio of updates to decisions holds where the learner is the slower side (the default of
+#: ``HyLEARConfig.max_update_backlog``; NavSAC-p's collectors use it as it is).
+COLLECTOR_MAX_UPDATE_BACKLOG = 400
+#: Most updates such a learner runs before it looks for a collected episode again: a few at a time, so
+#: episodes keep flowing in while it pays off its debt.
+COLLECTOR_UPDATES_PER_LOOK = 8
 #: The upper ends of the hyperparameters that size memory or processes (every trainer's ranges,
 #: hylear_sumo/learning/hyperparameters.py): no value a run can ask for allocates without limit.
 #: Replay or training-data capacity in decisions: 10x NavSAC's default, about 14 GB of 48 x 48 images.
