@@ -11,6 +11,10 @@ import math
 import numpy as np
 from numba import njit
 
+from hylear_sumo import jit_cache
+
+jit_cache.ensure_fresh()  # before any cached kernel loads: a callee's edit must not leave a stale caller
+
 
 @njit(cache=True, nogil=True)
 def project(p, u, seg_len, cum, x, y):

@@ -18,7 +18,10 @@ import math
 import numpy as np
 from numba import njit
 
+from hylear_sumo import jit_cache
 from hylear_sumo.geometry_kernel import segment_index
+
+jit_cache.ensure_fresh()  # before any cached kernel loads: a callee's edit must not leave a stale caller
 
 _JIT = {"cache": True, "nogil": True}
 _INLINE = {**_JIT, "inline": "always"}

@@ -16,7 +16,10 @@ import math
 import numpy as np
 from numba import njit
 
+from hylear_sumo import jit_cache
 from hylear_sumo.geometry_kernel import offset_points, segment_index
+
+jit_cache.ensure_fresh()  # before any cached kernel loads: a callee's edit must not leave a stale caller
 
 _JIT = {"cache": True, "nogil": True}
 #: offset and width of each bin index in the closed set's integer key

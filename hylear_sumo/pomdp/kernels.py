@@ -19,6 +19,10 @@ from numba import njit, types
 from numba.core import cgutils
 from numba.extending import intrinsic
 
+from hylear_sumo import jit_cache
+
+jit_cache.ensure_fresh()  # before any cached kernel loads: a callee's edit must not leave a stale caller
+
 _JIT = {"cache": True, "nogil": True}
 #: the helpers, inlined into the kernels (no call passing the whole model tuple)
 _INLINE = {**_JIT, "inline": "always"}

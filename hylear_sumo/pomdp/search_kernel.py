@@ -25,6 +25,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from hylear_sumo import jit_cache
 from hylear_sumo.pomdp.kernels import (
     borrowed,
     expand_step,
@@ -34,6 +35,8 @@ from hylear_sumo.pomdp.kernels import (
     profile_values,
     unique_sv,
 )
+
+jit_cache.ensure_fresh()  # before any cached kernel loads: a callee's edit must not leave a stale caller
 
 _JIT = {"cache": True, "nogil": True}
 #: the per-node helpers, inlined by LLVM (no reference counting of the tree's arrays per call)
