@@ -422,6 +422,17 @@ class Despot:
         anytime = p.max_trials is None
         budget = p.budget_ms / 1e3
         m = model.kernel_model
+        # the trials' parameters, the same for both loops (after the tree, st, stf and path)
+        trial_args = (
+            disc,
+            float(K),
+            float(p.lam),
+            float(p.xi),
+            int(depth_limit),
+            int(model.p.depth),
+            -1 if anytime else int(p.max_trials),
+            float(model.p.obs_resolution),
+        )
         nodes = 1
         while learned is not None:
             status, _, made, tree = sk.advance_learned(
@@ -431,14 +442,7 @@ class Despot:
                 st,
                 stf,
                 path,
-                disc,
-                float(K),
-                float(p.lam),
-                float(p.xi),
-                int(depth_limit),
-                int(model.p.depth),
-                -1 if anytime else int(p.max_trials),
-                float(model.p.obs_resolution),
+                *trial_args,
                 anytime,
                 counts,
             )
@@ -452,14 +456,7 @@ class Despot:
                 st,
                 stf,
                 path,
-                disc,
-                float(K),
-                float(p.lam),
-                float(p.xi),
-                int(depth_limit),
-                int(model.p.depth),
-                -1 if anytime else int(p.max_trials),
-                float(model.p.obs_resolution),
+                *trial_args,
                 brake_steps,
                 compiled_bounds,
                 anytime,

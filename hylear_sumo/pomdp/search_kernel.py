@@ -233,6 +233,59 @@ def _backup(nf, ni, node):
         nf[node, col] = best if best > nf[node, L0] else nf[node, L0]
 
 
+@njit(**_FORCE)
+def _begin_trial(nf, st, stf, path, max_trials):
+    """A new trial from the root; True when the search is done instead (its trial cap, or a root whose
+    bounds met)."""
+    trials = st[S_TRIALS]
+    if trials > 0:
+        if max_trials >= 0 and trials >= max_trials:
+            return True
+        if nf[0, UPPER] - nf[0, LOWER] <= 1e-6:
+            return True
+    st[S_TRIALS] = trials + 1
+    stf[0] = nf[0, UPPER] - nf[0, LOWER]
+    st[S_IN_TRIAL] = 1
+    st[S_CUR] = 0
+    path[0] = 0
+    st[S_PATH] = 1
+    return False
+
+
+@njit(**_FORCE)
+def _pick_child(nf, ni, node, xi, gap0):
+    """The descent's next node: the child of the action with the best upper bound that has the largest
+    weighted excess uncertainty; -1 where the trial ends (no child, or no excess)."""
+    a = 0
+    best = _action_value(nf, ni, node, 0, UPPER)
+    for b in range(1, 3):
+        x = _action_value(nf, ni, node, b, UPPER)
+        if x > best:
+            a, best = b, x
+    c_lo, c_hi = ni[node, CH_LO + a], ni[node, CH_HI + a]
+    if c_hi == c_lo:
+        return -1
+    pick = c_lo
+    ex_best = nf[c_lo, UPPER] - nf[c_lo, LOWER] - xi * nf[c_lo, WEIGHT] * gap0
+    for c in range(c_lo + 1, c_hi):
+        ex = nf[c, UPPER] - nf[c, LOWER] - xi * nf[c, WEIGHT] * gap0
+        if ex > ex_best:
+            pick, ex_best = c, ex
+    if ex_best <= 0.0:
+        return -1
+    return pick
+
+
+@njit(**_FORCE)
+def _end_trial(nf, ni, st, path):
+    """The trial's backups, from its deepest node to the root."""
+    for q in range(st[S_PATH] - 1, -1, -1):
+        b = path[q]
+        if ni[b, EXPANDED]:
+            _backup(nf, ni, b)
+    st[S_IN_TRIAL] = 0
+
+
 @njit(**_JIT)
 def advance(
     m,
@@ -258,19 +311,8 @@ def advance(
     made = 0
     while True:
         nf, ni = tree[0], tree[1]
-        if st[S_IN_TRIAL] == 0:
-            trials = st[S_TRIALS]
-            if trials > 0:
-                if max_trials >= 0 and trials >= max_trials:
-                    return DONE, -1, made, tree
-                if nf[0, UPPER] - nf[0, LOWER] <= 1e-6:
-                    return DONE, -1, made, tree
-            st[S_TRIALS] = trials + 1
-            stf[0] = nf[0, UPPER] - nf[0, LOWER]
-            st[S_IN_TRIAL] = 1
-            st[S_CUR] = 0
-            path[0] = 0
-            st[S_PATH] = 1
+        if st[S_IN_TRIAL] == 0 and _begin_trial(nf, st, stf, path, max_trials):
+            return DONE, -1, made, tree
         gap0 = stf[0]
         node = st[S_CUR]
         while ni[node, DEPTH] < depth_limit:
@@ -281,31 +323,12 @@ def advance(
                 tree, n_new = _expand_default(m, tree, st, node, disc, k, lam, model_depth, obs_resolution, brake_steps)
                 made += n_new
                 nf, ni = tree[0], tree[1]
-            a = 0
-            best = _action_value(nf, ni, node, 0, UPPER)
-            for b in range(1, 3):
-                x = _action_value(nf, ni, node, b, UPPER)
-                if x > best:
-                    a, best = b, x
-            c_lo, c_hi = ni[node, CH_LO + a], ni[node, CH_HI + a]
-            if c_hi == c_lo:
+            node = _pick_child(nf, ni, node, xi, gap0)
+            if node < 0:
                 break
-            pick = c_lo
-            ex_best = nf[c_lo, UPPER] - nf[c_lo, LOWER] - xi * nf[c_lo, WEIGHT] * gap0
-            for c in range(c_lo + 1, c_hi):
-                ex = nf[c, UPPER] - nf[c, LOWER] - xi * nf[c, WEIGHT] * gap0
-                if ex > ex_best:
-                    pick, ex_best = c, ex
-            if ex_best <= 0.0:
-                break
-            node = pick
             path[st[S_PATH]] = node
             st[S_PATH] += 1
-        for q in range(st[S_PATH] - 1, -1, -1):
-            b = path[q]
-            if ni[b, EXPANDED]:
-                _backup(nf, ni, b)
-        st[S_IN_TRIAL] = 0
+        _end_trial(nf, ni, st, path)
         if one_trial:
             return TRIAL, -1, made, tree
 
@@ -345,19 +368,8 @@ def advance_learned(
     made = 0
     while True:
         nf, ni = tree[0], tree[1]
-        if st[S_IN_TRIAL] == 0:
-            trials = st[S_TRIALS]
-            if trials > 0:
-                if max_trials >= 0 and trials >= max_trials:
-                    return DONE, -1, made, tree
-                if nf[0, UPPER] - nf[0, LOWER] <= 1e-6:
-                    return DONE, -1, made, tree
-            st[S_TRIALS] = trials + 1
-            stf[0] = nf[0, UPPER] - nf[0, LOWER]
-            st[S_IN_TRIAL] = 1
-            st[S_CUR] = 0
-            path[0] = 0
-            st[S_PATH] = 1
+        if st[S_IN_TRIAL] == 0 and _begin_trial(nf, st, stf, path, max_trials):
+            return DONE, -1, made, tree
         gap0 = stf[0]
         node = st[S_CUR]
         while ni[node, DEPTH] < depth_limit:
@@ -365,30 +377,11 @@ def advance_learned(
                 tree, n_new = _expand_learned(m, la, tree, st, node, disc, k, lam, model_depth, obs_resolution, counts)
                 made += n_new
                 nf, ni = tree[0], tree[1]
-            a = 0
-            best = _action_value(nf, ni, node, 0, UPPER)
-            for b in range(1, 3):
-                x = _action_value(nf, ni, node, b, UPPER)
-                if x > best:
-                    a, best = b, x
-            c_lo, c_hi = ni[node, CH_LO + a], ni[node, CH_HI + a]
-            if c_hi == c_lo:
+            node = _pick_child(nf, ni, node, xi, gap0)
+            if node < 0:
                 break
-            pick = c_lo
-            ex_best = nf[c_lo, UPPER] - nf[c_lo, LOWER] - xi * nf[c_lo, WEIGHT] * gap0
-            for c in range(c_lo + 1, c_hi):
-                ex = nf[c, UPPER] - nf[c, LOWER] - xi * nf[c, WEIGHT] * gap0
-                if ex > ex_best:
-                    pick, ex_best = c, ex
-            if ex_best <= 0.0:
-                break
-            node = pick
             path[st[S_PATH]] = node
             st[S_PATH] += 1
-        for q in range(st[S_PATH] - 1, -1, -1):
-            b = path[q]
-            if ni[b, EXPANDED]:
-                _backup(nf, ni, b)
-        st[S_IN_TRIAL] = 0
+        _end_trial(nf, ni, st, path)
         if one_trial:
             return TRIAL, -1, made, tree
