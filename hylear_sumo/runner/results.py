@@ -23,6 +23,7 @@ import pandas as pd
 from hylear_sumo import config
 from hylear_sumo.errors import OutputError
 from hylear_sumo.outputs import atomic_output
+from hylear_sumo.runner.methods import parse_method
 from hylear_sumo.runner.result_files import ResultsError, check_parquet, results_files
 from hylear_sumo.runner.store import METRIC_COLUMNS, Store
 
@@ -67,35 +68,20 @@ def typed_frame(df: pd.DataFrame) -> pd.DataFrame:
     return df
 
 
-def _label_parts(text: str) -> tuple[str, dict[str, str]]:
-    """A method text's name and options: ``hylear:checkpoint=X;period=1`` -> ("hylear", {...})."""
-    name, _, rest = text.partition(":")
-    options = dict(opt.partition("=")[::2] for opt in rest.split(";") if opt)
-    return name.strip(), {k.strip(): v.strip() for k, v in options.items()}
-
-
-def _same_value(a: str, b: str) -> bool:
-    if a == b:
-        return True
-    try:
-        return float(a) == float(b)
-    except ValueError:
-        return False
-
-
-def _label_has(label: str, name: str, options: dict[str, str]) -> bool:
-    """Whether a row's label is the method ``name`` with at least ``options`` (the label also names
-    what the agent added: its weights' hash, a period that differs from the trained one)."""
-    own_name, own = _label_parts(label)
-    return own_name == name and all(k in own and _same_value(own[k], v) for k, v in options.items())
+def _label_has(label: str, spec) -> bool:
+    """Whether a row's label is method ``spec`` (:class:`~hylear_sumo.runner.methods.MethodSpec`) with
+    at least its options (the label also names what the agent added: its weights' hash, a period that
+    differs from the trained one)."""
+    own = parse_method(label)
+    return own.name == spec.name and all(k in own.options and own.options[k] == v for k, v in spec.options.items())
 
 
 def labels_with_options(labels, text: str) -> set[str]:
     """The labels of method ``text``'s name that carry its options (none for a text without options)."""
     if ":" not in text:
         return set()
-    name, options = _label_parts(text)
-    return {lab for lab in labels if _label_has(lab, name, options)}
+    spec = parse_method(text)
+    return {lab for lab in labels if _label_has(lab, spec)}
 
 
 def select_methods(df: pd.DataFrame, methods: list[str]):
