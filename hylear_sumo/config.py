@@ -160,6 +160,10 @@ SHIELD_TTC_HORIZON = 3.0
 #: step. The shipped HyLEAR's weights (trained at period 5) crashed in 5.6 % of the 108 validation
 #: episodes deciding every step against 9.3 % deciding every 5th (issue 21; docs/learning.md).
 POLICY_ACT_PERIOD = 1
+#: Ego speed (m/s) below which a NavSAC transition counts as a standstill for the recovery-heavy batch
+#: (``NavSACConfig.recovery_fraction``): the states where a policy that stopped must decide to go again
+#: (issue 21, item 5: NavSAC-p stood for ever in 09, 11 and 12).
+RECOVERY_SPEED = 0.5
 #: Extra metres an agent keeps before a blocked plan's hold point when it decides to brake for it.
 HOLD_MARGIN = 0.2
 #: Discs that cover a car's footprint in time-to-collision checks (count along its length).

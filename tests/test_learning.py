@@ -18,6 +18,7 @@ import pytest
 import torch
 from training_helpers import bench_rows, small_training_args, wait_for_checkpoint_with_updates
 
+from hylear_sumo import config
 from hylear_sumo.actions import ACCELERATE, BRAKE
 from hylear_sumo.agents.learned import PolicyAgent
 from hylear_sumo.checkpoint import CheckpointError, load_state, read_meta, save_checkpoint
@@ -435,3 +436,25 @@ def test_sigterm_ends_a_training_with_a_checkpoint(tmp_path):
     assert proc.returncode == 143, stderr[-2000:]  # 128 + SIGTERM, after the checkpoint
     assert "interrupted" in stdout and "Traceback" not in stderr
     assert read_meta(out / "last.pt", "navsac")["env_steps"] > 0
+
+
+def test_recovery_heavy_batches_hold_the_rare_standstill_transitions():
+    """``recovery_fraction``: at least that share of a batch starts at a standstill (the ego slower than
+    ``recovery_speed``) where uniform batches hold few; 0 keeps the uniform sample."""
+    from hylear_sumo.training.train_navsac import recovery_sampler
+
+    cfg = NavSACConfig(batch_size=64, buffer_size=1000, recovery_fraction=0.25)
+    buf = ReplayBuffer(1000, cfg.image.shape, VECTOR_SIZE, seed=0)
+    image = np.zeros(cfg.image.shape, np.uint8)
+    for i in range(1000):  # 2 % of transitions at 0.2 m/s, the rest at 8 m/s
+        v = np.zeros(VECTOR_SIZE, np.float32)
+        v[1] = (0.2 if i % 50 == 0 else 8.0) / config.SPEED_LIMIT
+        buf.add({"image": image, "vector": v}, 0, 0.0, {"image": image, "vector": v}, False)
+    sample = recovery_sampler(buf, cfg)
+    still = cfg.recovery_speed / config.SPEED_LIMIT
+    shares = [np.mean(sample()["vector"][:, 1] < still) for _ in range(50)]
+    assert min(shares) >= 0.25
+    assert np.mean([np.mean(buf.sample(64)["vector"][:, 1] < still) for _ in range(50)]) < 0.1
+    assert recovery_sampler(buf, NavSACConfig(batch_size=64, buffer_size=1000)) is None
+    with pytest.raises(ValueError, match="recovery_fraction"):
+        NavSACConfig(recovery_fraction=1.0)

@@ -122,6 +122,13 @@ class NavSACConfig(ImageConfig):
     imitation_weight: float = 0.0
     """Weight of the cross-entropy of π toward the transition's label action (0: none; HyLEAR's
     option)."""
+    recovery_fraction: float = 0.0
+    """Least share of each batch drawn from standstill transitions (the ego slower than
+    ``recovery_speed``), where the buffer has any (0: uniform batches). A stopped ego's decision to go
+    again is rare in a uniform batch once the policy drives; a recovery-heavy batch (issue 21, item 5)
+    keeps it in every update."""
+    recovery_speed: float = config.RECOVERY_SPEED
+    """Ego speed, m/s, below which a transition counts as a standstill for ``recovery_fraction``."""
     threads: int = 1
     """torch threads: 1 leaves the other core to the environment and planner."""
 
@@ -145,6 +152,8 @@ class NavSACConfig(ImageConfig):
         "head_hidden": Range(1, config.MAX_LAYER_WIDTH),
         "grad_clip": Range(0.0, 1e6, lo_open=True),
         "imitation_weight": Range(0.0, 100.0),
+        "recovery_fraction": Range(0.0, 1.0, hi_open=True),
+        "recovery_speed": Range(0.0, config.SPEED_LIMIT, lo_open=True),
         "threads": Range(1, config.MAX_TORCH_THREADS),
     }
 

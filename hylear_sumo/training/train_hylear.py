@@ -229,6 +229,8 @@ def train_hylear(
     """Train (or resume) HyLEAR in folder ``out``: collectors in their own processes, the learner here.
     ``executor``: where the collectors run, ``local`` processes or ``ray`` actors on the Ray cluster at
     ``address`` (:func:`~hylear_sumo.parallel.make_pool`; docs/cluster.md)."""
+    if cfg.recovery_fraction:
+        raise ValueError("recovery_fraction is NavSAC-p's option; HyLEAR's batches are stratified by brake labels")
     tr = navsac_run(out, run, cfg, resume=resume, progress=progress, extra_config={"hylear": hcfg.to_dict()})
     c, buffer = tr.counters, tr.buffer
     env = None

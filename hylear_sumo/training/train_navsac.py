@@ -31,6 +31,25 @@ DEFAULT_NAVSAC = NavSACConfig()
 LOSS_COLUMNS = ("q_loss", "v_loss", "policy_loss", "imitation_loss", "alpha", "entropy", "q_mean")
 
 
+def recovery_sampler(buffer: ReplayBuffer, cfg: NavSACConfig) -> Callable[[], dict] | None:
+    """The recovery-heavy batch (``cfg.recovery_fraction``): at least that share of each batch from the
+    standstill transitions (the ego slower than ``recovery_speed`` where the transition starts), the rest
+    uniform; None (the buffer's uniform sample) when the share is 0."""
+    n_still = int(round(cfg.batch_size * cfg.recovery_fraction))
+    if n_still == 0:
+        return None
+    below = np.float32(cfg.recovery_speed / config.SPEED_LIMIT)  # the vector's speed is speed / limit
+
+    def sample() -> dict:
+        pool = np.flatnonzero(buffer.vector[: len(buffer), 1] < below)
+        if pool.size == 0:
+            return buffer.sample(cfg.batch_size)
+        idx = np.concatenate([buffer.rng.choice(pool, size=n_still), buffer.sample_indices(cfg.batch_size - n_still)])
+        return buffer.batch(idx)
+
+    return sample
+
+
 def navsac_run(
     out: str | Path,
     run: RunConfig,
@@ -114,6 +133,7 @@ def train_navsac(
         obs, ep_return, ep_step = new_episode(500_000), 0.0, 0  # validation used the env: a fresh episode
 
     obs, ep_return, ep_step = new_episode(), 0.0, 0
+    sample = recovery_sampler(buffer, cfg)
     update_debt = 0.0
     clock = time.monotonic
     try:
@@ -143,7 +163,7 @@ def train_navsac(
                 update_debt += cfg.updates_per_decision
                 n = int(update_debt)
                 update_debt -= n
-                tr.update(n)
+                tr.update(n, sample)
             tr.periodic(validate)
     except KeyboardInterrupt:
         tr.stop_reason = "interrupted"
@@ -277,6 +297,7 @@ def _train_with_collectors(
         load_weights=navsac_collector_weights,
         collect=navsac_collect_episode,
         validate=validate,
+        sample=recovery_sampler(tr.buffer, cfg),
         sync_every_updates=config.COLLECTOR_SYNC_EVERY_UPDATES,
         max_update_backlog=config.COLLECTOR_MAX_UPDATE_BACKLOG,
     )
