@@ -26,7 +26,10 @@ for sc in quick:
     by.setdefault(sc.scenario, []).append(sc)
 middle = [g[len(g) // 2] for g in by.values()]
 RGB = {"observation": "rgb", "image_height": 48, "image_width": 48, "image_resolution": 0.8, "image_ego_row": 42}
-cfg = NavSACConfig(**RGB, image_ped_radius=0.8) if sys.argv[1:] == ["rgb"] else NavSACConfig()
+if sys.argv[1:] == ["rgb"] and "observation" in NavSACConfig.__dataclass_fields__:
+    cfg = NavSACConfig(**RGB, image_ped_radius=0.8)
+else:  # the default; a checkout from before the layered image draws the RGB picture by default
+    cfg = NavSACConfig()
 collector = InterposedCollector(cfg, HyLEARConfig(), seed=0)
 collector.episode(middle[0], 0)  # warm the layouts (and the compiled loops' cache)
 c0, steps, transitions = time.process_time(), 0, 0

@@ -259,32 +259,64 @@ def observed_obstacles(
     return out
 
 
-class CostMaps:
-    """The three variants for one plan: flat cost arrays over the static layer's grid."""
+class MapScratch:
+    """Reusable cost arrays over one static layer's grid, so that a plan writes only its obstacles' cells
+    instead of copying the grid per map (three copies of the grid were a fifth of a re-plan in
+    HyLEAR's collector, issue 20). Each array is the layer's cost with the cells of the last
+    :class:`CostMaps` built on it set to inf; the next one puts those cells back from the layer first,
+    so its arrays hold exactly what copies would. Maps built on a scratch live until the next maps
+    built on the same scratch (the planner's maps live for one ``plan`` call)."""
 
-    def __init__(self, layer: StaticLayer, obstacles: list[Obstacle]) -> None:
+    def __init__(self, layer: StaticLayer) -> None:
+        self.layer = layer
+        self._base = {"normal": layer.cost_normal, "relaxed": layer.cost_relaxed, "predicted": layer.cost_normal}
+        self._arrays = {name: base.copy() for name, base in self._base.items()}
+        self._dirty = {name: np.zeros(0, dtype=np.int64) for name in self._base}
+
+    def take(self, name: str, *cells: np.ndarray) -> np.ndarray:
+        """The array ``name`` with only ``cells`` impassable (its previous cells restored first)."""
+        arr, base, dirty = self._arrays[name], self._base[name], self._dirty[name]
+        arr[dirty] = base[dirty]
+        for c in cells:
+            arr[c] = np.inf
+        self._dirty[name] = np.concatenate(cells) if len(cells) > 1 else cells[0]
+        return arr
+
+
+class CostMaps:
+    """The three variants for one plan: flat cost arrays over the static layer's grid, each made when
+    first asked for (the single-path sources read only ``normal``). With a :class:`MapScratch` the
+    arrays are its (no copy of the grid; valid until the next maps on that scratch), else copies."""
+
+    def __init__(self, layer: StaticLayer, obstacles: list[Obstacle], scratch: MapScratch | None = None) -> None:
         self.layer = layer
         self.obstacles = obstacles
+        if scratch is not None and scratch.layer is not layer:
+            raise ValueError("the scratch belongs to another static layer")
+        self._scratch = scratch
 
         def cells(o: Obstacle) -> np.ndarray:
             return box_cells(layer, o.x, o.y, o.heading, o.half_length, o.half_width)
 
         now = [cells(o) for o in obstacles if o.kind != "predicted"]
         later = [cells(o) for o in obstacles if o.kind == "predicted"]
-        blocked = np.concatenate(now) if now else np.zeros(0, dtype=np.int64)
-        predicted = np.concatenate(later) if later else np.zeros(0, dtype=np.int64)
-        normal = layer.cost_normal.copy()
-        normal[blocked] = np.inf
-        relaxed = layer.cost_relaxed.copy()
-        relaxed[blocked] = np.inf
-        if predicted.size:
-            pred = normal.copy()
-            pred[predicted] = np.inf
-        else:
-            pred = normal
-        self.maps = {"normal": normal, "relaxed": relaxed, "predicted": pred}
-        self.same_as_normal = {"normal": False, "relaxed": False, "predicted": pred is normal}
+        self._blocked = np.concatenate(now) if now else np.zeros(0, dtype=np.int64)
+        self._predicted = np.concatenate(later) if later else np.zeros(0, dtype=np.int64)
+        self.maps: dict[str, np.ndarray] = {}
+        self.same_as_normal = {"normal": False, "relaxed": False, "predicted": self._predicted.size == 0}
         self.occupancy = None  # (t_enter, t_exit) flat arrays of the moving vehicles, see add_moving
+
+    def _make(self, variant: str) -> np.ndarray:
+        if variant == "predicted" and self.same_as_normal["predicted"]:
+            return self["normal"]
+        cells = (self._blocked, self._predicted) if variant == "predicted" else (self._blocked,)
+        if self._scratch is not None:
+            return self._scratch.take(variant, *cells)
+        base = self.layer.cost_relaxed if variant == "relaxed" else self.layer.cost_normal
+        arr = base.copy()
+        for c in cells:
+            arr[c] = np.inf
+        return arr
 
     def add_moving(self, observation: WorldState, cfg: PlannerConfig = DEFAULT) -> None:
         """Space-time occupancy of the moving vehicles: when each cell is first and last covered by a
@@ -329,4 +361,9 @@ class CostMaps:
         return still
 
     def __getitem__(self, variant: str) -> np.ndarray:
-        return self.maps[variant]
+        arr = self.maps.get(variant)
+        if arr is None:
+            if variant not in self.same_as_normal:
+                raise KeyError(variant)
+            arr = self.maps[variant] = self._make(variant)
+        return arr

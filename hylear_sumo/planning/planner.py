@@ -24,6 +24,7 @@ from hylear_sumo.planning.costmap import (
     FP_SIDEWALK,
     HALF_WIDTH,
     CostMaps,
+    MapScratch,
     Obstacle,
     observed_obstacles,
     static_layer,
@@ -82,6 +83,8 @@ class HybridPlanner:
         spec = context.scenario.ego
         lane_ids = tuple(context.network.route_lanes(spec.edges, spec.lane_index))
         self.layer = static_layer(context.network, lane_ids, self.cfg)
+        if getattr(self, "_scratch", None) is None or self._scratch.layer is not self.layer:
+            self._scratch = MapScratch(self.layer)  # a plan's cost maps, written in place (one plan at a time)
         self.route = context.route
         self.goal_s = context.goal_s
         self.predictor.reset()
@@ -110,7 +113,7 @@ class HybridPlanner:
         cfg = self.cfg
         preds = self.predictions()
         obstacles = observed_obstacles(observation, preds, cfg)
-        maps = CostMaps(self.layer, obstacles)
+        maps = CostMaps(self.layer, obstacles, self._scratch)
         maps.add_moving(observation, cfg)
         objects = self.risk_objects(observation, preds)
         stop_s = self.yielding.still_waiting(observation, maps)
