@@ -383,3 +383,37 @@ def test_12_ttc_hybrid_overtakes_without_touching_the_sidewalk(session):
     assert r.metrics.goal and not r.metrics.crash
     assert r.metrics.sidewalk_time == 0.0
     assert r.metrics.oncoming_time > 0.0  # it did overtake through the oncoming lane
+
+
+def test_cost_maps_on_a_scratch_equal_fresh_copies_plan_after_plan(session):
+    """``MapScratch``: maps written in place over one grid hold, plan after plan, exactly what copies of
+    the layer's grid would (the previous plan's cells put back), for every variant."""
+    from hylear_sumo.planning.costmap import CostMaps, MapScratch, Obstacle
+
+    ctx, _ = _context(session, Scene("07", ped_speed=1.5, trigger=25.0))
+    planner = HybridPlanner()
+    planner.reset(ctx)
+    layer = planner.layer
+    scratch = MapScratch(layer)
+    rng = np.random.default_rng(3)
+    x0, y0 = layer.origin
+    ny, nx = layer.shape
+    for k in range(6):
+        obstacles = [
+            Obstacle(
+                x0 + rng.uniform(0, nx * layer.resolution),
+                y0 + rng.uniform(0, ny * layer.resolution),
+                rng.uniform(-math.pi, math.pi),
+                rng.uniform(0.5, 3.0),
+                rng.uniform(0.5, 1.5),
+                kind,
+            )
+            for kind in ["vehicle"] * int(rng.integers(0, 4)) + ["pedestrian", "predicted"] * (k % 3)
+        ]
+        on, fresh = CostMaps(layer, obstacles, scratch), CostMaps(layer, obstacles)
+        for v in ("normal", "relaxed", "predicted"):
+            assert np.array_equal(on[v], fresh[v])
+        assert on.same_as_normal == fresh.same_as_normal
+        assert (on["predicted"] is on["normal"]) == (not any(o.kind == "predicted" for o in obstacles))
+    with pytest.raises(ValueError, match="another static layer"):
+        CostMaps(replace(layer, resolution=layer.resolution), [], scratch)
