@@ -57,6 +57,13 @@ class ReplayBuffer:
     def sample(self, batch_size: int) -> dict[str, np.ndarray]:
         return self.batch(self.sample_indices(batch_size))
 
+    def sample_from(self, pool: np.ndarray, n: int, batch_size: int) -> dict[str, np.ndarray]:
+        """A stratified batch: ``n`` transitions drawn from the indices ``pool``, the rest uniformly; the
+        uniform sample where ``pool`` is empty or ``n`` is 0."""
+        if n == 0 or pool.size == 0:
+            return self.sample(batch_size)
+        return self.batch(np.concatenate([self.rng.choice(pool, size=n), self.sample_indices(batch_size - n)]))
+
     # --- persistence -----------------------------------------------------------------------------------------
     def save(self, path: str | Path) -> None:
         path = Path(path)

@@ -259,6 +259,11 @@ def observed_obstacles(
     return out
 
 
+def _variant_cost(layer: StaticLayer, variant: str) -> np.ndarray:
+    """The layer's cost a variant's map starts from (``predicted`` is the normal map with more cells)."""
+    return layer.cost_relaxed if variant == "relaxed" else layer.cost_normal
+
+
 class MapScratch:
     """Reusable cost arrays over one static layer's grid, so that a plan writes only its obstacles' cells
     instead of copying the grid per map (three copies of the grid were a fifth of a re-plan in
@@ -269,7 +274,7 @@ class MapScratch:
 
     def __init__(self, layer: StaticLayer) -> None:
         self.layer = layer
-        self._base = {"normal": layer.cost_normal, "relaxed": layer.cost_relaxed, "predicted": layer.cost_normal}
+        self._base = {name: _variant_cost(layer, name) for name in ("normal", "relaxed", "predicted")}
         self._arrays = {name: base.copy() for name, base in self._base.items()}
         self._dirty = {name: np.zeros(0, dtype=np.int64) for name in self._base}
 
@@ -312,8 +317,7 @@ class CostMaps:
         cells = (self._blocked, self._predicted) if variant == "predicted" else (self._blocked,)
         if self._scratch is not None:
             return self._scratch.take(variant, *cells)
-        base = self.layer.cost_relaxed if variant == "relaxed" else self.layer.cost_normal
-        arr = base.copy()
+        arr = _variant_cost(self.layer, variant).copy()
         for c in cells:
             arr[c] = np.inf
         return arr

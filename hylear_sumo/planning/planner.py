@@ -78,13 +78,14 @@ class HybridPlanner:
         self.predictor = make_predictor(cfg.predictor)
         self.yielding = TrafficYield(self)
         self._shortcuts: dict[tuple[float, float], tuple[Polyline, PathInfo]] = {}
+        self._scratch: MapScratch | None = None  # the plans' cost maps, written in place (one plan at a time)
 
     def reset(self, context: EpisodeContext) -> None:
         spec = context.scenario.ego
         lane_ids = tuple(context.network.route_lanes(spec.edges, spec.lane_index))
         self.layer = static_layer(context.network, lane_ids, self.cfg)
-        if getattr(self, "_scratch", None) is None or self._scratch.layer is not self.layer:
-            self._scratch = MapScratch(self.layer)  # a plan's cost maps, written in place (one plan at a time)
+        if self._scratch is None or self._scratch.layer is not self.layer:
+            self._scratch = MapScratch(self.layer)
         self.route = context.route
         self.goal_s = context.goal_s
         self.predictor.reset()

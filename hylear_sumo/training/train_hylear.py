@@ -207,11 +207,7 @@ def stratified_sample(buffer, batch_size: int, fraction: float, label: int = BRA
     n_label = int(round(batch_size * fraction))
     if n_label == 0:
         return buffer.sample(batch_size)
-    pool = np.flatnonzero(buffer.label[: len(buffer)] == label)
-    if pool.size == 0:
-        return buffer.sample(batch_size)
-    idx = np.concatenate([buffer.rng.choice(pool, size=n_label), buffer.sample_indices(batch_size - n_label)])
-    return buffer.batch(idx)
+    return buffer.sample_from(np.flatnonzero(buffer.label[: len(buffer)] == label), n_label, batch_size)
 
 
 def train_hylear(

@@ -41,11 +41,7 @@ def recovery_sampler(buffer: ReplayBuffer, cfg: NavSACConfig) -> Callable[[], di
     below = np.float32(cfg.recovery_speed / config.SPEED_LIMIT)  # the vector's speed is speed / limit
 
     def sample() -> dict:
-        pool = np.flatnonzero(buffer.vector[: len(buffer), 1] < below)
-        if pool.size == 0:
-            return buffer.sample(cfg.batch_size)
-        idx = np.concatenate([buffer.rng.choice(pool, size=n_still), buffer.sample_indices(cfg.batch_size - n_still)])
-        return buffer.batch(idx)
+        return buffer.sample_from(np.flatnonzero(buffer.vector[: len(buffer), 1] < below), n_still, cfg.batch_size)
 
     return sample
 
