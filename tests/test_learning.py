@@ -14,6 +14,7 @@ from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
+import pandas as pd
 import pytest
 import torch
 from training_helpers import bench_rows, small_training_args, wait_for_checkpoint_with_updates
@@ -245,7 +246,8 @@ def test_navsac_p_with_a_collector_process_trains_on_its_episodes_and_resumes_wi
         assert len(buffer["action"]) == result["decisions"] and (buffer["label"] == -1).all()
     meta = read_meta(tmp_path / "last.pt", "navsac")
     assert meta["extra_config"] == {"collectors": 1} and meta["updates"] == result["updates"]
-    assert "collector_steps_per_s" in (tmp_path / "train.csv").read_text().splitlines()[0]
+    log = pd.read_csv(tmp_path / "train.csv")
+    assert (log["collector_steps_per_s"] > 0).all() and (log["collector_steps_per_cpu_s"] > 0).all()
     more = replace(run, max_env_steps=result["env_steps"] + 30)
     again = train_navsac(
         tmp_path, more, cfg, resume=True, progress=False, make_env=task, eval_scenes=scenes, collectors=1

@@ -45,6 +45,9 @@ class Episode:
     planner_s: float
     wall_s: float
     weights_version: int
+    cpu_s: float = 0.0
+    """The collector process's CPU time over the episode (its share of a core; ``wall_s`` less the
+    time the machine gave to other processes)."""
 
 
 def add_episode(buffer, ep: Episode) -> None:
@@ -88,8 +91,9 @@ def learn_from_collectors(
     ``who`` names the collectors in a failure (``a WHO collector failed: ...``) and in the pool's
     processes; ``sample`` draws a batch (default: the buffer's uniform sample); ``taken(ep)`` sees each
     episode the learner took; ``columns()`` the trainer's own train.csv columns, before the
-    collectors' (their simulation steps per second of episode time, the planner's share of it, the
-    weights' version)."""
+    collectors' (their simulation steps per second of episode time and per second of their own CPU
+    time — per core-second, whatever else the machine runs —, the planner's share of the episode time,
+    the weights' version)."""
     from hylear_sumo.parallel import Weights, WorkerFailed, WorkerSettings, make_pool
     from hylear_sumo.sim.logs import default_log_file
 
@@ -114,7 +118,7 @@ def learn_from_collectors(
     sync()
     collecting = [pool.submit(collect, None, worker=w) for w in range(collectors)]
     update_debt, since_sync = 0.0, 0
-    collector_steps, collector_wall, collector_planner = 0, 0.0, 0.0
+    collector_steps, collector_wall, collector_cpu, collector_planner = 0, 0.0, 0.0, 0.0
     try:
         while not tr.done():
             ep = None
@@ -136,6 +140,7 @@ def learn_from_collectors(
                     taken(ep)
                 collector_steps += ep.env_steps
                 collector_wall += ep.wall_s
+                collector_cpu += ep.cpu_s
                 collector_planner += ep.planner_s
                 if c["decisions"] >= cfg.warmup_decisions and len(buffer) >= cfg.batch_size:
                     update_debt += cfg.updates_per_decision * len(ep.action)
@@ -150,6 +155,7 @@ def learn_from_collectors(
             extra = {
                 **(columns() if columns is not None else {}),
                 "collector_steps_per_s": round(collector_steps / max(collector_wall, 1e-9), 1),
+                "collector_steps_per_cpu_s": round(collector_steps / max(collector_cpu, 1e-9), 1),
                 "collector_planner_share": round(collector_planner / max(collector_wall, 1e-9), 3),
                 "weights_version": c["weights_version"],
             }

@@ -113,7 +113,7 @@ class InterposedCollector:
         """One training episode (``env_steps_so_far``: the simulation steps that set β at its start)."""
         from hylear_sumo.sim.context import EpisodeContext
 
-        t_start = time.monotonic()
+        t_start, cpu_start = time.monotonic(), time.process_time()
         session, k = self.session, self.cfg.decision_period
         state = session.reset(scene)
         ctx = EpisodeContext.of(session, 0)
@@ -170,6 +170,7 @@ class InterposedCollector:
             ret=float(np.sum(rewards)),
             planner_s=planner_s,
             wall_s=time.monotonic() - t_start,
+            cpu_s=time.process_time() - cpu_start,
             weights_version=self.weights_version,
         )
 

@@ -210,7 +210,7 @@ class NavSACCollector:
 
     def episode(self) -> Episode:
         """One whole training episode, on a scene the env draws with a seed of this collector's RNG."""
-        t_start = time.monotonic()
+        t_start, cpu_start = time.monotonic(), time.process_time()
         env = self.env
         obs = env.reset(seed=int(self.rng.integers(config.SEED_MAX)))[0]
         seen, actions, rewards, terminals = [obs], [], [], []
@@ -243,6 +243,7 @@ class NavSACCollector:
             ret=float(sum(rewards)),
             planner_s=planner_s,
             wall_s=time.monotonic() - t_start,
+            cpu_s=time.process_time() - cpu_start,
             weights_version=self.weights_version,
         )
 
