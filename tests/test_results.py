@@ -250,6 +250,17 @@ def test_mcnemar_matches_the_hand_computed_exact_test():
     assert (s.a_better, s.b_better) == (5, 1) and s.p == pytest.approx(2 * 7 / 64)
 
 
+def test_exact_tests_hold_past_a_thousand_pairs():
+    """Six parts of the test split give sign tests over 3,000 pairs: 2.0**n overflowed a float past
+    n = 1023. P(X <= 1) of 1,100 fair trials is (1 + 1100) / 2^1100; the two-sided p twice that."""
+    assert binomial_two_sided(1, 1100) == pytest.approx(2 * 1101 / 2**1100, rel=1e-12)
+    assert binomial_two_sided(1500, 3000) == 1.0 and binomial_two_sided(0, 3000) == 0.0
+    rng = np.random.default_rng(0)
+    a, b = rng.normal(size=3000), rng.normal(size=3000)
+    s = sign_test(a + 0.3, b, higher_is_better=True)
+    assert s.pairs == 3000 and s.a_better > s.b_better and 0.0 < s.p < 0.05
+
+
 def test_paired_claims_on_constructed_methods():
     rows = []
     for i in range(60):
