@@ -2,8 +2,9 @@
 of the benchmark's perceived risk and the swept crash check in it (docs/benchmarks.md).
 
 constant and ttc on every 5th quick-split scene (103), is-despot-p on the middle scene of each
-scenario (12); one JSON line per method. Methods named on the command line run instead, each on the
-middle scene of each scenario.
+scenario (12); one JSON line per method. Methods named on the command line (as for ``bench --methods``,
+options included: ``ttc:path=hybrid``) run instead, each on the middle scene of each scenario; a
+learned method from its shipped weights.
 
     PYTHONPATH=. python scripts/episode_cost.py [METHOD ...]
 """
@@ -17,6 +18,7 @@ import numpy as np
 from hylear_sumo.agents import make_agent
 from hylear_sumo.metrics import perceived_risk as pr
 from hylear_sumo.runner.episode import run_episode
+from hylear_sumo.runner.methods import parse_agent
 from hylear_sumo.scenarios.scenes import split_scenes
 from hylear_sumo.sim import safety
 from hylear_sumo.sim.session import Session
@@ -53,7 +55,7 @@ s = Session()
 run_episode(quick[0], make_agent("constant"), s)  # warm the layouts
 for name, scenes in plan:
     acc.update(sweep=0.0, risk=0.0)
-    agent = make_agent(name)
+    agent = parse_agent(name).make()
     c0, w0, per = cpu(), time.perf_counter(), {}
     for sc in scenes:
         c = cpu()
