@@ -13,3 +13,8 @@ environments) → ``runner`` (episodes, batches, the store, results files) → `
 """
 
 __version__ = "0.1.0"
+
+from hylear_sumo import _numerics
+
+_numerics.check()  # before apply: a numpy imported earlier cannot be changed any more
+_numerics.apply()

@@ -8,6 +8,19 @@ from __future__ import annotations
 
 from pathlib import Path
 
+# --- numerics ----------------------------------------------------------------------------------------
+#: numpy's CPU features the project turns off (``NPY_DISABLE_CPU_FEATURES``) when it is imported before
+#: numpy: numpy's AVX-512 loops of ``exp``, ``log``, ``sin``, ``cos``, ``arctan2``... differ from the C
+#: library's (numba's) in the last bit, so on an AVX-512 machine the compiled kernels stopped matching
+#: their numpy references and the recorded traces stopped repeating (docs/benchmarks.md, "Session 12:
+#: numpy's AVX-512 loops"). Without them numpy takes the C library's values on every x86 machine, the
+#: same as numba's; the names are numpy 2.4's groups, and the older releases' (``hylear_sumo/_numerics.py``).
+NUMPY_DISABLED_CPU_FEATURES = ("X86_V4", "AVX512_ICL", "AVX512_SPR")
+NUMPY_DISABLED_CPU_FEATURES_BEFORE_2_4 = (
+    "AVX512F", "AVX512CD", "AVX512_KNL", "AVX512_KNM", "AVX512_SKX", "AVX512_CLX", "AVX512_CNL", "AVX512_ICL",
+    "AVX512_SPR",
+)  # fmt: skip
+
 # --- files -------------------------------------------------------------------------------------------
 PACKAGE_DIR = Path(__file__).resolve().parent
 #: Networks and routes are installed with the package's data, or found beside a source checkout.
