@@ -1,7 +1,8 @@
 """hylear-sumo: the HyLEAR benchmark of critical traffic scenarios with pedestrians, on SUMO.
 
 The package's layers follow the data flow and import only downward (``tests/test_layers.py`` checks it):
-``config``, ``geometry``, ``actions`` and the checkpoint format ``checkpoint`` (the ground floor)
+``config``, ``numerics`` (numpy set to the same floating point on every machine), ``geometry``, ``actions`` and
+the checkpoint format ``checkpoint`` (the ground floor)
 → ``scenarios`` (the catalogue) → ``sim`` (the libsumo session, the episode context, the safety checks) →
 ``parallel`` (the worker processes of the batch runner and of every trainer's collectors) →
 ``planning`` (paths, tracking and prediction, the risk field) → ``metrics`` and ``observation`` (the trace,
@@ -14,7 +15,7 @@ environments) → ``runner`` (episodes, batches, the store, results files) → `
 
 __version__ = "0.1.0"
 
-from hylear_sumo import _numerics
+from hylear_sumo import numerics
 
-_numerics.check()  # before apply: a numpy imported earlier cannot be changed any more
-_numerics.apply()
+numerics.check()  # before apply: a numpy imported earlier cannot be changed any more
+numerics.apply()

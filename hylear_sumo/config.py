@@ -14,7 +14,7 @@ from pathlib import Path
 #: library's (numba's) in the last bit, so on an AVX-512 machine the compiled kernels stopped matching
 #: their numpy references and the recorded traces stopped repeating (docs/benchmarks.md, "Session 12:
 #: numpy's AVX-512 loops"). Without them numpy takes the C library's values on every x86 machine, the
-#: same as numba's; the names are numpy 2.4's groups, and the older releases' (``hylear_sumo/_numerics.py``).
+#: same as numba's; the names are numpy 2.4's groups, and the older releases' (``hylear_sumo/numerics.py``).
 NUMPY_DISABLED_CPU_FEATURES = ("X86_V4", "AVX512_ICL", "AVX512_SPR")
 NUMPY_DISABLED_CPU_FEATURES_BEFORE_2_4 = (
     "AVX512F", "AVX512CD", "AVX512_KNL", "AVX512_KNM", "AVX512_SKX", "AVX512_CLX", "AVX512_CNL", "AVX512_ICL",

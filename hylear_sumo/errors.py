@@ -15,3 +15,17 @@ class UserError(Exception):
 
 class OutputError(UserError, OSError):
     """An output file that cannot be written (checked up front, or failing when written after the work)."""
+
+
+def interrupt_behind(exc: BaseException) -> KeyboardInterrupt | None:
+    """The Ctrl-C (or SIGTERM, raised as one) behind ``exc``: ``exc`` itself, or the cause of the
+    ``SystemError`` a compiled function (a numba kernel) returns when a signal handler's exception arrives
+    while it runs ("returned a result with an exception set"); None for any other error."""
+    seen: BaseException | None = exc
+    while seen is not None:
+        if isinstance(seen, KeyboardInterrupt):
+            return seen
+        if not isinstance(seen, SystemError):
+            return None
+        seen = seen.__cause__ or seen.__context__
+    return None

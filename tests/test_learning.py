@@ -198,6 +198,51 @@ def test_a_short_training_run_learns_a_task_whose_answer_is_known(tmp_path):
 TASK_NAVSAC = NavSACConfig(observation="rgb", image_height=36, image_width=36, image_ego_row=30)
 
 
+class InterruptedInKernel(SignalTask):
+    """A Ctrl-C that lands inside a compiled kernel on the 40th step: numba returns a SystemError whose
+    cause is the KeyboardInterrupt ("returned a result with an exception set")."""
+
+    steps = 0
+
+    def step(self, action):
+        InterruptedInKernel.steps += 1
+        if InterruptedInKernel.steps == 40:
+            try:
+                raise KeyboardInterrupt
+            except KeyboardInterrupt as exc:
+                raise SystemError("CPUDispatcher(<function poses>) returned a result with an exception set") from exc
+        return super().step(action)
+
+
+def test_a_signal_inside_a_compiled_kernel_ends_a_training_as_ctrl_c_does(tmp_path):
+    from hylear_sumo.errors import interrupt_behind
+
+    inner = KeyboardInterrupt()
+    wrapped = SystemError("returned a result with an exception set")
+    wrapped.__cause__ = inner
+    assert interrupt_behind(inner) is inner and interrupt_behind(wrapped) is inner
+    assert interrupt_behind(SystemError("a bug")) is None and interrupt_behind(ValueError()) is None
+    cfg = replace(TASK_NAVSAC, batch_size=8, buffer_size=500, warmup_decisions=20)
+    run = RunConfig(max_env_steps=10_000, eval_every_s=3600, checkpoint_every_s=3600)
+    InterruptedInKernel.steps = 0
+    result = train_navsac(
+        tmp_path,
+        run,
+        cfg,
+        progress=False,
+        make_env=lambda: InterruptedInKernel(cfg),
+        eval_scenes=[TaskScene("ped", True)],
+    )
+    assert result["stopped"] == "interrupted" and 35 <= result["env_steps"] < 40 and (tmp_path / "last.pt").exists()
+    with pytest.raises(SystemError, match="a bug"):  # any other SystemError is a bug and stays one
+
+        class Broken(SignalTask):
+            def step(self, action):
+                raise SystemError("a bug")
+
+        train_navsac(tmp_path / "b", run, cfg, progress=False, make_env=lambda: Broken(cfg), eval_scenes=[])
+
+
 def test_a_navsac_p_collector_acts_by_its_seed_from_the_warm_up_then_from_pi():
     cfg = replace(TASK_NAVSAC, warmup_decisions=10, warmup_probabilities=(0.0, 0.0, 1.0))
     algo = NavSAC(cfg, seed=0)

@@ -18,7 +18,7 @@ import sys
 from hylear_sumo import config
 from hylear_sumo.cli import args as args_types
 from hylear_sumo.cli.common import UsageError, add_log_options, log_file, sumo_messages
-from hylear_sumo.errors import UserError
+from hylear_sumo.errors import UserError, interrupt_behind
 from hylear_sumo.outputs import atomic_output
 
 EXIT_USAGE = 2
@@ -251,12 +251,13 @@ def main(argv: list[str] | None = None) -> int:
     except (FileNotFoundError, PermissionError, IsADirectoryError, NotADirectoryError) as exc:
         print(f"hylear-sumo: error: {_one_line(exc)}", file=sys.stderr)
         return EXIT_USAGE
-    except Terminated:
-        print("hylear-sumo: terminated", file=sys.stderr)
-        return EXIT_SIGTERM
-    except KeyboardInterrupt:
-        print("hylear-sumo: interrupted", file=sys.stderr)
-        return EXIT_SIGINT
+    except (KeyboardInterrupt, SystemError) as exc:  # a signal inside a compiled kernel arrives as SystemError
+        interrupt = interrupt_behind(exc)
+        if interrupt is None:
+            raise
+        terminated = isinstance(interrupt, Terminated)
+        print(f"hylear-sumo: {'terminated' if terminated else 'interrupted'}", file=sys.stderr)
+        return EXIT_SIGTERM if terminated else EXIT_SIGINT
     except BrokenPipeError:  # the reader went away (`| head`): not an error of ours
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 0

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from hylear_sumo import config
+from hylear_sumo.errors import interrupt_behind
 
 
 @dataclass
@@ -160,7 +161,9 @@ def learn_from_collectors(
                 "weights_version": c["weights_version"],
             }
             tr.periodic(validate, extra)
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, SystemError) as exc:  # a signal inside a compiled kernel arrives as SystemError
+        if interrupt_behind(exc) is None:
+            raise
         tr.stop_reason = "interrupted"
     finally:
         pool.close()

@@ -15,6 +15,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
+from hylear_sumo.errors import interrupt_behind
 from hylear_sumo.learning.a2c import A2C, LOSS_COLUMNS, OBSERVATION, A2CConfig, A2CNet, pad_episodes
 
 
@@ -252,7 +253,9 @@ def train_a2c(
                 "collector_planner_share": round(planner / max(wall, 1e-9), 3),
             }
             tr.periodic(validate, extra)
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, SystemError) as exc:  # a signal inside a compiled kernel arrives as SystemError
+        if interrupt_behind(exc) is None:
+            raise
         tr.stop_reason = "interrupted"
     try:
         result = tr.finish(validate)

@@ -20,6 +20,7 @@ import numpy as np
 import torch
 
 from hylear_sumo import config
+from hylear_sumo.errors import interrupt_behind
 from hylear_sumo.learning.navsac import NavSAC, NavSACConfig, NavSACPolicy
 from hylear_sumo.learning.replay import ReplayBuffer
 from hylear_sumo.observation.encoder import N_ACTIONS, VECTOR_SIZE
@@ -161,7 +162,9 @@ def train_navsac(
                 update_debt -= n
                 tr.update(n, sample)
             tr.periodic(validate)
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, SystemError) as exc:  # a signal inside a compiled kernel arrives as SystemError
+        if interrupt_behind(exc) is None:
+            raise
         tr.stop_reason = "interrupted"
     result = tr.finish(lambda: tr.validate(env, eval_scenes))
     close = getattr(env, "close", None)
