@@ -10,7 +10,9 @@ can be changed any more: :func:`check` says so once, as a warning.
 from __future__ import annotations
 
 import os
+import re
 import sys
+from pathlib import Path
 
 from hylear_sumo import config
 
@@ -29,13 +31,29 @@ def apply() -> None:
     """Set ``NPY_DISABLE_CPU_FEATURES`` unless numpy is already imported or the user set either variable."""
     if "numpy" in sys.modules or _ENV_DISABLE in os.environ or _ENV_ENABLE in os.environ:
         return
-    from importlib.metadata import PackageNotFoundError, version
+    numpy_version = installed_numpy_version()
+    if numpy_version is not None:
+        os.environ[_ENV_DISABLE] = " ".join(disabled_features(numpy_version))
+
+
+def installed_numpy_version() -> str | None:
+    """The installed numpy's version, read from its ``version.py`` without importing it (and without
+    ``importlib.metadata``, which costs every Python start in the venv about 40 ms: the package is
+    imported at start-up by its Gymnasium hook)."""
+    from importlib.util import find_spec
 
     try:
-        numpy_version = version("numpy")
-    except PackageNotFoundError:
-        return
-    os.environ[_ENV_DISABLE] = " ".join(disabled_features(numpy_version))
+        spec = find_spec("numpy")
+    except (ImportError, ValueError):
+        return None
+    if spec is None or not spec.origin:
+        return None
+    try:
+        text = Path(spec.origin).with_name("version.py").read_text()
+    except OSError:
+        return None
+    found = re.search(r"""^version\s*(?::\s*str)?\s*=\s*["']([^"']+)["']""", text, re.M)
+    return found.group(1) if found else None
 
 
 def avx512_loops_active() -> bool:

@@ -17,6 +17,9 @@ def test_the_feature_names_follow_the_numpy_release():
     assert numerics.disabled_features("3.0.0rc1") == config.NUMPY_DISABLED_CPU_FEATURES
     assert numerics.disabled_features("1.26.4") == config.NUMPY_DISABLED_CPU_FEATURES_BEFORE_2_4
     assert "AVX512_SKX" in config.NUMPY_DISABLED_CPU_FEATURES_BEFORE_2_4
+    import numpy as np
+
+    assert numerics.installed_numpy_version() == np.__version__  # read without importing numpy
 
 
 def test_this_process_and_a_fresh_one_run_without_the_avx512_loops():
