@@ -185,6 +185,27 @@ def test_table_over_two_results_files_equals_table_over_the_store(tmp_path):
     assert render(load_episodes(results=[a, b, a]), "md") == render(store, "md")  # a file twice: no duplicates
 
 
+def test_table_methods_pick_a_label_alone_as_export_does(tmp_path):
+    """``table --methods constant,ttc`` is those two rows: the variant ``ttc:path=hybrid`` (method ``ttc``),
+    run on other scenes, neither joins them nor makes the table refuse them for their coverage."""
+    scenes = _store(tmp_path / "s.sqlite", methods=("ttc", "constant"))
+    with Store(tmp_path / "s.sqlite") as store:
+        for scene in scenes[:3]:
+            store.write_episode(
+                {"run_id": 1, "method": "ttc", "options": '{"path": "hybrid"}', "method_label": "ttc:path=hybrid",
+                 "scenario": scene.scenario, "scene_key": scene.key, "ped_speed": scene.ped_speed,
+                 "trigger": scene.trigger, "car_speed_kmh": scene.car_speed_kmh, "split": "quick", "seed": 0,
+                 "status": "ok", "finished_at": 0.0, "crash": False, "near_miss": False, "goal": True, "ttg": 10.0,
+                 "duration": 9.0, "steps": 180, "jerk": 0.1, "comfort": 1.5, "exec_ms": 1.0, "exec_ms_p95": 1.0,
+                 "perceived_risk": 0.1, "agent_risk": None, "training_time_s": None}
+            )  # fmt: skip
+    picked = load_episodes(tmp_path / "s.sqlite", methods=["constant", "ttc"])
+    assert sorted(set(picked["method_label"])) == ["constant", "ttc"] and len(picked) == 2 * len(scenes)
+    assert "ttc" in render(picked, "md")
+    variant = load_episodes(tmp_path / "s.sqlite", methods=["ttc:path=hybrid"])
+    assert set(variant["method_label"]) == {"ttc:path=hybrid"} and len(variant) == 3
+
+
 def test_results_files_that_disagree_are_refused(tmp_path):
     _store(tmp_path / "s.sqlite", methods=("alpha",))
     _store(tmp_path / "t.sqlite", methods=("alpha",), seed=9)

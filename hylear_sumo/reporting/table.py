@@ -116,7 +116,7 @@ def load_episodes(
         keys = {scene.key for scene in split_scenes(split)}
         df = df[df["scene_key"].isin(keys)]
     if methods:
-        from hylear_sumo.runner.results import labels_with_options
+        from hylear_sumo.runner.results import labels_with_options, select_methods
 
         labels = set(df["method_label"])
         known = labels | set(df["method"])
@@ -125,8 +125,9 @@ def load_episodes(
         missing = [m for m, found in benched.items() if not found]
         if missing:
             raise TableError(f"no episodes of method(s) {', '.join(missing)} in {source}")
-        picked = set(methods).union(*benched.values())
-        df = df[df["method_label"].isin(picked) | df["method"].isin(picked)]
+        # a row's label picks that row alone (``ttc``, not ``ttc:path=hybrid`` too), a bare name every
+        # label of that method (``a2c-cadrl-p`` its weights' label): the rule of export and claims
+        df = df[select_methods(df, methods)]
     if df.empty:
         raise TableError(f"no episodes in {source}" + (f" for the {split} split" if split else ""))
     return df.reset_index(drop=True)
