@@ -17,13 +17,13 @@ resumed run starts fresh collectors on seeds its earlier sessions did not use.
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 from hylear_sumo import config
-from hylear_sumo.errors import interrupt_behind
 
 
 @dataclass
@@ -120,7 +120,7 @@ def learn_from_collectors(
     collecting = [pool.submit(collect, None, worker=w) for w in range(collectors)]
     update_debt, since_sync = 0.0, 0
     collector_steps, collector_wall, collector_cpu, collector_planner = 0, 0.0, 0.0, 0.0
-    try:
+    with contextlib.closing(pool), tr.until_interrupted():  # interrupted first, then the pool closed
         while not tr.done():
             ep = None
             if update_debt < max_update_backlog:
@@ -161,9 +161,3 @@ def learn_from_collectors(
                 "weights_version": c["weights_version"],
             }
             tr.periodic(validate, extra)
-    except (KeyboardInterrupt, SystemError) as exc:  # a signal inside a compiled kernel arrives as SystemError
-        if interrupt_behind(exc) is None:
-            raise
-        tr.stop_reason = "interrupted"
-    finally:
-        pool.close()

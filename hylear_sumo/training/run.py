@@ -17,6 +17,7 @@ split (an even stride through each scenario's scenes); its score is goal % − c
 
 from __future__ import annotations
 
+import contextlib
 import math
 import sys
 import time
@@ -29,6 +30,7 @@ import numpy as np
 
 from hylear_sumo import config
 from hylear_sumo.checkpoint import CheckpointError, load_state, read_meta, save_checkpoint
+from hylear_sumo.errors import interrupt_behind
 from hylear_sumo.scenarios.scenes import Scene, split_scenes
 from hylear_sumo.training.logs import TrainingLog, plot_curve
 
@@ -298,6 +300,18 @@ class TrainingRun:
     # --- time -------------------------------------------------------------------------------------------------
     def elapsed(self) -> float:
         return self._base + (time.monotonic() - self._start)
+
+    @contextlib.contextmanager
+    def until_interrupted(self):
+        """Around a learner's loop: Ctrl-C (or SIGTERM, raised as one) ends it with ``stop_reason``
+        ``interrupted``, also where the signal lands inside a compiled kernel, which numba reports as a
+        ``SystemError`` caused by it (:func:`~hylear_sumo.errors.interrupt_behind`); any other error goes on."""
+        try:
+            yield
+        except (KeyboardInterrupt, SystemError) as exc:
+            if interrupt_behind(exc) is None:
+                raise
+            self.stop_reason = "interrupted"
 
     def done(self) -> bool:
         if self.elapsed() >= self.budget_s:

@@ -15,7 +15,6 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from hylear_sumo.errors import interrupt_behind
 from hylear_sumo.learning.a2c import A2C, LOSS_COLUMNS, OBSERVATION, A2CConfig, A2CNet, pad_episodes
 
 
@@ -237,7 +236,7 @@ def train_a2c(
         return episodes
 
     wall = planner = 0.0
-    try:
+    with tr.until_interrupted():
         while not tr.done():
             t0 = time.monotonic()
             batch = segment_round() if cfg.rollout_decisions > 0 else episode_round()
@@ -253,10 +252,6 @@ def train_a2c(
                 "collector_planner_share": round(planner / max(wall, 1e-9), 3),
             }
             tr.periodic(validate, extra)
-    except (KeyboardInterrupt, SystemError) as exc:  # a signal inside a compiled kernel arrives as SystemError
-        if interrupt_behind(exc) is None:
-            raise
-        tr.stop_reason = "interrupted"
     try:
         result = tr.finish(validate)
     finally:

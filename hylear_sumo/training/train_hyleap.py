@@ -8,7 +8,6 @@ from pathlib import Path
 
 import numpy as np
 
-from hylear_sumo.errors import interrupt_behind
 from hylear_sumo.learning.hyleap import HOLDOUT_PERIOD, LOSS_COLUMNS, SAMPLE_FIELDS, HyLEAP, HyLEAPConfig, HyLEAPNet
 
 
@@ -271,7 +270,7 @@ def train_hyleap(
 
     in_flight: list = []
     extra: dict = {}
-    try:
+    with tr.until_interrupted():
         while not tr.done() and c["round"] < cfg.rounds:
             r = c["round"]
             if c["phase"] == "collect":
@@ -309,10 +308,6 @@ def train_hyleap(
                     algo.last_holdout = algo.holdout(data.batch(tr.rng, "holdout"))
             extra = {"round": c["round"], "phase": c["phase"], "data_decisions": len(data)}
             tr.periodic(lambda: None, extra)
-    except (KeyboardInterrupt, SystemError) as exc:  # a signal inside a compiled kernel arrives as SystemError
-        if interrupt_behind(exc) is None:
-            raise
-        tr.stop_reason = "interrupted"
     in_training = c["phase"] == "train" and c["round"] < cfg.rounds
     if in_training and tr.stop_reason == "time budget":  # the budget's end is the last round's end
         c["rounds_done"] += 1

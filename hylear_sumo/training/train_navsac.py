@@ -20,7 +20,6 @@ import numpy as np
 import torch
 
 from hylear_sumo import config
-from hylear_sumo.errors import interrupt_behind
 from hylear_sumo.learning.navsac import NavSAC, NavSACConfig, NavSACPolicy
 from hylear_sumo.learning.replay import ReplayBuffer
 from hylear_sumo.observation.encoder import N_ACTIONS, VECTOR_SIZE
@@ -133,7 +132,7 @@ def train_navsac(
     sample = recovery_sampler(buffer, cfg)
     update_debt = 0.0
     clock = time.monotonic
-    try:
+    with tr.until_interrupted():
         while not tr.done():
             t0 = clock()
             if c["decisions"] < cfg.warmup_decisions:
@@ -162,10 +161,6 @@ def train_navsac(
                 update_debt -= n
                 tr.update(n, sample)
             tr.periodic(validate)
-    except (KeyboardInterrupt, SystemError) as exc:  # a signal inside a compiled kernel arrives as SystemError
-        if interrupt_behind(exc) is None:
-            raise
-        tr.stop_reason = "interrupted"
     result = tr.finish(lambda: tr.validate(env, eval_scenes))
     close = getattr(env, "close", None)
     if callable(close):
