@@ -45,10 +45,10 @@ class Episode:
     ret: float
     planner_s: float
     wall_s: float
-    weights_version: int
-    cpu_s: float = 0.0
+    cpu_s: float
     """The collector process's CPU time over the episode (its share of a core; ``wall_s`` less the
     time the machine gave to other processes)."""
+    weights_version: int
 
 
 def add_episode(buffer, ep: Episode) -> None:
