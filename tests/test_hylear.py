@@ -47,9 +47,23 @@ def test_the_executed_actions_are_distributed_as_the_mix(steps):
     pi = np.array([0.05, 0.15, 0.8])
     rng = np.random.default_rng(7)
     n = 40_000
-    counts = np.bincount([choose_action(mix, 0, pi, steps, rng) for _ in range(n)], minlength=3) / n
+    asked = []
+    draws = [choose_action(mix, 0, lambda: asked.append(1) or pi, steps, rng) for _ in range(n)]
+    counts = np.bincount(draws, minlength=3)
     expected = mix.probabilities(0, pi, steps)
-    assert counts == pytest.approx(expected, abs=0.01)  # 4 standard errors at n = 40,000
+    assert counts / n == pytest.approx(expected, abs=0.01)  # 4 standard errors at n = 40,000
+    # the student's network runs only on the draws where the student acts: a (1 - beta) share of them
+    assert len(asked) / n == pytest.approx(1.0 - mix.beta(steps), abs=0.01)
+
+
+def test_the_student_is_not_asked_while_the_planner_alone_drives():
+    def never():
+        raise AssertionError("pi asked at beta = 1")
+
+    rng = np.random.default_rng(0)
+    assert {choose_action(ORIGINAL_MIX, a, never, 10**6, rng) for a in (0, 1, 2) for _ in range(200)} == {0, 1, 2}
+    only_pi = MixSchedule(start=0.0, floor=0.0)
+    assert {choose_action(only_pi, 0, lambda: np.array([0.0, 0.0, 1.0]), 0, rng) for _ in range(200)} == {2}
 
 
 def test_stratified_batches_hold_the_rare_brake_labels():

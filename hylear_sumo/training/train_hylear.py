@@ -29,7 +29,9 @@ setup and jobs; docs/cluster.md). The learner's loop is
 
 from __future__ import annotations
 
+import functools
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -52,9 +54,17 @@ from hylear_sumo.training.train_navsac import DEFAULT_NAVSAC, navsac_run
 #: The original code's mix: 0.8 / 0.1 / 0.1 around the planner's action for the whole run.
 
 
-def choose_action(mix: MixSchedule, a_p: int, pi: np.ndarray, env_steps: int, rng: np.random.Generator) -> int:
-    """The executed action: one draw from the mix."""
-    return int(rng.choice(N_ACTIONS, p=mix.probabilities(a_p, pi, env_steps)))
+def choose_action(
+    mix: MixSchedule, a_p: int, pi: Callable[[], np.ndarray], env_steps: int, rng: np.random.Generator
+) -> int:
+    """The executed action: a draw from the mix ``β · planner(· | a_p) + (1 − β) · π``, drawn as a mixture
+    is: first who acts (the planner with probability β), then that one's action. ``pi`` is asked for
+    π(· | s) only when the student acts, so a collector runs its network on a (1 − β) share of the
+    decisions instead of all of them (docs/benchmarks.md, "Issue 20 item 2, session 13")."""
+    if rng.random() < mix.beta(env_steps):
+        return int(rng.choice(N_ACTIONS, p=mix.planner_policy(a_p)))
+    p = np.asarray(pi(), dtype=float)
+    return int(rng.choice(N_ACTIONS, p=p / p.sum()))
 
 
 class GivenPlan:
@@ -142,7 +152,9 @@ class InterposedCollector:
                     reward_sum = 0.0
                 obs = self.feed.encoder.encode()
                 obs_seen.append(obs)
-                action = choose_action(self.hcfg.mix, label, self._pi(obs), env_steps_so_far + step, self.rng)
+                action = choose_action(
+                    self.hcfg.mix, label, functools.partial(self._pi, obs), env_steps_so_far + step, self.rng
+                )
                 self.teacher.executed(action)  # its next label starts from what the ego did, not its own label
                 actions.append(action)
                 labels.append(label)
