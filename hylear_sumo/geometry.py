@@ -7,6 +7,7 @@ Headings are radians, counter-clockwise from +x (SUMO's angles are converted at 
 from __future__ import annotations
 
 import bisect
+import functools
 import math
 from dataclasses import dataclass
 
@@ -23,7 +24,9 @@ class Polyline:
     """A path as points with cumulative arc length; the lane centre line of a route, for instance.
 
     The per-step queries (``pose``, ``project``) run in plain Python on cached lists: paths have few
-    segments near the query, and numpy's call overhead would dominate.
+    segments near the query, and numpy's call overhead would dominate. The lists are made on the first
+    such query: most of a planner's paths are only measured by the compiled kernels, which read the
+    arrays.
     """
 
     points: np.ndarray  # (n, 2)
@@ -41,14 +44,29 @@ class Polyline:
         cum = np.concatenate([[0.0], np.cumsum(seg_len)])
         object.__setattr__(self, "points", pts)
         object.__setattr__(self, "_s", cum)
-        object.__setattr__(self, "_s_list", cum.tolist())
-        object.__setattr__(self, "_p_list", pts.tolist())
-        object.__setattr__(self, "_u_list", unit.tolist())
-        object.__setattr__(self, "_len_list", seg_len.tolist())
+        object.__setattr__(self, "_unit", unit)
+        object.__setattr__(self, "_seg_len", seg_len)
+        object.__setattr__(self, "_length", float(cum[-1]))
 
     @property
     def length(self) -> float:
-        return self._s_list[-1]
+        return self._length
+
+    @functools.cached_property
+    def _s_list(self) -> list[float]:
+        return self._s.tolist()
+
+    @functools.cached_property
+    def _p_list(self) -> list[list[float]]:
+        return self.points.tolist()
+
+    @functools.cached_property
+    def _u_list(self) -> list[list[float]]:
+        return self._unit.tolist()
+
+    @functools.cached_property
+    def _len_list(self) -> list[float]:
+        return self._seg_len.tolist()
 
     @property
     def cumulative(self) -> np.ndarray:
@@ -77,9 +95,7 @@ class Polyline:
 
     def poses_reference(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """:meth:`poses` in numpy."""
-        if not hasattr(self, "_unit"):
-            object.__setattr__(self, "_unit", np.array(self._u_list))
-        i = np.clip(np.searchsorted(self._s, s, side="right") - 1, 0, len(self._u_list) - 1)
+        i = np.clip(np.searchsorted(self._s, s, side="right") - 1, 0, len(self._unit) - 1)
         u = self._unit[i]
         p = self.points[i] + (s - self._s[i])[:, None] * u
         return p[:, 0], p[:, 1], np.arctan2(u[:, 1], u[:, 0])
@@ -107,10 +123,10 @@ class Polyline:
     def kernel_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(points, unit vectors, segment lengths, segment headings) as contiguous arrays, made once."""
         if not hasattr(self, "_kp"):
-            unit = np.array(self._u_list)
+            unit = self._unit
             object.__setattr__(self, "_kp", np.ascontiguousarray(self.points))
             object.__setattr__(self, "_ku", unit)
-            object.__setattr__(self, "_klen", np.array(self._len_list))
+            object.__setattr__(self, "_klen", self._seg_len)
             object.__setattr__(self, "_kh", np.arctan2(unit[:, 1], unit[:, 0]))
         return self._kp, self._ku, self._klen, self._kh
 
