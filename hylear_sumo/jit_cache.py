@@ -22,6 +22,7 @@ KERNEL_MODULES = (
     "planning/astar_kernel.py",
     "planning/risk_kernel.py",
     "observation/draw_kernel.py",
+    "learning/policy_kernel.py",
     "pomdp/kernels.py",
     "pomdp/search_kernel.py",
 )

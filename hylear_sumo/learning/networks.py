@@ -20,6 +20,7 @@ class ImageVectorTrunk(nn.Module):
 
     def __init__(self, image_shape: tuple[int, int, int], vector_size: int, features: int = 256) -> None:
         super().__init__()
+        self.image_shape = tuple(image_shape)
         h, w, c = image_shape
         self.conv = nn.Sequential(
             nn.Conv2d(c, 32, 8, stride=4),

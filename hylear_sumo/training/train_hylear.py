@@ -35,11 +35,11 @@ from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
-import torch
 
 from hylear_sumo import config
 from hylear_sumo.actions import BRAKE
 from hylear_sumo.learning.navsac import NavSACConfig, NavSACPolicy
+from hylear_sumo.learning.policy_kernel import CompiledPolicy
 from hylear_sumo.observation.encoder import N_ACTIONS, ObservationEncoder, ObservationFeed, ObservationSpec
 from hylear_sumo.training.collectors import Episode, learn_from_collectors
 from hylear_sumo.training.hylear_config import (  # noqa: F401 (re-exported)
@@ -95,6 +95,7 @@ class InterposedCollector:
 
         self.cfg, self.hcfg = cfg, hcfg
         self.net = NavSACPolicy(cfg).eval()
+        self.policy = CompiledPolicy(self.net)  # π for the draws (learning/policy_kernel.py: why not torch)
         self.weights_version = 0
         self.paths = make_path_source(path)
         # the collector reads only the plan's path, blocked and stop_s (the feed's picture, the ego's move,
@@ -111,13 +112,11 @@ class InterposedCollector:
     def load_weights(self, state: dict, version: int) -> None:
         self.net.trunk.load_state_dict(state["trunk"])
         self.net.policy.load_state_dict(state["policy"])
+        self.policy.load(self.net)
         self.weights_version = version
 
-    @torch.inference_mode()
     def _pi(self, obs: dict) -> np.ndarray:
-        image = torch.from_numpy(np.ascontiguousarray(obs["image"]))[None]
-        vector = torch.from_numpy(obs["vector"])[None]
-        return torch.softmax(self.net.logits(image, vector), dim=1)[0].numpy().astype(float)
+        return self.policy.probabilities(obs["image"], obs["vector"])
 
     def episode(self, scene, env_steps_so_far: int) -> Episode:
         """One training episode (``env_steps_so_far``: the simulation steps that set β at its start)."""

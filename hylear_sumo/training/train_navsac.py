@@ -17,10 +17,10 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
-import torch
 
 from hylear_sumo import config
 from hylear_sumo.learning.navsac import NavSAC, NavSACConfig, NavSACPolicy
+from hylear_sumo.learning.policy_kernel import CompiledPolicy
 from hylear_sumo.learning.replay import ReplayBuffer
 from hylear_sumo.observation.encoder import N_ACTIONS, VECTOR_SIZE
 from hylear_sumo.training.collectors import Episode, learn_from_collectors
@@ -182,6 +182,7 @@ class NavSACCollector:
         self.cfg = cfg = NavSACConfig.from_dict(cfg_dict)
         self.env = make_env() if make_env is not None else make_cts_env(RunConfig(split=split, path=path), cfg)
         self.net = NavSACPolicy(cfg).eval()
+        self.policy = CompiledPolicy(self.net)  # π for the draws (learning/policy_kernel.py: why not torch)
         self.rng = np.random.default_rng(seed)
         self.decisions = 0
         self.weights_version = 0
@@ -191,20 +192,18 @@ class NavSACCollector:
         state = weights.state_dict()
         self.net.trunk.load_state_dict(state["trunk"])
         self.net.policy.load_state_dict(state["policy"])
+        self.policy.load(self.net)
         self.weights_version = weights.version
         self.decisions = int(weights.extra["decisions"])
 
-    @torch.inference_mode()
     def act(self, obs: dict) -> int:
         """SAC's exploration: an action drawn from π with this collector's RNG; from the config's
         ``warmup_probabilities`` while fewer than ``warmup_decisions`` decisions were made."""
         if self.decisions < self.cfg.warmup_decisions:
             p = self.cfg.warmup_probabilities
             return int(self.rng.choice(len(p), p=p))
-        image = torch.from_numpy(np.ascontiguousarray(obs["image"]))[None]
-        vector = torch.from_numpy(np.asarray(obs["vector"], dtype=np.float32))[None]
-        pi = torch.softmax(self.net.logits(image, vector).double(), dim=1)[0].numpy()
-        return int(self.rng.choice(N_ACTIONS, p=pi / pi.sum()))
+        pi = self.policy.probabilities(obs["image"], obs["vector"])
+        return int(self.rng.choice(N_ACTIONS, p=pi))
 
     def episode(self) -> Episode:
         """One whole training episode, on a scene the env draws with a seed of this collector's RNG."""
