@@ -3,8 +3,9 @@ actions from it (HyLEAR's interposed collector, NavSAC-p's collectors; issue 20 
 
 Why not torch: a collector runs the policy on one observation between the simulation, the hybrid planner
 and IS-DESPOT, so the network's weights and torch's code are out of the caches at each call. There
-torch's forward pass of the shipped 48 × 48 RGB policy costs 0.8-1.0 ms of CPU and 1.5-1.8 ms inside a
-collector episode; this one 0.23-0.26 ms (docs/benchmarks.md, "Issue 20 item 2, session 13"). It is
+torch's forward pass of the shipped 48 × 48 RGB policy costs 0.7-1.0 ms of CPU (1.5-1.8 ms inside a
+collector episode), this one 0.26-0.28 ms (``scripts/pi_cost.py``; docs/benchmarks.md, "Issue 20 item 2,
+session 13"). It is
 the same network — the trunk's valid convolutions with ReLU, its dense layer, the policy head — in
 float32, with its sums in another order than torch's: the logits agree with torch's to float32
 rounding (tests/test_learning.py), so a draw from π differs only where the uniform falls within that
