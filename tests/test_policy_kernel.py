@@ -68,8 +68,14 @@ def test_it_follows_new_weights_when_loaded_again():
     np.testing.assert_allclose(compiled.logits(image, vector), before + [5.0, 0.0, -5.0], atol=1e-5)
 
 
-def test_a_convolution_it_does_not_compute_is_refused():
+def test_a_convolution_it_does_not_compute_or_an_observation_of_another_size_is_refused():
     net = NavSACPolicy(NavSACConfig(**RGB)).eval()
+    compiled = CompiledPolicy(net)
+    image, vector = next(observations((48, 48, 3), 1))
+    with pytest.raises(ValueError, match="other sizes"):
+        compiled.logits(image[:40], vector)
+    with pytest.raises(ValueError, match="other sizes"):
+        compiled.logits(image, vector[:-1])
     net.trunk.conv[0].padding = (1, 1)
     with pytest.raises(ValueError, match="does not compute"):
         CompiledPolicy(net)

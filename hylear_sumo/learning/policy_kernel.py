@@ -100,32 +100,28 @@ class CompiledPolicy:
         self.convs = [(_f32(m.weight).transpose(2, 3, 1, 0).copy(), _f32(m.bias), int(m.stride[0])) for m in convs]
         first = net.trunk.dense[0]
         w = _f32(first.weight)  # (features, conv outputs + vector)
-        n_vector = w.shape[1] - self._conv_outputs(net)
+        h, wd, _ = net.trunk.image_shape
+        for m in convs:  # valid convolutions: the last one's output is (C, H, W)
+            h, wd = (h - m.kernel_size[0]) // m.stride[0] + 1, (wd - m.kernel_size[1]) // m.stride[1] + 1
+        c = convs[-1].out_channels
+        n_conv = c * h * wd
         # torch flattens the last convolution's output as (C, H, W), the loops leave it (H, W, C)
-        c, h, wd = self._conv_shape
-        order = np.arange(c * h * wd).reshape(c, h, wd).transpose(1, 2, 0).ravel()
-        w = np.concatenate([w[:, : c * h * wd][:, order], w[:, c * h * wd :]], axis=1)
-        self.n_vector = n_vector
+        order = np.arange(n_conv).reshape(c, h, wd).transpose(1, 2, 0).ravel()
+        w = np.concatenate([w[:, :n_conv][:, order], w[:, n_conv:]], axis=1)
+        self.n_vector = w.shape[1] - n_conv
         self.layers = [(np.ascontiguousarray(w.T), _f32(first.bias), True)]
         head = [m for m in net.policy.net if isinstance(m, nn.Linear)]
         for k, m in enumerate(head):
             self.layers.append((np.ascontiguousarray(_f32(m.weight).T), _f32(m.bias), k < len(head) - 1))
-
-    def _conv_outputs(self, net) -> int:
-        import torch
-
-        h, w, c = net.trunk.image_shape
-        with torch.no_grad():
-            out = net.trunk.conv[:-1](torch.zeros(1, c, h, w))  # before the Flatten
-        self._conv_shape = tuple(int(d) for d in out.shape[1:])
-        return int(np.prod(self._conv_shape))
 
     def logits(self, image: np.ndarray, vector: np.ndarray) -> np.ndarray:
         """The policy head's logits (float32) for one observation: ``image`` (H, W, C) uint8, ``vector``."""
         x = scaled(np.ascontiguousarray(image))
         for weight, bias, stride in self.convs:
             x = conv_relu(x, weight, bias, stride)
-        z = np.concatenate([x.ravel(), np.asarray(vector, dtype=np.float32)])
+        z = np.concatenate([x.ravel(), np.asarray(vector, dtype=np.float32).ravel()])
+        if z.size != self.layers[0][0].shape[0]:  # the loops do not check their bounds
+            raise ValueError(f"CompiledPolicy: an image {image.shape} and vector {np.shape(vector)} of other sizes")
         for weight, bias, relu in self.layers:
             z = dense(z, weight, bias, relu)
         return z
