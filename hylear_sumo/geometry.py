@@ -123,12 +123,9 @@ class Polyline:
     def kernel_arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(points, unit vectors, segment lengths, segment headings) as contiguous arrays, made once."""
         if not hasattr(self, "_kp"):
-            unit = self._unit
             object.__setattr__(self, "_kp", np.ascontiguousarray(self.points))
-            object.__setattr__(self, "_ku", unit)
-            object.__setattr__(self, "_klen", self._seg_len)
-            object.__setattr__(self, "_kh", np.arctan2(unit[:, 1], unit[:, 0]))
-        return self._kp, self._ku, self._klen, self._kh
+            object.__setattr__(self, "_kh", np.arctan2(self._unit[:, 1], self._unit[:, 0]))
+        return self._kp, self._unit, self._seg_len, self._kh
 
     def to_world(self, s: float, lateral: float) -> tuple[float, float, float]:
         """World point ``lateral`` metres right of the path at arc ``s``, with the path's heading."""

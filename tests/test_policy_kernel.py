@@ -76,6 +76,8 @@ def test_a_convolution_it_does_not_compute_or_an_observation_of_another_size_is_
         compiled.logits(image[:40], vector)
     with pytest.raises(ValueError, match="other sizes"):
         compiled.logits(image, vector[:-1])
+    with pytest.raises(ValueError, match="other sizes"):  # more channels than the weights: read out of bounds
+        compiled.logits(np.concatenate([image, image[..., :1]], axis=2), vector)
     net.trunk.conv[0].padding = (1, 1)
     with pytest.raises(ValueError, match="does not compute"):
         CompiledPolicy(net)

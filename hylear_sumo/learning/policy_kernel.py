@@ -5,10 +5,9 @@ Why not torch: a collector runs the policy on one observation between the simula
 and IS-DESPOT, so the network's weights and torch's code are out of the caches at each call. There
 torch's forward pass of the shipped 48 × 48 RGB policy costs 0.7-1.0 ms of CPU (1.5-1.8 ms inside a
 collector episode), this one 0.26-0.28 ms (``scripts/pi_cost.py``; docs/benchmarks.md, "Issue 20 item 2,
-session 13"). It is
-the same network — the trunk's valid convolutions with ReLU, its dense layer, the policy head — in
-float32, with its sums in another order than torch's: the logits agree with torch's to float32
-rounding (tests/test_learning.py), so a draw from π differs only where the uniform falls within that
+session 13"). It is the same network — the trunk's valid convolutions with ReLU, its dense layer, the
+policy head — in float32, with its sums in another order than torch's: the logits agree with torch's to
+float32 rounding (tests/test_policy_kernel.py), so a draw from π differs only where the uniform falls within that
 rounding of a boundary of π's cumulative sum. The agents that act greedily at test time (``navsac-p``,
 ``hylear``) keep torch's forward pass, so the committed results stay reproducible to the bit.
 """
@@ -108,7 +107,8 @@ class CompiledPolicy:
         # torch flattens the last convolution's output as (C, H, W), the loops leave it (H, W, C)
         order = np.arange(n_conv).reshape(c, h, wd).transpose(1, 2, 0).ravel()
         w = np.concatenate([w[:, :n_conv][:, order], w[:, n_conv:]], axis=1)
-        self.n_vector = w.shape[1] - n_conv
+        self.image_shape = tuple(net.trunk.image_shape)
+        self.vector_size = w.shape[1] - n_conv
         self.layers = [(np.ascontiguousarray(w.T), _f32(first.bias), True)]
         head = [m for m in net.policy.net if isinstance(m, nn.Linear)]
         for k, m in enumerate(head):
@@ -116,12 +116,13 @@ class CompiledPolicy:
 
     def logits(self, image: np.ndarray, vector: np.ndarray) -> np.ndarray:
         """The policy head's logits (float32) for one observation: ``image`` (H, W, C) uint8, ``vector``."""
+        vector = np.asarray(vector, dtype=np.float32).ravel()
+        if image.shape != self.image_shape or vector.size != self.vector_size:  # the loops do not check bounds
+            raise ValueError(f"CompiledPolicy: an image {image.shape} and vector {vector.shape} of other sizes")
         x = scaled(np.ascontiguousarray(image))
         for weight, bias, stride in self.convs:
             x = conv_relu(x, weight, bias, stride)
-        z = np.concatenate([x.ravel(), np.asarray(vector, dtype=np.float32).ravel()])
-        if z.size != self.layers[0][0].shape[0]:  # the loops do not check their bounds
-            raise ValueError(f"CompiledPolicy: an image {image.shape} and vector {np.shape(vector)} of other sizes")
+        z = np.concatenate([x.ravel(), vector])
         for weight, bias, relu in self.layers:
             z = dense(z, weight, bias, relu)
         return z
